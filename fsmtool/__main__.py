@@ -1,0 +1,5 @@
+"""Entry point for ``python -m fsmtool``."""
+
+from fsmtool.cli.main import main
+
+raise SystemExit(main())

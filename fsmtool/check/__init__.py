@@ -1,0 +1,1 @@
+"""Checks that turn specs into findings: schema, semantics against the model, feasibility."""

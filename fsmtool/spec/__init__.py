@@ -1,0 +1,27 @@
+"""The pure data model of fsmtool: machines, states, key poses, gains, schedules (no I/O, no physics)."""
+
+from fsmtool.spec.machine import (
+    GAIN_KEYS,
+    ROLES,
+    Balance,
+    Exit,
+    Gains,
+    Interpolation,
+    Machine,
+    Stance,
+    State,
+)
+from fsmtool.spec.source import SourceMap
+
+__all__ = [
+    "GAIN_KEYS",
+    "ROLES",
+    "Balance",
+    "Exit",
+    "Gains",
+    "Interpolation",
+    "Machine",
+    "SourceMap",
+    "Stance",
+    "State",
+]

@@ -1,0 +1,135 @@
+"""A gait machine as frozen data: states with key poses, durations, exits, PD gains and balance feedback."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Mapping
+
+from fsmtool.spec.source import SourceMap
+
+# What a state's key pose can target. The stance hip has no target of its own: SIMBICON gives it the
+# torque that keeps the torso on target (tau_stance_hip = -tau_torso - tau_swing_hip).
+ROLES = ("torso", "swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
+
+# Gains are given per joint kind; a role name overrides its kind for that role only.
+JOINT_KINDS = ("torso", "hip", "knee", "ankle")
+GAIN_KEYS = JOINT_KINDS + ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
+
+
+class Exit(enum.Enum):
+    """When a state hands over to its successor."""
+
+    TIMEOUT = "timeout"  # after `duration`
+    SWING_CONTACT = "swing_contact"  # at swing-foot touch-down, or after `duration` at the latest
+    NEVER = "never"  # a held pose (a stand)
+
+
+class Stance(enum.Enum):
+    """Which leg carries the body in a state."""
+
+    LEFT = "left"
+    RIGHT = "right"
+    BOTH = "both"  # double support: both hips share the torso torque, both legs take stance_* targets
+
+    def mirrored(self) -> "Stance":
+        return {Stance.LEFT: Stance.RIGHT, Stance.RIGHT: Stance.LEFT}.get(self, self)
+
+
+class Interpolation(enum.Enum):
+    """How targets evolve inside a state."""
+
+    HOLD = "hold"  # the key pose for the whole state (SIMBICON)
+    LINEAR = "linear"  # blend joint by joint from this key pose to the successor's across the state
+
+
+@dataclass(frozen=True)
+class Gains:
+    """PD gains of one joint."""
+
+    kp: float  # [N m/rad]
+    kd: float  # [N m s/rad]
+
+
+@dataclass(frozen=True)
+class Balance:
+    """SIMBICON feedback on the swing-hip target: theta = theta0 + cd d + cv v."""
+
+    cd: float = 0.0  # [rad/m] per metre of stance ankle -> centre of mass distance
+    cv: float = 0.0  # [rad s/m] per m/s of centre-of-mass velocity
+
+
+def _frozen(mapping: Mapping | None) -> Mapping:
+    return MappingProxyType(dict(mapping or {}))
+
+
+@dataclass(frozen=True)
+class State:
+    """One state of a machine: a key pose held (or blended) until its exit fires."""
+
+    name: str
+    duration: float  # [s] time of a timeout; longest wait of a swing_contact exit
+    exit: Exit = Exit.TIMEOUT
+    stance: Stance = Stance.LEFT
+    targets: Mapping[str, float] = field(default_factory=dict)  # role -> [rad]
+    next: str | None = None  # successor's name; None: the following state in the list, cyclically
+    gains: Mapping[str, Gains] = field(default_factory=dict)  # overrides of the machine's gains
+    balance: Balance | None = None  # None: the machine's
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "targets", _frozen(self.targets))
+        object.__setattr__(self, "gains", _frozen(self.gains))
+
+
+@dataclass(frozen=True)
+class Machine:
+    """A gait: states, default gains and rules. Angles are radians whatever the file's units."""
+
+    name: str
+    states: tuple[State, ...]
+    gains: Mapping[str, Gains]
+    model: str = "biped2d"
+    description: str = ""
+    version: int = 1
+    symmetric: bool = False
+    interpolation: Interpolation = Interpolation.HOLD
+    balance: Balance = Balance()
+    initial: str | None = None  # None: the first state
+    source: SourceMap = SourceMap()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "states", tuple(self.states))
+        object.__setattr__(self, "gains", _frozen(self.gains))
+
+    @property
+    def initial_state(self) -> str:
+        return self.initial if self.initial is not None else self.states[0].name
+
+    def state(self, name: str) -> State:
+        for state in self.states:
+            if state.name == name:
+                return state
+        raise KeyError(name)
+
+    def state_index(self, name: str) -> int:
+        return [s.name for s in self.states].index(name)
+
+    def successor_index(self, index: int) -> int:
+        """Index of the state that follows state ``index`` (its ``next``, else the following one)."""
+        nxt = self.states[index].next
+        if nxt is None:
+            return (index + 1) % len(self.states)
+        return self.state_index(nxt)
+
+    def gains_for(self, state: State, role: str) -> Gains:
+        """The gains that apply to ``role`` in ``state``: role override, then kind, state before machine."""
+        kind = role.split("_", 1)[-1]
+        for table in (state.gains, self.gains):
+            for key in (role, kind):
+                if key in table:
+                    return table[key]
+        raise KeyError(f"no gains for role {role!r} in state {state.name!r}")
+
+    def balance_for(self, state: State) -> Balance:
+        return state.balance if state.balance is not None else self.balance
