@@ -1,0 +1,201 @@
+"""Compiles machines (and composite schedules) into a Program: flat per-phase arrays the step loop indexes.
+
+A phase is one state as played: a symmetric machine's state is two phases, as written and mirrored.
+Every name is resolved here, once; the step loop only gathers rows by phase index.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.sim.biped import CHANNELS
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
+
+EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
+SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
+N_CHANNEL = len(CHANNELS)
+# Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
+PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "duration")
+
+
+@dataclass(frozen=True)
+class PhaseInfo:
+    """What a phase is, for timelines and reports."""
+
+    machine: str
+    state: str
+    stance: str  # left | right | both
+    segment: int
+    mirrored: bool
+
+
+@dataclass
+class Segment:
+    """A stretch of a schedule during which one machine is in control."""
+
+    machine: Machine
+    end: float = np.inf  # [s] nominal end; the switch waits for the cycle end unless immediate
+    switch: int = SWITCH_CYCLE_END
+    duration_ramp: tuple[float, float] | None = None  # [s] timeout durations, from -> to
+    gain_ramp: tuple[float, float] | None = None  # [-] scale of every kp and kd, from -> to
+    label: str = ""
+
+
+@dataclass
+class Program:
+    """Per-phase arrays (leading axis: phase) and per-segment arrays (leading axis: segment)."""
+
+    phases: tuple[PhaseInfo, ...]
+    target: np.ndarray  # (P, 7) [rad] channel targets; world frame for the torso and swing hip
+    target_next: np.ndarray  # (P, 7) [rad] where a linear blend ends (= target under hold)
+    kp: np.ndarray  # (P, 7) [N m/rad]
+    kd: np.ndarray  # (P, 7) [N m s/rad]
+    hip_world: np.ndarray  # (P, 2)
+    hip_stance: np.ndarray  # (P, 2)
+    stance_share: np.ndarray  # (P,)
+    stance_side: np.ndarray  # (P,) 0 left, 1 right (left in double support: no balance term there)
+    swing_side: np.ndarray  # (P,) 0, 1, or -1 in double support
+    cd: np.ndarray  # (P,) [rad/m]
+    cv: np.ndarray  # (P,) [rad s/m]
+    duration: np.ndarray  # (P,) [s]
+    exit: np.ndarray  # (P,) EXIT_CODES
+    successor: np.ndarray  # (P,) phase index
+    cycle_end: np.ndarray  # (P,) True where leaving this phase completes the machine's cycle
+    segment: np.ndarray  # (P,) segment index
+    seg_end: np.ndarray  # (S,) [s]
+    seg_switch: np.ndarray  # (S,)
+    seg_first: np.ndarray  # (S,) first phase of each segment
+    seg_duration_ramp: np.ndarray  # (S, 2) [s] from, to; NaN where the segment has no ramp
+    seg_gain_ramp: np.ndarray  # (S, 2) [-] from, to; 1, 1 without a ramp
+    seg_labels: tuple[str, ...]
+
+    @property
+    def n_phase(self) -> int:
+        return len(self.phases)
+
+    def phase_label(self, index: int) -> str:
+        info = self.phases[int(index)]
+        return f"{info.state}/{info.stance}" if info.mirrored or info.stance != "left" else info.state
+
+
+def _channel(kind: str, side: int) -> int:
+    return {"hip": 1, "knee": 3, "ankle": 5}[kind] + side
+
+
+def _phase_rows(machine: Machine, state: State, stance: Stance):
+    """Target, gain and rule rows of one state played with a given stance."""
+    target = np.zeros(N_CHANNEL)
+    kp = np.zeros(N_CHANNEL)
+    kd = np.zeros(N_CHANNEL)
+    defined = np.zeros(N_CHANNEL, bool)
+    hip_world = np.zeros(2)
+    hip_stance = np.zeros(2)
+
+    def assign(role: str, channel: int) -> None:
+        gains = machine.gains_for(state, role)
+        target[channel] = state.targets.get(role, 0.0)
+        kp[channel], kd[channel] = gains.kp, gains.kd
+        defined[channel] = True
+
+    assign("torso", 0)
+    if stance is Stance.BOTH:
+        for side in (0, 1):
+            assign("stance_knee", _channel("knee", side))
+            assign("stance_ankle", _channel("ankle", side))
+        hip_stance[:] = 1.0
+        return target, kp, kd, defined, hip_world, hip_stance, 0.5, 0, -1
+    st = 0 if stance is Stance.LEFT else 1
+    sw = 1 - st
+    assign("swing_hip", _channel("hip", sw))
+    assign("swing_knee", _channel("knee", sw))
+    assign("swing_ankle", _channel("ankle", sw))
+    assign("stance_knee", _channel("knee", st))
+    assign("stance_ankle", _channel("ankle", st))
+    hip_world[sw] = 1.0
+    hip_stance[st] = 1.0
+    return target, kp, kd, defined, hip_world, hip_stance, 1.0, st, sw
+
+
+def _expand(machine: Machine) -> tuple[list[tuple[int, bool]], list[int], int]:
+    """Phases as (state index, mirrored), each phase's successor, and the initial phase."""
+    n = len(machine.states)
+    mirrors = (False, True) if machine.symmetric else (False,)
+    phases = [(i, m) for m in mirrors for i in range(n)]
+    position = {p: k for k, p in enumerate(phases)}
+    successors = []
+    for i, m in phases:
+        j = machine.successor_index(i)
+        # Going back to an earlier (or the same) state starts the other, mirrored half of the cycle.
+        mirrored = (not m) if (machine.symmetric and j <= i) else m
+        successors.append(position[(j, mirrored)])
+    return phases, successors, position[(machine.state_index(machine.initial_state), False)]
+
+
+def compile_program(segments: list[Segment]) -> Program:
+    """Lay out every segment's phases one after another and resolve successors and switches."""
+    rows: dict[str, list] = {k: [] for k in (
+        "target", "kp", "kd", "defined", "hip_world", "hip_stance", "stance_share", "stance_side",
+        "swing_side", "cd", "cv", "duration", "exit", "successor", "cycle_end", "segment",
+        "linear")}
+    infos: list[PhaseInfo] = []
+    seg_first = []
+    for s, seg in enumerate(segments):
+        machine = seg.machine
+        phases, successors, initial = _expand(machine)
+        offset = len(infos)
+        seg_first.append(offset + initial)
+        for (i, mirrored), succ in zip(phases, successors, strict=True):
+            state = machine.states[i]
+            stance = state.stance.mirrored() if mirrored else state.stance
+            tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance)
+            balance = machine.balance_for(state)
+            for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
+                               ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
+                               ("stance_side", st), ("swing_side", sw), ("cd", balance.cd),
+                               ("cv", balance.cv), ("duration", state.duration),
+                               ("exit", EXIT_CODES[state.exit]), ("successor", offset + succ),
+                               ("cycle_end", succ == initial), ("segment", s),
+                               ("linear", machine.interpolation is Interpolation.LINEAR)):
+                rows[key].append(value)
+            infos.append(PhaseInfo(machine.name, state.name, stance.value, s, mirrored))
+    arrays = {k: np.array(v) for k, v in rows.items()}
+    target = arrays["target"].astype(float)
+    succ = arrays["successor"]
+    # A linear blend heads, channel by channel, for the successor's target where the successor
+    # targets that channel in the same frame; elsewhere the key pose is held.
+    same = arrays["defined"] & arrays["defined"][succ]
+    same[:, 1:3] &= arrays["hip_world"] == arrays["hip_world"][succ]
+    blend = same & arrays["linear"][:, None]
+    target_next = np.where(blend, target[succ], target)
+    return Program(
+        phases=tuple(infos),
+        target=target,
+        target_next=target_next,
+        kp=arrays["kp"].astype(float),
+        kd=arrays["kd"].astype(float),
+        hip_world=arrays["hip_world"].astype(float),
+        hip_stance=arrays["hip_stance"].astype(float),
+        stance_share=arrays["stance_share"].astype(float),
+        stance_side=arrays["stance_side"].astype(int),
+        swing_side=arrays["swing_side"].astype(int),
+        cd=arrays["cd"].astype(float),
+        cv=arrays["cv"].astype(float),
+        duration=arrays["duration"].astype(float),
+        exit=arrays["exit"].astype(int),
+        successor=succ.astype(int),
+        cycle_end=arrays["cycle_end"].astype(bool),
+        segment=arrays["segment"].astype(int),
+        seg_end=np.array([seg.end for seg in segments], float),
+        seg_switch=np.array([seg.switch for seg in segments], int),
+        seg_first=np.array(seg_first, int),
+        seg_duration_ramp=np.array([seg.duration_ramp or (np.nan, np.nan) for seg in segments], float),
+        seg_gain_ramp=np.array([seg.gain_ramp or (1.0, 1.0) for seg in segments], float),
+        seg_labels=tuple(seg.label or seg.machine.name for seg in segments),
+    )
+
+
+def machine_program(machine: Machine) -> Program:
+    """The Program of a single machine: one segment that never ends."""
+    return compile_program([Segment(machine)])
