@@ -13,6 +13,8 @@ from fsmtool.sim.program import Program
 # foot on the ground. Standing, the hips are 0.90 m above the ankles; a deep crouch keeps them > 0.6 m.
 FALL_HIP_HEIGHT = 0.45  # [m] hip above the lower ankle
 FALL_TORSO_PITCH = 1.0  # [rad] |torso pitch| (57 degrees)
+# A foot strike counts when a foot lands after this long in the air: heel-toe chatter is not a step.
+STRIKE_MIN_AIRTIME = 0.05  # [s]
 
 
 @dataclass
@@ -47,6 +49,7 @@ class MetricsAccumulator:
         self.flight = np.zeros((n, n_seg))
         self.samples = np.zeros((n, n_seg))
         self.strikes = np.zeros(n, int)
+        self.airtime = np.zeros((n, 2))  # [s] each foot's time off the ground so far
         self.abs_velocity = np.zeros(n)
         self.control_steps = np.zeros(n, int)
         self.timeline: list[list[dict]] = [[] for _ in range(n)]
@@ -83,7 +86,9 @@ class MetricsAccumulator:
         alive = active.astype(float)
         self.samples[rows, seg] += alive
         self.flight[rows, seg] += alive * (~feet.any(axis=1))
-        self.strikes += ((feet & ~self.prev_feet).sum(axis=1) * active)
+        landed = feet & ~self.prev_feet & (self.airtime >= STRIKE_MIN_AIRTIME)
+        self.strikes += landed.sum(axis=1) * active
+        self.airtime = np.where(feet, 0.0, self.airtime + self.dt)
         self.prev_feet = feet.copy()
         self.abs_velocity += alive * np.abs(qvel[:, biped.channel_dof[1:]]).sum(axis=1) * self.dt
         self.control_steps += active
