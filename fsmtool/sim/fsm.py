@@ -21,7 +21,7 @@ class Clocks:
     segment_start: np.ndarray  # (n,) [s] when the current segment took over
 
     @classmethod
-    def start(cls, program: Program, n_sim: int) -> "Clocks":
+    def start(cls, program: Program, n_sim: int) -> Clocks:
         return cls(
             phase=np.full(n_sim, program.seg_first[0], dtype=int),
             time_in_phase=np.zeros(n_sim),

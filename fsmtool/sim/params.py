@@ -27,12 +27,12 @@ class BatchParams:
         return self.kp.shape[0]
 
     @classmethod
-    def repeat(cls, program: Program, n_sim: int) -> "BatchParams":
+    def repeat(cls, program: Program, n_sim: int) -> BatchParams:
         """n_sim copies of one program's parameters."""
         return cls(**{f: np.repeat(getattr(program, f)[None], n_sim, axis=0) for f in PHASE_FIELDS})
 
     @classmethod
-    def stack(cls, programs: list[Program]) -> "BatchParams":
+    def stack(cls, programs: list[Program]) -> BatchParams:
         """One simulation per program; the programs must share their phase structure."""
         first = programs[0]
         for k, other in enumerate(programs[1:], start=1):

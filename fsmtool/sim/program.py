@@ -6,15 +6,17 @@ Every name is resolved here, once; the step loop only gathers rows by phase inde
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from fsmtool.sim.biped import CHANNELS
+from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
 
 EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
 SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
+SWITCH_CODES = {SwitchRule.CYCLE_END: SWITCH_CYCLE_END, SwitchRule.IMMEDIATE: SWITCH_IMMEDIATE}
 N_CHANNEL = len(CHANNELS)
 # Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
 PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "duration")
@@ -29,18 +31,6 @@ class PhaseInfo:
     stance: str  # left | right | both
     segment: int
     mirrored: bool
-
-
-@dataclass
-class Segment:
-    """A stretch of a schedule during which one machine is in control."""
-
-    machine: Machine
-    end: float = np.inf  # [s] nominal end; the switch waits for the cycle end unless immediate
-    switch: int = SWITCH_CYCLE_END
-    duration_ramp: tuple[float, float] | None = None  # [s] timeout durations, from -> to
-    gain_ramp: tuple[float, float] | None = None  # [-] scale of every kp and kd, from -> to
-    label: str = ""
 
 
 @dataclass
@@ -133,8 +123,19 @@ def _expand(machine: Machine) -> tuple[list[tuple[int, bool]], list[int], int]:
     return phases, successors, position[(machine.state_index(machine.initial_state), False)]
 
 
-def compile_program(segments: list[Segment]) -> Program:
-    """Lay out every segment's phases one after another and resolve successors and switches."""
+def _played_machine(segment: Segment) -> Machine:
+    """The segment's machine with the segment's gain overrides merged into its defaults."""
+    if not segment.gains:
+        return segment.machine
+    return replace(segment.machine, gains={**segment.machine.gains, **segment.gains})
+
+
+def compile_program(spec: Machine | Composite) -> Program:
+    """Lay out every segment's phases one after another and resolve successors and switches.
+
+    A plain machine is a schedule of one segment that never ends.
+    """
+    segments = list(spec.segments) if isinstance(spec, Composite) else [Segment(spec, path="")]
     rows: dict[str, list] = {k: [] for k in (
         "target", "kp", "kd", "defined", "hip_world", "hip_stance", "stance_share", "stance_side",
         "swing_side", "cd", "cv", "duration", "exit", "successor", "cycle_end", "segment",
@@ -142,7 +143,7 @@ def compile_program(segments: list[Segment]) -> Program:
     infos: list[PhaseInfo] = []
     seg_first = []
     for s, seg in enumerate(segments):
-        machine = seg.machine
+        machine = _played_machine(seg)
         phases, successors, initial = _expand(machine)
         offset = len(infos)
         seg_first.append(offset + initial)
@@ -187,15 +188,14 @@ def compile_program(segments: list[Segment]) -> Program:
         successor=succ.astype(int),
         cycle_end=arrays["cycle_end"].astype(bool),
         segment=arrays["segment"].astype(int),
-        seg_end=np.array([seg.end for seg in segments], float),
-        seg_switch=np.array([seg.switch for seg in segments], int),
+        seg_end=np.array([np.inf if seg.until is None else seg.until for seg in segments], float),
+        seg_switch=np.array([SWITCH_CODES[seg.switch] for seg in segments], int),
         seg_first=np.array(seg_first, int),
-        seg_duration_ramp=np.array([seg.duration_ramp or (np.nan, np.nan) for seg in segments], float),
-        seg_gain_ramp=np.array([seg.gain_ramp or (1.0, 1.0) for seg in segments], float),
-        seg_labels=tuple(seg.label or seg.machine.name for seg in segments),
+        seg_duration_ramp=np.array([_pair(seg.durations, np.nan) for seg in segments], float),
+        seg_gain_ramp=np.array([_pair(seg.gain_scale, 1.0) for seg in segments], float),
+        seg_labels=tuple(seg.machine.name for seg in segments),
     )
 
 
-def machine_program(machine: Machine) -> Program:
-    """The Program of a single machine: one segment that never ends."""
-    return compile_program([Segment(machine)])
+def _pair(ramp, default: float) -> tuple[float, float]:
+    return (default, default) if ramp is None else (ramp.start, ramp.end)

@@ -1,5 +1,6 @@
 """The pure data model of fsmtool: machines, states, key poses, gains, schedules (no I/O, no physics)."""
 
+from fsmtool.spec.composite import Composite, Ramp, Segment, SwitchRule
 from fsmtool.spec.machine import (
     GAIN_KEYS,
     ROLES,
@@ -17,6 +18,10 @@ __all__ = [
     "GAIN_KEYS",
     "ROLES",
     "Balance",
+    "Composite",
+    "Ramp",
+    "Segment",
+    "SwitchRule",
     "Exit",
     "Gains",
     "Interpolation",

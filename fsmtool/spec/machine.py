@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import enum
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Mapping
 
 from fsmtool.spec.source import SourceMap
 
@@ -33,7 +33,7 @@ class Stance(enum.Enum):
     RIGHT = "right"
     BOTH = "both"  # double support: both hips share the torso torque, both legs take stance_* targets
 
-    def mirrored(self) -> "Stance":
+    def mirrored(self) -> Stance:
         return {Stance.LEFT: Stance.RIGHT, Stance.RIGHT: Stance.LEFT}.get(self, self)
 
 
