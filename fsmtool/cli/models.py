@@ -1,0 +1,23 @@
+"""``fsmtool models``: the bundled biped models and where their MJCF files are."""
+
+from __future__ import annotations
+
+import json
+
+
+def add_parser(parser) -> None:
+    parser.add_argument("--json", action="store_true", help="print a JSON list")
+
+
+def run(args) -> int:
+    from fsmtool.models import list_models, model_path
+
+    rows = [{"name": name, "path": str(model_path(name))} for name in list_models()]
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    width = max(len(r["name"]) for r in rows)
+    for row in rows:
+        print(f"{row['name']:<{width}}  {row['path']}")
+    print("\nOpen one in MuJoCo's viewer: python -m mujoco.viewer --mjcf=PATH")
+    return 0

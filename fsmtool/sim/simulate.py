@@ -1,0 +1,82 @@
+"""One simulation of a machine or composite from rest: the interpreter's front door for the CLI."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fsmtool.errors import ModelError
+from fsmtool.sim.biped import Biped, load_bundled
+from fsmtool.sim.params import BatchParams
+from fsmtool.sim.program import Program, compile_program
+from fsmtool.sim.run import RunOptions, run_batch
+from fsmtool.spec.composite import Composite
+from fsmtool.spec.machine import Machine
+
+DEFAULT_DURATION = 10.0  # [s] for a machine; a composite runs to the end of its schedule
+
+
+@dataclass
+class SimulationRun:
+    """What one simulation produced: the metrics (metrics.json) and, when recorded, the time series."""
+
+    metrics: dict
+    program: Program
+    biped: Biped
+    timeseries: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+def model_name(spec: Machine | Composite) -> str:
+    """The one model a spec runs on; a composite's machines must agree on it."""
+    if isinstance(spec, Machine):
+        return spec.model
+    names = {s.machine.model for s in spec.segments}
+    if len(names) != 1:
+        raise ModelError(f"composite {spec.name!r} mixes models {sorted(names)}; one run has one model")
+    return names.pop()
+
+
+def natural_duration(spec: Machine | Composite) -> float:
+    """[s] how long a run lasts when the caller does not say."""
+    if isinstance(spec, Composite) and spec.duration is not None:
+        return spec.duration
+    return DEFAULT_DURATION
+
+
+def simulate(spec: Machine | Composite, *, duration: float | None = None, control_dt: float | None = None,
+             seed: int = 0, world=None, record: bool = False, biped: Biped | None = None) -> SimulationRun:
+    """Run ``spec`` once from the zero pose and measure it."""
+    biped = biped or load_bundled(model_name(spec))
+    program = compile_program(spec)
+    options = RunOptions(duration=duration or natural_duration(spec), control_dt=control_dt,
+                         nthread=1, record=record, seed=seed)
+    batch = run_batch(program, BatchParams.repeat(program, 1), biped, options, world=world)
+    result = batch.sims[0]
+    metrics = {
+        "machine": spec.name,
+        "kind": "composite" if isinstance(spec, Composite) else "machine",
+        "model": biped.name,
+        "seed": seed,
+        "timestep_s": batch.physics_dt,
+        "control_dt_s": batch.control_dt,
+        **result.to_dict(),
+        "wall_s": batch.wall_s,
+    }
+    if isinstance(spec, Machine):
+        metrics.pop("segments")
+    timeseries = {k: v[:, 0] for k, v in batch.timeseries.items()} if record else {}
+    return SimulationRun(_plain(metrics), program, biped, timeseries)
+
+
+def _plain(value):
+    """JSON-ready copy: numpy scalars to Python numbers, non-finite floats to None."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
