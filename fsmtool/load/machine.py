@@ -1,0 +1,163 @@
+"""Machine files: YAML -> schema -> Machine spec -> semantic findings, and Machine -> YAML text."""
+
+from __future__ import annotations
+
+import json
+import math
+
+from fsmtool.check.finding import Finding, Severity
+from fsmtool.errors import MachineError
+from fsmtool.load.schema import sort_findings, validate_against_schema
+from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.spec.machine import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Machine, Stance, State
+from fsmtool.spec.source import SourceMap
+
+SCHEMA = "machine"
+SWING_ROLES = tuple(r for r in ROLES if r.startswith("swing_"))
+DOUBLE_SUPPORT_ROLES = tuple(r for r in ROLES if r not in SWING_ROLES)
+
+
+def roles_of(stance: Stance) -> tuple[str, ...]:
+    """The roles a state with ``stance`` targets: no swing roles in double support."""
+    return DOUBLE_SUPPORT_ROLES if stance is Stance.BOTH else ROLES
+
+
+def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Finding]]:
+    """Schema then semantic findings of parsed machine data; the Machine when it could be built.
+
+    An unknown key does not stop the build (it is ignored), so semantic findings come with it; any other
+    schema error does, since the values it is about cannot be trusted.
+    """
+    from fsmtool.check.semantics import check_machine
+
+    findings = validate_against_schema(data, SCHEMA, source)
+    if any(f.rule != "schema.unknown-key" for f in findings):
+        return None, findings
+    machine = build_machine(data, source)
+    return machine, sort_findings(findings + check_machine(machine))
+
+
+def check_machine_file(path) -> tuple[Machine | None, list[Finding]]:
+    """Every finding of machine file ``path`` (YAML, schema, semantics), and its Machine when buildable."""
+    data, source, findings = read_yaml(path)
+    if data is None and findings:
+        return None, findings
+    machine, more = check_machine_data(data, source)
+    return machine, sort_findings(findings + more)
+
+
+def load_machine(path) -> Machine:
+    """The Machine of file ``path``; raises MachineError carrying every error finding."""
+    machine, findings = check_machine_file(path)
+    errors = [f for f in findings if f.severity is Severity.ERROR]
+    if errors or machine is None:
+        raise MachineError(errors)
+    return machine
+
+
+def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
+    """A Machine from schema-valid data; angles converted to radians."""
+    scale = math.pi / 180.0 if data.get("units", "radians") == "degrees" else 1.0
+    balance = _balance(data.get("balance") or {}, Balance(), scale)
+    states = tuple(_state(s, balance, scale) for s in data["states"])
+    return Machine(
+        name=data["name"],
+        states=states,
+        gains=_gains(data.get("gains")),
+        model=data.get("model", "biped2d"),
+        description=data.get("description", ""),
+        version=data["version"],
+        symmetric=data.get("symmetric", False),
+        interpolation=Interpolation(data.get("interpolation", "hold")),
+        balance=balance,
+        initial=data.get("initial"),
+        source=source if source is not None else SourceMap(),
+    )
+
+
+def _state(raw: dict, balance: Balance, scale: float) -> State:
+    stance = Stance(raw.get("stance", "left"))
+    given = raw.get("targets") or {}
+    # Every applicable role is spelt out (missing ones are 0); swing roles given in double support are kept
+    # so that the semantic check can point at them.
+    roles = [r for r in ROLES if r in roles_of(stance) or r in given]
+    return State(
+        name=raw["name"],
+        duration=float(raw.get("duration", math.inf)),  # only an exit `never` may omit it
+        exit=Exit(raw.get("exit", "timeout")),
+        stance=stance,
+        targets={r: float(given.get(r, 0.0)) * scale for r in roles},
+        next=raw.get("next"),
+        gains=_gains(raw.get("gains")),
+        balance=_balance(raw["balance"], balance, scale) if "balance" in raw else None,
+    )
+
+
+def _gains(raw: dict | None) -> dict[str, Gains]:
+    return {key: Gains(float(g["kp"]), float(g["kd"])) for key, g in (raw or {}).items()}
+
+
+def _balance(raw: dict, inherited: Balance, scale: float) -> Balance:
+    """A balance block; a missing key inherits ``inherited`` (already in radians)."""
+    return Balance(
+        cd=raw["cd"] * scale if "cd" in raw else inherited.cd,
+        cv=raw["cv"] * scale if "cv" in raw else inherited.cv,
+    )
+
+
+# -- writing --------------------------------------------------------------------------------------------
+def _scalar(value) -> str:
+    """A YAML scalar that fsmtool's reader reads back as exactly ``value``."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        if math.isnan(value):
+            return ".nan"
+        if math.isinf(value):
+            return ".inf" if value > 0 else "-.inf"
+        return repr(value)
+    if isinstance(value, int):
+        return str(value)
+    return json.dumps(value, ensure_ascii=False)  # a JSON string is a YAML double-quoted scalar
+
+
+def _flow(mapping: dict) -> str:
+    return "{" + ", ".join(f"{k}: {_scalar(v)}" for k, v in mapping.items()) + "}"
+
+
+def _gain_lines(gains, indent: str) -> list[str]:
+    ordered = [k for k in GAIN_KEYS if k in gains] + [k for k in gains if k not in GAIN_KEYS]
+    return [f"{indent}{k}: {_flow({'kp': gains[k].kp, 'kd': gains[k].kd})}" for k in ordered]
+
+
+def dump_machine(machine: Machine) -> str:
+    """YAML text (radians) that loads back to a Machine equal to ``machine`` (its SourceMap aside)."""
+    lines = [
+        "version: " + _scalar(machine.version),
+        "name: " + _scalar(machine.name),
+        "description: " + _scalar(machine.description),
+        "model: " + _scalar(machine.model),
+        "units: radians",
+        "symmetric: " + _scalar(machine.symmetric),
+        "interpolation: " + machine.interpolation.value,
+        "balance: " + _flow({"cd": machine.balance.cd, "cv": machine.balance.cv}),
+    ]
+    if machine.initial is not None:
+        lines.append("initial: " + _scalar(machine.initial))
+    if machine.gains:
+        lines += ["gains:"] + _gain_lines(machine.gains, "  ")
+    lines.append("states:")
+    for state in machine.states:
+        lines.append("  - name: " + _scalar(state.name))
+        if not (math.isinf(state.duration) and state.duration > 0):
+            lines.append("    duration: " + _scalar(state.duration))
+        lines.append("    exit: " + state.exit.value)
+        lines.append("    stance: " + state.stance.value)
+        lines.append("    targets: " + _flow(dict(state.targets)))
+        if state.next is not None:
+            lines.append("    next: " + _scalar(state.next))
+        if state.gains:
+            lines += ["    gains:"] + _gain_lines(state.gains, "      ")
+        if state.balance is not None:
+            lines.append("    balance: " + _flow({"cd": state.balance.cd, "cv": state.balance.cv}))
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,190 @@
+"""JSON-Schema validation of parsed YAML, every schema error translated into a readable, located Finding."""
+
+from __future__ import annotations
+
+import difflib
+import json
+import math
+import re
+from functools import cache
+from importlib import resources
+
+from fsmtool.check.finding import Finding, Location, error
+from fsmtool.errors import FsmtoolError
+from fsmtool.load.yamlsafe import escape_pointer
+from fsmtool.spec.source import SourceMap
+
+_TYPE_NAMES = {
+    "number": "a number",
+    "integer": "an integer",
+    "string": "a string",
+    "boolean": "true or false",
+    "object": "a mapping",
+    "array": "a list",
+    "null": "nothing (null)",
+}
+
+
+@cache
+def load_schema(name: str) -> dict:
+    """The bundled JSON Schema ``schemas/NAME.schema.json`` (package data)."""
+    resource = resources.files("fsmtool").joinpath("schemas", f"{name}.schema.json")
+    try:
+        return json.loads(resource.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise FsmtoolError(f"no bundled schema named '{name}'") from None
+
+
+@cache
+def _validator(name: str):
+    import jsonschema  # imported here: only checking a file needs it
+
+    schema = load_schema(name)
+    cls = jsonschema.validators.validator_for(schema)
+    return cls(schema)
+
+
+def validate_against_schema(data, schema_name: str, source_map: SourceMap) -> list[Finding]:
+    """Every way ``data`` breaks schema ``schema_name``, as findings located through ``source_map``."""
+    findings: list[Finding] = []
+    for err in _validator(schema_name).iter_errors(data):
+        findings.extend(_translate(err, data, source_map))
+    return sort_findings(_unique(findings))
+
+
+def sort_findings(findings: list[Finding]) -> list[Finding]:
+    return sorted(findings, key=lambda f: (f.location.line or 0, f.location.column or 0, f.rule, f.message))
+
+
+def _unique(findings: list[Finding]) -> list[Finding]:
+    seen, out = set(), []
+    for f in findings:
+        if f not in seen:
+            seen.add(f)
+            out.append(f)
+    return out
+
+
+def pointer_of(path) -> str:
+    return "".join("/" + escape_pointer(str(p)) for p in path)
+
+
+def _at(source: SourceMap, pointer: str, *, key: bool = False) -> Location:
+    pos = source.key_position(pointer) if key else source.value_position(pointer)
+    file = source.path or "<data>"
+    return Location(file, pos.line, pos.column, pointer) if pos else Location(file, None, None, pointer)
+
+
+def _owner(path: list, data) -> tuple[str, list]:
+    """The nearest named list item on ``path`` ("state 'lift'") and the rest of the path below it."""
+    owner, rest, node = "", [], data
+    for i, step in enumerate(path):
+        node = _child(node, step)
+        if isinstance(step, int) and i > 0:
+            singular = str(path[i - 1]).removesuffix("s")
+            name = node.get("name") if isinstance(node, dict) else None
+            owner = f"{singular} '{name}'" if isinstance(name, str) else f"{path[i - 1]}[{step}]"
+            rest = []
+        else:
+            rest.append(str(step))
+    return owner, rest
+
+
+def _child(node, step):
+    try:
+        return node[step]
+    except (KeyError, IndexError, TypeError):
+        return None
+
+
+def subject(path, data) -> str:
+    """How a message names the value at ``path``: "duration of state 'lift'", "'units'", "the file"."""
+    owner, rest = _owner(list(path), data)
+    if not rest:
+        return owner or "the file"
+    name = "'" + ".".join(rest) + "'"
+    return f"{name} of {owner}" if owner else name
+
+
+def where(path, data) -> str:
+    """How a message names the mapping at ``path``: "in state 'lift'", "at the top level"."""
+    owner, rest = _owner(list(path), data)
+    if not rest:
+        return f"in {owner}" if owner else "at the top level"
+    name = "'" + ".".join(rest) + "'"
+    return f"in {name} of {owner}" if owner else f"in {name}"
+
+
+def show(value) -> str:
+    """A value as a message quotes it: "string '1:30'", "number -2", "a mapping"."""
+    if isinstance(value, bool):
+        return f"boolean {str(value).lower()}"
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, str):
+        return f"string '{value}'"
+    if isinstance(value, (int, float)):
+        return f"number {_num(value)}"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    return repr(value)
+
+
+def _num(value) -> str:
+    if isinstance(value, float) and (math.isinf(value) or math.isnan(value)):
+        return str(value)
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def suggest(word: str, choices) -> str:
+    """"; did you mean 'duration'?" when ``word`` looks like a misspelt choice, else ""."""
+    match = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f"; did you mean '{match[0]}'?" if match else ""
+
+
+def _translate(err, data, source: SourceMap) -> list[Finding]:
+    path = list(err.absolute_path)
+    pointer = pointer_of(path)
+    kind = err.validator
+    if kind == "additionalProperties" and isinstance(err.instance, dict):
+        allowed = list(err.schema.get("properties", {}))
+        patterns = list(err.schema.get("patternProperties", {}))
+        extras = [k for k in err.instance if k not in allowed and not any(re.search(p, k) for p in patterns)]
+        out = []
+        for key in extras:
+            hint = suggest(key, allowed) or (f"; expected one of: {', '.join(allowed)}" if allowed else "")
+            message = f"unknown key '{key}' {where(path, data)}{hint}"
+            out.append(error(message, "schema.unknown-key", _at(source, f"{pointer}/{escape_pointer(key)}",
+                                                                 key=True)))
+        return out
+    if kind == "required" and isinstance(err.instance, dict):
+        missing = [k for k in err.validator_value if k not in err.instance]
+        at = _at(source, pointer)
+        place = where(path, data)
+        return [error(f"missing required key '{k}' {place}", "schema.required", at) for k in missing]
+    at = _at(source, pointer)
+    what = subject(path, data)
+    if kind == "type":
+        types = err.validator_value if isinstance(err.validator_value, list) else [err.validator_value]
+        expected = " or ".join(_TYPE_NAMES.get(t, t) for t in types)
+        return [error(f"{what}: expected {expected}, got {show(err.instance)}", "schema.type", at)]
+    if kind in ("enum", "const"):
+        choices = err.validator_value if kind == "enum" else [err.validator_value]
+        listed = ", ".join(str(c) for c in choices)
+        hint = suggest(err.instance, choices) if isinstance(err.instance, str) else ""
+        return [error(f"{what} must be one of: {listed}; got {show(err.instance)}{hint}", "schema.enum", at)]
+    bounds = {"minimum": (">=", "schema.minimum"), "exclusiveMinimum": (">", "schema.minimum"),
+              "maximum": ("<=", "schema.maximum"), "exclusiveMaximum": ("<", "schema.maximum")}
+    if kind in bounds:
+        op, rule = bounds[kind]
+        return [error(f"{what} must be {op} {_num(err.validator_value)}; got {_num(err.instance)}", rule, at)]
+    if kind in ("minItems", "minLength"):
+        rule = "schema.min-items" if kind == "minItems" else "schema.min-length"
+        n = err.validator_value
+        unit = "items" if kind == "minItems" else "characters"
+        need = "must not be empty" if n == 1 else f"needs at least {n} {unit}"
+        return [error(f"{what} {need}", rule, at)]
+    rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
+    return [error(f"{what}: {err.message}", rule, at)]

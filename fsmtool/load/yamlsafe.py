@@ -1,0 +1,355 @@
+"""Safe YAML reading: plain data plus the position of every key and value; every problem a Finding."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import yaml
+from yaml import events
+
+from fsmtool.check.finding import Finding, Location, error
+from fsmtool.spec.source import Position, SourceMap
+
+# Limits that keep a hostile file cheap: an alias bomb expands to millions of nodes from a few lines.
+MAX_NODES = 10_000  # nodes after alias expansion
+MAX_DEPTH = 64  # nesting of mappings and lists
+MAX_BYTES = 1_000_000  # a machine file is a few kilobytes
+
+# YAML 1.2 core schema, on plain (unquoted) scalars only. Unlike PyYAML's YAML 1.1 resolver, `on`, `no`,
+# `y` stay strings and `1:30` is no sexagesimal number; a name or a duration never silently changes type.
+_NULL = re.compile(r"^(?:~|null|Null|NULL|)$")
+_TRUE = re.compile(r"^(?:true|True|TRUE)$")
+_FALSE = re.compile(r"^(?:false|False|FALSE)$")
+_INT = re.compile(r"^[-+]?[0-9]+$")
+_INT_OCT = re.compile(r"^0o[0-7]+$")
+_INT_HEX = re.compile(r"^0x[0-9a-fA-F]+$")
+_FLOAT = re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$")
+_INF = re.compile(r"^[-+]?\.(?:inf|Inf|INF)$")
+_NAN = re.compile(r"^\.(?:nan|NaN|NAN)$")
+
+_CORE = "tag:yaml.org,2002:"
+_ALLOWED_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
+
+
+def resolve_plain(text: str):
+    """The value of a plain scalar under the YAML 1.2 core schema (anything else is a string)."""
+    if _NULL.match(text):
+        return None
+    if _TRUE.match(text):
+        return True
+    if _FALSE.match(text):
+        return False
+    if _INT.match(text):
+        return int(text, 10)
+    if _INT_OCT.match(text):
+        return int(text[2:], 8)
+    if _INT_HEX.match(text):
+        return int(text[2:], 16)
+    if _FLOAT.match(text):
+        return float(text)
+    if _INF.match(text):
+        return float("-inf") if text.startswith("-") else float("inf")
+    if _NAN.match(text):
+        return float("nan")
+    return text
+
+
+def escape_pointer(key: str) -> str:
+    """One JSON-pointer segment (RFC 6901)."""
+    return key.replace("~", "~0").replace("/", "~1")
+
+
+class _Stop(Exception):
+    """Parsing cannot go on (the finding is already recorded)."""
+
+
+@dataclass
+class _Frame:
+    kind: str  # "map" or "seq"
+    container: dict | list
+    pointer: str
+    anchor: str | None
+    size: int = 1
+    key: str | None = None  # a mapping's pending key
+    key_pos: Position | None = None
+    merge_pending: bool = False  # the pending key is a `<<` merge key
+    seen: dict = field(default_factory=dict)  # key -> Position of its first occurrence
+    merges: list = field(default_factory=list)  # mappings given by `<<` merge keys
+
+
+def _pos(mark) -> Position:
+    return Position(mark.line + 1, mark.column + 1)
+
+
+def _show_tag(tag: str) -> str:
+    return "!!" + tag[len(_CORE):] if tag.startswith(_CORE) else tag
+
+
+class _Builder:
+    """Turns a YAML event stream into plain data (no recursion, so deep nesting cannot crash it)."""
+
+    def __init__(self, file: str):
+        self.file = file
+        self.findings: list[Finding] = []
+        self.fatal = False  # a finding that makes the data unusable
+        self.keys: dict[str, Position] = {}
+        self.values: dict[str, Position] = {}
+        self.stack: list[_Frame] = []
+        self.anchors: dict[str, tuple] = {}  # name -> (value, size, pointer); None value while open
+        self.open_anchors: set[str] = set()
+        self.nodes = 0
+        self.documents = 0
+        self.root = None
+
+    def fail(self, message: str, rule: str, pos: Position, *, stop: bool = False, fatal: bool = True) -> None:
+        self.findings.append(error(message, rule, Location(self.file, pos.line, pos.column, "")))
+        self.fatal = self.fatal or fatal
+        if stop:
+            raise _Stop
+
+    def count(self, n: int, pos: Position) -> None:
+        self.nodes += n
+        if self.nodes > MAX_NODES:
+            self.fail(f"the document expands to more than {MAX_NODES} nodes (alias bombs are refused)",
+                      "yaml.too-large", pos, stop=True)
+
+    # -- placing a value into its parent ------------------------------------------------------------
+    def child_pointer(self, pos: Position) -> str | None:
+        """The pointer of the next value in the current container, or None if it is a mapping key."""
+        if not self.stack:
+            return ""
+        top = self.stack[-1]
+        if top.kind == "seq":
+            return f"{top.pointer}/{len(top.container)}"
+        if top.key is None:
+            return None
+        return f"{top.pointer}/{escape_pointer(top.key)}"
+
+    def place(self, value, size: int, pointer: str, pos: Position) -> None:
+        self.values[pointer] = pos
+        if not self.stack:
+            self.root = value
+            return
+        top = self.stack[-1]
+        top.size += size
+        if top.kind == "seq":
+            top.container.append(value)
+            return
+        if top.merge_pending:
+            self.add_merge(top, value, pos)
+        else:
+            top.container[top.key] = value
+        top.key, top.merge_pending = None, False
+
+    def add_key(self, text: str, pos: Position, merge: bool) -> None:
+        top = self.stack[-1]
+        if merge:
+            top.key, top.key_pos, top.merge_pending = "<<", pos, True
+            return
+        if text in top.seen:
+            first = top.seen[text]
+            self.fail(f"duplicate key '{text}' (first at line {first.line}, column {first.column})",
+                      "yaml.duplicate-key", pos, fatal=False)  # the data stays usable: the last value wins
+        else:
+            top.seen[text] = pos
+        top.key, top.key_pos = text, pos
+        self.keys[f"{top.pointer}/{escape_pointer(text)}"] = pos
+
+    def add_merge(self, top: _Frame, value, pos: Position) -> None:
+        sources = value if isinstance(value, list) else [value]
+        if not all(isinstance(s, dict) for s in sources):
+            self.fail("a merge key '<<' takes a mapping or a list of mappings", "yaml.merge", pos)
+            return
+        top.merges.extend((s, pos, top.key_pos) for s in sources)
+
+    def finish_merges(self, frame: _Frame) -> None:
+        for source, pos, key_pos in frame.merges:
+            for key, value in source.items():
+                if key not in frame.container:
+                    frame.container[key] = value
+                    pointer = f"{frame.pointer}/{escape_pointer(key)}"
+                    self.keys[pointer] = key_pos
+                    self.values[pointer] = pos
+
+    # -- events -------------------------------------------------------------------------------------
+    def check_tag(self, tag: str | None, pos: Position) -> bool:
+        if tag is None or tag == "!" or tag in _ALLOWED_TAGS:
+            return True
+        self.fail(f"tag '{_show_tag(tag)}' is not allowed: machine files hold plain data "
+                  "(mappings, lists, strings, numbers, booleans)", "yaml.tag", pos)
+        return False
+
+    def scalar(self, ev: events.ScalarEvent) -> None:
+        pos = _pos(ev.start_mark)
+        self.count(1, pos)
+        tag_ok = self.check_tag(ev.tag, pos)
+        pointer = self.child_pointer(pos)
+        if pointer is None:  # a mapping key: always its text, never a number or a boolean
+            self.remember_anchor(ev.anchor, ev.value, 1, None)
+            self.add_key(ev.value, pos, merge=ev.value == "<<" and ev.style is None and ev.tag is None)
+            return
+        if not tag_ok:
+            value = None
+        elif ev.style is not None or ev.tag in ("!", _CORE + "str"):
+            value = ev.value
+        else:
+            value = resolve_plain(ev.value)
+            if ev.tag is not None and ev.tag != "!":
+                value = self.tagged(ev.tag, value, ev.value, pos)
+        self.remember_anchor(ev.anchor, value, 1, pointer)
+        self.place(value, 1, pointer, pos)
+
+    def tagged(self, tag: str, value, text: str, pos: Position):
+        want = {"int": int, "float": (int, float), "bool": bool, "null": type(None)}.get(tag[len(_CORE):])
+        if want is None or (isinstance(value, want) and not (want is int and isinstance(value, bool))):
+            return float(value) if tag.endswith("float") and isinstance(value, int) else value
+        self.fail(f"'{text}' is not a valid {_show_tag(tag)}", "yaml.tag", pos)
+        return None
+
+    def start(self, ev, kind: str) -> None:
+        pos = _pos(ev.start_mark)
+        self.count(1, pos)
+        self.check_tag(ev.tag, pos)
+        pointer = self.child_pointer(pos)
+        if pointer is None:
+            self.fail("a mapping key must be a plain name, not a " + ("mapping" if kind == "map" else "list"),
+                      "yaml.key-type", pos, stop=True)
+        if len(self.stack) >= MAX_DEPTH:
+            self.fail(f"nesting deeper than {MAX_DEPTH} levels", "yaml.too-deep", pos, stop=True)
+        self.values[pointer] = pos
+        if ev.anchor is not None:
+            self.open_anchors.add(ev.anchor)
+        self.stack.append(_Frame(kind, {} if kind == "map" else [], pointer, ev.anchor))
+
+    def end(self) -> None:
+        frame = self.stack.pop()
+        if frame.kind == "map":
+            self.finish_merges(frame)
+        if frame.anchor is not None:
+            self.open_anchors.discard(frame.anchor)
+            self.remember_anchor(frame.anchor, frame.container, frame.size, frame.pointer)
+        self.place(frame.container, frame.size, frame.pointer, self.values[frame.pointer])
+
+    def remember_anchor(self, anchor: str | None, value, size: int, pointer: str | None) -> None:
+        if anchor is not None:
+            self.anchors[anchor] = (value, size, pointer)
+
+    def alias(self, ev: events.AliasEvent) -> None:
+        pos = _pos(ev.start_mark)
+        pointer = self.child_pointer(pos)
+        if ev.anchor in self.open_anchors:
+            self.fail(f"recursive alias '*{ev.anchor}' (it refers to a node that contains it)",
+                      "yaml.alias", pos, stop=True)
+        if ev.anchor not in self.anchors:
+            self.fail(f"undefined alias '*{ev.anchor}'", "yaml.alias", pos, stop=True)
+        value, size, origin = self.anchors[ev.anchor]
+        self.count(size, pos)
+        if pointer is None:
+            if not isinstance(value, str):
+                self.fail("a mapping key must be a plain name", "yaml.key-type", pos, stop=True)
+            self.add_key(value, pos, merge=False)
+            return
+        merging = bool(self.stack) and self.stack[-1].merge_pending
+        if origin is not None and not merging:
+            self.copy_positions(origin, pointer)
+        self.place(value, size, pointer, pos)
+
+    def copy_positions(self, origin: str, pointer: str) -> None:
+        """Findings inside an aliased value point at its definition (the anchor)."""
+        for table in (self.keys, self.values):
+            inner = [(p, q) for p, q in table.items() if p.startswith(origin + "/")]
+            for p, q in inner:
+                table[pointer + p[len(origin):]] = q
+
+    def feed(self, ev) -> None:
+        if isinstance(ev, events.ScalarEvent):
+            self.scalar(ev)
+        elif isinstance(ev, events.MappingStartEvent):
+            self.start(ev, "map")
+        elif isinstance(ev, events.SequenceStartEvent):
+            self.start(ev, "seq")
+        elif isinstance(ev, (events.MappingEndEvent, events.SequenceEndEvent)):
+            self.end()
+        elif isinstance(ev, events.AliasEvent):
+            self.alias(ev)
+        elif isinstance(ev, events.DocumentStartEvent):
+            self.documents += 1
+            if self.documents > 1:
+                self.fail("a file holds one YAML document; a second one starts here",
+                          "yaml.multi-document", _pos(ev.start_mark), stop=True)
+
+
+def _text_position(text: str, index: int) -> Position:
+    line = text.count("\n", 0, index) + 1
+    return Position(line, index - (text.rfind("\n", 0, index) + 1) + 1)
+
+
+def decode(raw: bytes, file: str) -> tuple[str | None, list[Finding]]:
+    """UTF-8 text of a file (a BOM is dropped), or a finding saying why it is not."""
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")) or raw[:4] in (b"\x00\x00\xfe\xff", b"\xff\xfe\x00\x00"):
+        return None, [error("the file is UTF-16 or UTF-32; fsmtool reads UTF-8 only", "yaml.encoding",
+                            Location(file, 1, 1, ""))]
+    if len(raw) > MAX_BYTES:
+        return None, [error(f"the file is {len(raw)} bytes; more than {MAX_BYTES} is refused",
+                            "yaml.too-large", Location(file, 1, 1, ""))]
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
+        return None, [error(f"not valid UTF-8: byte 0x{raw[exc.start]:02x}; fsmtool reads UTF-8 only",
+                            "yaml.encoding", Location(file, line, column, ""))]
+    return text.removeprefix("\ufeff"), []
+
+
+def parse_yaml(text: str, file: str = "<string>") -> tuple[object, SourceMap, list[Finding]]:
+    """Plain data (dicts, lists, str, int, float, bool, None) of one YAML document, its SourceMap, findings.
+
+    When a finding makes the data unusable (a syntax error, a refused tag, an alias bomb) the data is None.
+    """
+    builder = _Builder(file)
+    try:
+        for ev in yaml.parse(text, Loader=yaml.SafeLoader):  # pure Python: same messages everywhere
+            builder.feed(ev)
+    except _Stop:
+        pass
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        message = exc.problem or exc.context or "invalid YAML"
+        if exc.context and exc.problem and exc.context_mark is not None:
+            message += f" ({exc.context} at line {exc.context_mark.line + 1})"
+        pos = _pos(mark) if mark is not None else Position(1, 1)
+        builder.fail(f"YAML syntax: {message}", "yaml.syntax", pos)
+    except yaml.reader.ReaderError as exc:
+        char = chr(exc.character) if isinstance(exc.character, int) else str(exc.character)
+        builder.fail(f"YAML syntax: character {char!r} (U+{ord(char[:1] or ' '):04X}) is not allowed in YAML",
+                     "yaml.syntax", _text_position(text, exc.position))
+    except yaml.YAMLError as exc:
+        builder.fail(f"YAML syntax: {exc}", "yaml.syntax", Position(1, 1))
+    builder.values.setdefault("", Position(1, 1))
+    keys, values = MappingProxyType(builder.keys), MappingProxyType(builder.values)
+    source = SourceMap(path=file, keys=keys, values=values)
+    data = None if builder.fatal else builder.root
+    return data, source, sorted(builder.findings, key=_order)
+
+
+def _order(finding: Finding):
+    loc = finding.location
+    return (loc.line or 0, loc.column or 0, finding.rule, finding.message)
+
+
+def read_yaml(path) -> tuple[object, SourceMap, list[Finding]]:
+    """Read and safely parse one YAML file: (data, SourceMap, findings); data is None if unusable."""
+    file = str(path)
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        finding = error(f"cannot read the file: {exc.strerror or exc}", "io.read", Location(file))
+        return None, SourceMap(path=file), [finding]
+    text, findings = decode(raw, file)
+    if text is None:
+        return None, SourceMap(path=file), findings
+    return parse_yaml(text, file)

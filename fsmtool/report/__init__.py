@@ -1,0 +1,1 @@
+"""Renderers of results: findings as text or JSON, plots, HTML, video."""
