@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from fsmtool.check.finding import Finding, Location, Severity, error
 from fsmtool.errors import MachineError
+from fsmtool.load.composite import check_composite_data
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.schema import sort_findings, suggest
 from fsmtool.load.yamlsafe import read_yaml
@@ -11,6 +12,7 @@ from fsmtool.load.yamlsafe import read_yaml
 # kind -> checker(data, SourceMap) -> (spec or None, findings). Composites and scenarios add one entry each.
 KINDS = {
     "machine": check_machine_data,
+    "composite": check_composite_data,
 }
 DEFAULT_KIND = "machine"
 

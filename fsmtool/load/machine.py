@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 
@@ -25,16 +26,55 @@ def roles_of(stance: Stance) -> tuple[str, ...]:
 def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Finding]]:
     """Schema then semantic findings of parsed machine data; the Machine when it could be built.
 
-    An unknown key does not stop the build (it is ignored), so semantic findings come with it; any other
-    schema error does, since the values it is about cannot be trusted.
+    Semantic checks still run after schema errors that are local to one number (a duration, a target, a
+    gain, a balance term: the build uses a placeholder there and semantic findings about it are dropped)
+    or that are unknown keys (ignored by the build). Any other schema error stops at the schema findings.
     """
     from fsmtool.check.semantics import check_machine
 
     findings = validate_against_schema(data, SCHEMA, source)
-    if any(f.rule != "schema.unknown-key" for f in findings):
+    repaired = _repair(data, findings)
+    if repaired is None:
         return None, findings
+    data, patched = repaired
     machine = build_machine(data, source)
-    return machine, sort_findings(findings + check_machine(machine))
+    typos = _misspelt_durations(findings)
+    semantic = [f for f in check_machine(machine)
+                if f.location.json_path not in patched and f.location.json_path not in typos]
+    return (None if patched else machine), sort_findings(findings + semantic)
+
+
+# Number leaves a schema error may be about without stopping the semantic checks, and their placeholders.
+_PLACEHOLDERS = {"duration": 1.0, "kp": 0.0, "kd": 0.0, "cd": 0.0, "cv": 0.0}
+
+
+def _repair(data, findings: list[Finding]):
+    """(data with placeholders at the pointers of local schema errors, those pointers), or None."""
+    patched: set[str] = set()
+    for f in findings:
+        if f.rule == "schema.unknown-key":
+            continue
+        parts = f.location.json_path.split("/")
+        leaf, parent = parts[-1], parts[-2] if len(parts) > 2 else ""
+        if f.rule == "schema.required" or not (leaf in _PLACEHOLDERS or parent == "targets"):
+            return None
+        patched.add(f.location.json_path)
+    if not patched:
+        return data, patched
+    data = copy.deepcopy(data)
+    for pointer in patched:
+        *steps, leaf = pointer.split("/")[1:]
+        node = data
+        for step in steps:
+            node = node[int(step)] if isinstance(node, list) else node[step]
+        node[leaf] = _PLACEHOLDERS.get(leaf, 0.0)
+    return data, patched
+
+
+def _misspelt_durations(findings: list[Finding]) -> set[str]:
+    """Duration pointers of states whose unknown key is a misspelt 'duration' (reported once, as a typo)."""
+    return {f.location.json_path.rsplit("/", 1)[0] + "/duration" for f in findings
+            if f.rule == "schema.unknown-key" and "did you mean 'duration'?" in f.message}
 
 
 def check_machine_file(path) -> tuple[Machine | None, list[Finding]]:

@@ -169,12 +169,14 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
     if kind == "type":
         types = err.validator_value if isinstance(err.validator_value, list) else [err.validator_value]
         expected = " or ".join(_TYPE_NAMES.get(t, t) for t in types)
+        if not path and "title" in err.schema:
+            expected += f" ({err.schema['title']})"
         return [error(f"{what}: expected {expected}, got {show(err.instance)}", "schema.type", at)]
     if kind in ("enum", "const"):
         choices = err.validator_value if kind == "enum" else [err.validator_value]
-        listed = ", ".join(str(c) for c in choices)
+        listed = str(choices[0]) if len(choices) == 1 else "one of: " + ", ".join(str(c) for c in choices)
         hint = suggest(err.instance, choices) if isinstance(err.instance, str) else ""
-        return [error(f"{what} must be one of: {listed}; got {show(err.instance)}{hint}", "schema.enum", at)]
+        return [error(f"{what} must be {listed}; got {show(err.instance)}{hint}", "schema.enum", at)]
     bounds = {"minimum": (">=", "schema.minimum"), "exclusiveMinimum": (">", "schema.minimum"),
               "maximum": ("<=", "schema.maximum"), "exclusiveMaximum": ("<", "schema.maximum")}
     if kind in bounds:

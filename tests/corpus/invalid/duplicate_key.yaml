@@ -1,0 +1,13 @@
+# yaml-language-server: $schema=../../../schemas/machine.schema.json
+version: 1
+name: duplicate-key
+gains:
+  torso: {kp: 300, kd: 30}
+  hip: {kp: 300, kd: 30}
+  knee: {kp: 300, kd: 30}
+  ankle: {kp: 300, kd: 30}
+states:
+  - name: lift
+    duration: 0.3
+    targets: {swing_hip: 0.5}
+    duration: 0.4

@@ -1,0 +1,6 @@
+version: 1
+name: first
+states: [{name: a, duration: 1}]
+---
+version: 1
+name: second

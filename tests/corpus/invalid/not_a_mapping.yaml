@@ -1,0 +1,2 @@
+- name: lift
+  duration: 0.3

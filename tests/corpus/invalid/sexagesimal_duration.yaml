@@ -1,0 +1,11 @@
+# yaml-language-server: $schema=../../../schemas/machine.schema.json
+version: 1
+name: sexagesimal
+gains:
+  torso: {kp: 300, kd: 30}
+  hip: {kp: 300, kd: 30}
+  knee: {kp: 300, kd: 30}
+  ankle: {kp: 300, kd: 30}
+states:
+  - name: hold
+    duration: 1:30
