@@ -27,10 +27,12 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
     segments = []
     for index, raw in enumerate(data["schedule"]):
         pointer = f"/schedule/{index}/machine"
-        path = (base / raw["machine"]).resolve()
-        if path not in machines:
-            machines[path] = _referenced_machine(path, raw["machine"], source, pointer, findings)
-        machine = machines[path]
+        # Read through the path as joined, so findings in it read like the composite's own path.
+        path = base / raw["machine"]
+        key = path.resolve()
+        if key not in machines:
+            machines[key] = _referenced_machine(path, raw["machine"], source, pointer, findings)
+        machine = machines[key]
         if machine is None:
             continue
         segments.append(Segment(

@@ -1,0 +1,10 @@
+version: 1
+name: stand
+symmetric: false
+gains: {torso: {kp: 1000, kd: 100}, hip: {kp: 300, kd: 30}, knee: {kp: 300, kd: 30}, ankle: {kp: 1000, kd: 100}}
+states:
+  - name: stand
+    duration: 1.0
+    exit: never
+    stance: both
+    targets: {torso: 0, stance_knee: 0, stance_ankle: 0}
