@@ -236,9 +236,9 @@ def _limit_finding(machine, limits, state_name, role, value, torso, sides, point
             continue
         if role == "swing_hip":
             what = (f"swing_hip target {_rad(value)} with torso target {_rad(torso)} in state '{state_name}' "
-                    f"puts joint '{joint}' at {_rad(angle)}")
+                    f"puts joint '{joint}' at {_rad(angle)}, outside its range")
         else:
-            what = f"{role} target {_rad(value)} in state '{state_name}'"
-        return error(f"{what}, outside its range [{lo:g}, {hi:g}] rad", "semantics.joint-limit",
-                     _at(machine, pointer))
+            what = (f"{role} target {_rad(value)} in state '{state_name}' is outside the range of joint "
+                    f"'{joint}'")
+        return error(f"{what} [{lo:g}, {hi:g}] rad", "semantics.joint-limit", _at(machine, pointer))
     return None
