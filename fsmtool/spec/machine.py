@@ -97,10 +97,14 @@ class Machine:
     balance: Balance = Balance()
     initial: str | None = None  # None: the first state
     source: SourceMap = SourceMap()
+    # Feasibility bounds the MJCF lacks (YAML key `feasibility`), e.g. {"velocity_limit": 12.0} [rad/s];
+    # see fsmtool/check/feasibility/limits.py for the keys and defaults.
+    limits: Mapping[str, object] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "states", tuple(self.states))
         object.__setattr__(self, "gains", _frozen(self.gains))
+        object.__setattr__(self, "limits", _frozen(self.limits))
 
     @property
     def initial_state(self) -> str:

@@ -1,0 +1,92 @@
+"""Feasibility of a machine: can its key poses and transitions be executed by the model (casadi + IPOPT)?
+
+Heavy modules (casadi, mujoco) load on the first call, never at import.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from fsmtool.check.finding import Finding, Severity, locate
+from fsmtool.spec.machine import Machine
+
+__all__ = ["check_machine_feasibility", "check_switch_poses", "check_switch"]
+
+
+def check_machine_feasibility(machine: Machine) -> list[Finding]:
+    """Every feasibility finding of one machine: static pose checks, transition NLPs, the PD view."""
+    from fsmtool.check.feasibility.checks import check_transition
+    from fsmtool.check.feasibility.engine import engine_for
+    from fsmtool.check.feasibility.limits import limits_for
+    from fsmtool.check.feasibility.pd import check_pd
+    from fsmtool.check.feasibility.poses import phases
+    from fsmtool.check.feasibility.static import check_pose
+    from fsmtool.errors import ModelError
+
+    limits, findings = limits_for(machine)
+    if findings or not machine.states:
+        return findings
+    try:
+        engine = engine_for(machine.model)
+    except ModelError as exc:
+        return [Finding(Severity.ERROR, str(exc), "feasibility.model", locate(machine.source, "/model"))]
+    pairs = phases(machine)
+    holdable = {}
+    for src, _ in pairs:
+        pose_findings, ok = check_pose(engine, machine, src, limits)
+        findings += pose_findings
+        holdable[src.index] = ok
+    for src, dst in pairs:
+        if not (holdable[src.index] and holdable[dst.index]):
+            continue  # a pose that cannot be held even at rest has been reported; its NLP has no answer
+        moves = check_transition(engine, machine, src, dst, limits)
+        findings += moves
+        if not moves:
+            findings += check_pd(engine, machine, src, dst)
+    return findings
+
+
+def check_switch(before: Machine, after: Machine, from_state: str | None = None,
+                 pointer: str | None = None, source=None) -> list[Finding]:
+    """Findings of switching from ``before`` (from ``from_state``, default every state) into ``after``.
+
+    The motion goes from the old state's key pose to the key pose of ``after``'s initial state within
+    that state's duration. ``pointer`` and ``source`` (a composite's SourceMap) place the findings in the
+    composite file; by default they point at ``after``'s initial state.
+    """
+    from dataclasses import replace
+
+    from fsmtool.check.feasibility.checks import check_transition
+    from fsmtool.check.feasibility.engine import engine_for
+    from fsmtool.check.feasibility.limits import limits_for
+    from fsmtool.check.feasibility.poses import Phase
+
+    limits, findings = limits_for(after)
+    if findings:
+        return findings
+    engine = engine_for(after.model)
+    j = after.state_index(after.initial_state)
+    dst = Phase(j, after.states[j], after.states[j].stance)
+    names = [from_state] if from_state is not None else [s.name for s in before.states]
+    target = after if source is None else replace(after, source=source)
+    out = []
+    for name in names:
+        i = before.state_index(name)
+        src = Phase(i, before.states[i], before.states[i].stance)
+        for finding in check_transition(engine, target, src, dst, limits, pointer):
+            origin = f"from {before.name!r} state {src.label}"
+            message = finding.message.replace(f"from {src.label}", origin, 1)
+            out.append(Finding(finding.severity, f"switch to {after.name!r}: {message}", finding.rule,
+                               finding.location))
+    return out
+
+
+def check_switch_poses(switches: Iterable[tuple[Machine, Machine, str | None]], *, source=None,
+                       pointers: Iterable[str] | None = None) -> list[Finding]:
+    """Findings of a composite's switches: each (machine before, machine after, state left or None)."""
+    switches = list(switches)
+    pointers = list(pointers) if pointers is not None else [None] * len(switches)
+    findings: list[Finding] = []
+    for (before, after, from_state), pointer in zip(switches, pointers, strict=True):
+        findings += check_switch(before, after, from_state, pointer, source)
+    return findings

@@ -1,0 +1,78 @@
+"""Findings of the transition NLP: a motion from one key pose to the next that the limits cannot fit."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fsmtool.check.feasibility.dynamics import BOTH
+from fsmtool.check.feasibility.limits import Limits
+from fsmtool.check.feasibility.poses import SIDE, Phase, available_time, joint_pose
+from fsmtool.check.finding import Finding, error, locate, warning
+from fsmtool.spec.machine import Machine, Stance
+
+_SLACK = 1e-3  # relative slack on the duration: IPOPT's tolerance, not a physical margin
+
+
+def transition_mode(src: Stance, dst: Stance) -> str:
+    """Which foot is planted while state ``dst`` moves the body from pose ``src``.
+
+    The new state's stance foot; entering double support from one leg, the old stance foot (the other
+    one is still landing); double support to double support, both feet.
+    """
+    if dst != Stance.BOTH:
+        return SIDE[dst]
+    return BOTH if src == Stance.BOTH else SIDE[src]
+
+
+def _describe(engine, mode: str, binding, limits_v: np.ndarray) -> str:
+    if binding is None:
+        return "the joint limits together"
+    kind, k = binding
+    if kind == "ground":
+        return "the swing foot's clearance above the ground"
+    planted = engine.planted(mode)
+    name = engine.names(mode)[k]
+    if kind == "velocity":
+        return f"{name} velocity limit {limits_v[k]:g} rad/s"
+    if kind == "torque":
+        return f"{name} torque limit {planted.torque[k]:g} N m"
+    return f"{name} joint range {planted.lower[k]:g} to {planted.upper[k]:g} rad"
+
+
+def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: Limits,
+                     pointer: str | None = None) -> list[Finding]:
+    """Is there a rest-to-rest trajectory from ``src``'s key pose to ``dst``'s in ``dst``'s duration?"""
+    mode = transition_mode(src.stance, dst.stance)
+    planted = engine.planted(mode)
+    start = engine.reduced(joint_pose(src.state, src.stance), mode)
+    end = engine.reduced(joint_pose(dst.state, dst.stance), mode)
+    start, end = np.clip(start, planted.lower, planted.upper), np.clip(end, planted.lower, planted.upper)
+    velocity = np.array([limits.velocity_of(name) for name in planted.names])
+    if np.max(np.abs(end - start)) < 1e-6:
+        return []
+    duration = available_time(dst.state)
+    floor = -limits.ground_tolerance
+    if mode != BOTH:  # a pose already below the floor is reported by the static check, not here
+        heights = [float(np.min(np.array(planted.swing_sole(x))[1])) for x in (start, end)]
+        floor = min([0.0, *heights]) - limits.ground_tolerance
+    t_lower = max(float(np.max(np.abs(end - start) / velocity)), 1e-3)
+    nlp = engine.nlp(mode)
+    guess = max(1.5 * t_lower, min(duration, 1.0))
+    result = nlp.solve(start, end, velocity, floor, t_lower, guess)
+    if not result.solved:
+        result = nlp.solve(start, end, velocity, floor, t_lower, 2 * guess + 0.2)
+    location = locate(machine.source, pointer or f"/states/{dst.index}/duration")
+    name = f"state {dst.label}: transition from {src.label}"
+    if not result.solved:
+        if t_lower > duration * (1 + _SLACK):
+            k = int(np.argmax(np.abs(end - start) / velocity))
+            why = _describe(engine, mode, ("velocity", k), velocity)
+            return [error(f"{name} needs at least {t_lower:.3g} s ({why}), has {duration:.3g} s",
+                          "feasibility.transition-too-fast", location)]
+        return [warning(f"{name}: the trajectory optimisation found no answer ({result.status}); "
+                        "feasibility not decided", "feasibility.undecided", location)]
+    if result.min_time > duration * (1 + _SLACK):
+        return [error(f"{name} needs at least {result.min_time:.3g} s "
+                      f"({_describe(engine, mode, result.binding, velocity)}), has {duration:.3g} s",
+                      "feasibility.transition-too-fast", location)]
+    return []

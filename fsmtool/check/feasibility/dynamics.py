@@ -1,0 +1,113 @@
+"""The biped with its stance foot planted flat: reduced coordinates, inverse dynamics, feet and CoM."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.check.feasibility.kinematics import SIDES, SymbolicModel
+
+BOTH = "both"  # double support: both legs move alike, both feet planted at the same place (planar)
+
+
+@dataclass(frozen=True)
+class Planted:
+    """The model with ``mode``'s foot (or both feet) planted flat, its sole on the ground z = 0.
+
+    Reduced coordinates r: the six leg joints (hip, knee, ankle left, then right) in single support;
+    in double support the three joints both legs share. The root (x, z, pitch) follows from the planted
+    foot, so every r is a configuration with that foot flat and fixed.
+    """
+
+    mode: str  # "l", "r" or BOTH
+    names: tuple[str, ...]  # joint name of each reduced coordinate (the left leg's in double support)
+    qpos: tuple[tuple[int, ...], ...]  # qpos indices each reduced coordinate drives
+    lower: np.ndarray  # [rad]
+    upper: np.ndarray  # [rad]
+    torque: np.ndarray  # [N m] per-joint actuator limit of each reduced coordinate
+    free_torque: tuple[int, ...]  # the planted ankles: the bolted-foot model cannot judge their torque
+    support: tuple[float, float]  # [m] x range of the planted sole (heel, toe) in the world
+    full: object  # Function r -> q (full configuration)
+    inverse: object  # Function (r, v, a) -> joint torques per reduced coordinate [N m] (per leg in BOTH)
+    swing_sole: object  # Function r -> (x; z) of the free foot's sole corners [m]; empty in BOTH
+    com: object  # Function r -> centre of mass (3) [m]
+    torso: object  # Function r -> torso pitch [rad]
+
+
+def build_planted(sym: SymbolicModel, mode: str) -> Planted:
+    """Reduce ``sym`` to the configurations with ``mode``'s foot (or both feet) planted flat at the origin."""
+    import casadi as ca
+
+    legs = sym.legs
+    if mode == BOTH:
+        qpos = tuple((legs["l"].joints[k], legs["r"].joints[k]) for k in range(3))
+        names = legs["l"].names
+        anchor_leg = legs["l"]
+    else:
+        qpos = tuple((i,) for side in SIDES for i in legs[side].joints)
+        names = legs["l"].names + legs["r"].names
+        anchor_leg = legs[mode]
+    n = len(qpos)
+    r = ca.SX.sym("r", n)
+    v = ca.SX.sym("v", n)
+    a = ca.SX.sym("a", n)
+    q = ca.SX.zeros(sym.nq)
+    for k, indices in enumerate(qpos):
+        for i in indices:
+            q[i] = r[k]
+    ix, iz, ipitch = sym.root
+    # All hinge axes are the root pitch axis (checked when built): the foot's world pitch is the sum.
+    q[ipitch] = -sum(q[i] for i in anchor_leg.joints)
+    side_index = 0 if anchor_leg.side == "l" else 2
+    origin = sym.frames(q)[side_index]
+    height = -float(np.min(anchor_leg.sole[:, 2]))  # the ankle sits this high when the sole is on z = 0
+    q[ix] = -origin[0]
+    q[iz] = height - origin[2]
+    jac = ca.jacobian(q, r)
+    qd = jac @ v
+    qdd = jac @ a + ca.jacobian(qd, r) @ v
+    # d'Alembert in the reduced coordinates: the planted foot's reaction does no virtual work, so each
+    # coordinate's torque is the virtual work of the bodies' inertial and gravity forces along it.
+    # Planar bodies: only the hinge-axis component of the angular terms does work (w x Iw is normal to it).
+    points = sym.bodies(q)
+    pdot = ca.jtimes(points, r, v)
+    pdd = ca.jtimes(points, r, a) + ca.jtimes(pdot, r, v)
+    force = (pdd - ca.repmat(ca.DM(sym.gravity), 1, points.shape[1])) @ ca.diag(ca.DM(sym.masses))
+    angles = ca.DM(sym.angle_map) @ jac  # constant: body pitch rates per reduced coordinate
+    tau = ca.jacobian(ca.vec(points), r).T @ ca.vec(force)
+    tau += angles.T @ (ca.DM(sym.axis_inertia) * (angles @ a))
+    tau += jac.T @ (ca.DM(sym.armature) * qdd + ca.DM(sym.damping) * qd)
+    if mode == BOTH:
+        tau = tau / 2  # two identical legs in the same place share the load equally
+    outs = sym.frames(q)
+    if mode == BOTH:
+        sole = ca.SX.zeros(2, 0)
+    else:
+        other = "r" if mode == "l" else "l"
+        pos, rot = (outs[2], outs[3]) if other == "r" else (outs[0], outs[1])
+        pts = [pos + rot @ corner for corner in legs[other].sole]
+        sole = ca.vertcat(ca.horzcat(*[p[0] for p in pts]), ca.horzcat(*[p[2] for p in pts]))
+    lower = np.array([max(sym.lower[i] for i in idx) for idx in qpos])
+    upper = np.array([min(sym.upper[i] for i in idx) for idx in qpos])
+    torque = np.array([min(sym.torque[i] for i in idx) for idx in qpos])
+    # A bolted foot would let the stance ankle hold the whole body like a flagpole; a real one rolls long
+    # before its motor saturates, and a gait falls forward over it instead. Its torque is left free.
+    ankles = {legs[side].joints[2] for side in (SIDES if mode == BOTH else (mode,))}
+    free_torque = tuple(k for k, idx in enumerate(qpos) if set(idx) & ankles)
+    support = (float(np.min(anchor_leg.sole[:, 0])), float(np.max(anchor_leg.sole[:, 0])))
+    return Planted(
+        mode=mode,
+        names=names,
+        qpos=qpos,
+        lower=lower,
+        upper=upper,
+        torque=torque,
+        free_torque=free_torque,
+        support=support,
+        full=ca.Function("full", [r], [q]),
+        inverse=ca.Function("inverse", [r, v, a], [tau]),
+        swing_sole=ca.Function("swing_sole", [r], [sole]),
+        com=ca.Function("com", [r], [outs[4]]),
+        torso=ca.Function("torso", [r], [q[ipitch]]),
+    )

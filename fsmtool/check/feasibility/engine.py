@@ -1,0 +1,105 @@
+"""One cached casadi engine per model file: the symbolic model, its planted reductions and their NLPs."""
+
+from __future__ import annotations
+
+import functools
+import importlib.resources
+from pathlib import Path
+
+import numpy as np
+
+from fsmtool.check.feasibility.dynamics import BOTH, Planted, build_planted
+from fsmtool.check.feasibility.kinematics import SymbolicModel, build_symbolic
+from fsmtool.errors import ModelError
+
+
+def model_file(model: str) -> Path:
+    """The MJCF of a bundled model name, or the model itself when it is a path to an .xml file."""
+    if model.endswith(".xml"):
+        path = Path(model)
+    else:
+        try:
+            from fsmtool.models import model_path  # written by the models engineer
+        except ImportError:
+            path = Path(str(importlib.resources.files("fsmtool") / "models" / f"{model}.xml"))
+        else:
+            path = Path(model_path(model))
+    if not path.is_file():
+        raise ModelError(f"model {model!r} not found: no file {path}")
+    return path
+
+
+class Engine:
+    """The symbolic model of one MJCF; reductions and NLPs are built on first use and kept."""
+
+    def __init__(self, path: Path):
+        import mujoco
+
+        self.path = path
+        try:
+            mj = mujoco.MjModel.from_xml_path(str(path))
+        except ValueError as exc:  # MuJoCo reports a bad MJCF as ValueError
+            raise ModelError(f"model {str(path)!r} does not compile: {exc}") from None
+        self.sym: SymbolicModel = build_symbolic(mj)
+        self._planted: dict[str, Planted] = {}
+        self._nlp: dict = {}
+        self._symmetric: bool | None = None
+
+    def planted(self, mode: str) -> Planted:
+        if mode not in self._planted:
+            self._planted[mode] = build_planted(self.sym, mode)
+        return self._planted[mode]
+
+    def nlp(self, mode: str):
+        """The transition NLP of a planted mode; a mirror-symmetric model shares the left one."""
+        from fsmtool.check.feasibility.transition import MirroredNLP, TransitionNLP
+
+        if mode not in self._nlp:
+            if mode == "r" and self.mirror_symmetric():
+                self._nlp[mode] = MirroredNLP(self.nlp("l"), self.planted("r"))
+            else:
+                self._nlp[mode] = TransitionNLP(self.planted(mode))
+        return self._nlp[mode]
+
+    def mirror_symmetric(self) -> bool:
+        """Do the legs mirror each other (same dynamics with left and right swapped)? Tested numerically."""
+        if self._symmetric is None:
+            left, right = self.planted("l"), self.planted("r")
+            rng = np.random.default_rng(0)
+            same = all(np.array_equal(getattr(left, f), getattr(right, f))
+                       for f in ("lower", "upper", "torque", "support"))
+            same = same and left.free_torque == tuple(k + 3 if k < 3 else k - 3 for k in right.free_torque)
+            for _ in range(3):
+                r, v, a = (rng.uniform(-0.5, 0.5, 6) for _ in range(3))
+                sw = np.r_[3:6, 0:3]
+                tl = np.array(left.inverse(r, v, a)).ravel()
+                tr = np.array(right.inverse(r[sw], v[sw], a[sw])).ravel()[sw]
+                sl, sr = np.array(left.swing_sole(r)), np.array(right.swing_sole(r[sw]))
+                same = same and np.allclose(tl, tr, rtol=1e-9, atol=1e-9) and np.allclose(sl, sr, atol=1e-12)
+            self._symmetric = bool(same)
+        return self._symmetric
+
+    def reduced(self, pose: dict[str, float], mode: str) -> np.ndarray:
+        """A joint pose (joint name -> angle) as the reduced coordinates of ``mode``."""
+        names = self.planted(mode).names
+        try:
+            return np.array([pose[name] for name in names])
+        except KeyError as exc:
+            raise ModelError(f"joint {exc.args[0]!r} of the model has no key-pose angle") from None
+
+    def names(self, mode: str) -> tuple[str, ...]:
+        p = self.planted(mode)
+        if mode == BOTH:
+            return tuple(name[:-2] for name in p.names)  # "knee_l" -> "knee": both legs alike
+        return p.names
+
+
+@functools.lru_cache(maxsize=8)
+def _engine(path: str, mtime: float) -> Engine:
+    return Engine(Path(path))
+
+
+def engine_for(model: str) -> Engine:
+    """The cached engine of a model (rebuilt when its file changes)."""
+    path = model_file(model)
+    return _engine(str(path.resolve()), path.stat().st_mtime)

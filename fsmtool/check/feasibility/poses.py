@@ -1,0 +1,73 @@
+"""Key poses as joint angles, and the transitions of a machine as the interpreter plays them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fsmtool.spec.machine import Exit, Machine, Stance, State
+
+SIDE = {Stance.LEFT: "l", Stance.RIGHT: "r"}
+
+
+@dataclass(frozen=True)
+class Phase:
+    """A state as played: a symmetric machine plays each state as written and mirrored."""
+
+    index: int
+    state: State
+    stance: Stance
+
+    @property
+    def label(self) -> str:
+        mirrored = self.stance != self.state.stance
+        return f"'{self.state.name}'" + (f" ({self.stance.value} stance)" if mirrored else "")
+
+
+def joint_pose(state: State, stance: Stance) -> dict[str, float]:
+    """Joint angles [rad] (and the torso's world pitch) of a state's key pose under ``stance``.
+
+    The stance hip follows from the stance foot lying flat: torso = -(stance hip + knee + ankle). The
+    swing hip target is the thigh's world angle, so its joint angle is that minus the torso pitch.
+    """
+    t = state.targets
+    torso = float(t.get("torso", 0.0))
+    knee, ankle = float(t.get("stance_knee", 0.0)), float(t.get("stance_ankle", 0.0))
+    stance_leg = {"hip": -(torso + knee + ankle), "knee": knee, "ankle": ankle}
+    swing_leg = {
+        "hip": float(t.get("swing_hip", 0.0)) - torso,
+        "knee": float(t.get("swing_knee", 0.0)),
+        "ankle": float(t.get("swing_ankle", 0.0)),
+    }
+    if stance == Stance.BOTH:
+        legs = {"l": stance_leg, "r": stance_leg}
+    else:
+        s = SIDE[stance]
+        legs = {s: stance_leg, ("r" if s == "l" else "l"): swing_leg}
+    pose = {f"{kind}_{side}": value for side, leg in legs.items() for kind, value in leg.items()}
+    pose["torso"] = torso
+    return pose
+
+
+def phases(machine: Machine) -> list[tuple[Phase, Phase]]:
+    """Every (phase, successor phase) of one cycle, the listed half of a symmetric machine.
+
+    As the interpreter plays it: going back to an earlier (or the same) state of a symmetric machine
+    starts the mirrored half. The mirrored half's transitions mirror these ones on a symmetric model.
+    """
+    pairs = []
+    for i, state in enumerate(machine.states):
+        j = machine.successor_index(i)
+        mirrored = machine.symmetric and j <= i
+        nxt = machine.states[j]
+        stance = nxt.stance.mirrored() if mirrored else nxt.stance
+        pairs.append((Phase(i, state, state.stance), Phase(j, nxt, stance)))
+    return pairs
+
+
+def available_time(state: State) -> float:
+    """[s] the time a state gives its PD controllers to reach its key pose (inf for a held pose).
+
+    The motion from pose i to pose j happens while state j is active, so state j's duration bounds it;
+    a swing_contact state may end earlier at touch-down, but never later than its duration.
+    """
+    return float("inf") if state.exit == Exit.NEVER else float(state.duration)
