@@ -13,6 +13,7 @@ from fsmtool.sim.program import Program, compile_program
 from fsmtool.sim.run import RunOptions, run_batch
 from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Machine
+from fsmtool.spec.scenario import Scenario
 
 DEFAULT_DURATION = 10.0  # [s] for a machine; a composite runs to the end of its schedule
 
@@ -25,6 +26,7 @@ class SimulationRun:
     program: Program
     biped: Biped
     timeseries: dict[str, np.ndarray] = field(default_factory=dict)
+    world: object | None = None  # the fsmtool.sim.world.World it ran in (frames for a video), if any
 
 
 def model_name(spec: Machine | Composite) -> str:
@@ -45,12 +47,26 @@ def natural_duration(spec: Machine | Composite) -> float:
 
 
 def simulate(spec: Machine | Composite, *, duration: float | None = None, control_dt: float | None = None,
-             seed: int = 0, world=None, record: bool = False, biped: Biped | None = None) -> SimulationRun:
-    """Run ``spec`` once from the zero pose and measure it."""
+             seed: int = 0, world=None, record: bool = False, biped: Biped | None = None,
+             scenario: Scenario | None = None, frame_rate: float | None = None,
+             progress=None) -> SimulationRun:
+    """Run ``spec`` once from the zero pose and measure it.
+
+    ``scenario`` (terrain, friction, pushes, balls) builds the world the run happens in; ``frame_rate``
+    [1/s] keeps the state at that rate for a video; ``progress(now, total)`` is called as time advances.
+    The duration is ``duration``, else the scenario's, else the spec's natural one.
+    """
+    duration = duration or (scenario.duration if scenario is not None else None) or natural_duration(spec)
+    if world is None and (scenario is not None or frame_rate or progress is not None):
+        from fsmtool.sim.world import World
+
+        world = World(scenario or Scenario(), model_name(spec), duration, frame_rate=frame_rate,
+                      progress=progress)
+    if world is not None and biped is None:
+        biped = getattr(world, "biped", None)
     biped = biped or load_bundled(model_name(spec))
     program = compile_program(spec)
-    options = RunOptions(duration=duration or natural_duration(spec), control_dt=control_dt,
-                         nthread=1, record=record, seed=seed)
+    options = RunOptions(duration=duration, control_dt=control_dt, nthread=1, record=record, seed=seed)
     batch = run_batch(program, BatchParams.repeat(program, 1), biped, options, world=world)
     result = batch.sims[0]
     metrics = {
@@ -65,8 +81,13 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
     }
     if isinstance(spec, Machine):
         metrics.pop("segments")
+    if scenario is not None:
+        from fsmtool.sim.world import survived
+
+        metrics["scenario"] = scenario.name
+        metrics["perturbations"] = survived(world.events[0], result.fall_time_s, result.duration_s)
     timeseries = {k: v[:, 0] for k, v in batch.timeseries.items()} if record else {}
-    return SimulationRun(_plain(metrics), program, biped, timeseries)
+    return SimulationRun(_plain(metrics), program, biped, timeseries, world)
 
 
 def _plain(value):

@@ -1,0 +1,209 @@
+"""The world of a scenario: terrain and balls added to the biped MJCF; pushes and throws applied."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.errors import ModelError
+from fsmtool.spec.scenario import BallSide, Scenario, TerrainKind
+
+START_X = -50.0  # [m] where the ground begins, well behind the biped
+RUN_OUT = 150.0  # [m] how far the last terrain piece reaches beyond the last feature
+THICKNESS = 2.0  # [m] of every terrain box: deeper than any step
+PARK_X = -40.0  # [m] balls wait on the ground here, out of the camera's sight, until thrown
+THROW_DISTANCE = 1.5  # [m] a ball starts this far from where it meets the torso
+GRAVITY = 9.81  # [m/s^2] the bundled model's
+CHECK_AFTER = 2.0  # [s] a perturbation is survived when the biped is still up this long after it
+# Balls touch the biped (contype 2, conaffinity 1) and the ground (contype 1, conaffinity 2): 3 & 3.
+BALL_CONTYPE = BALL_CONAFFINITY = 3
+
+
+@dataclass(frozen=True)
+class Piece:
+    """One straight piece of the ground profile, from (x0, z0) to (x1, z1)."""
+
+    x0: float
+    z0: float
+    x1: float
+    z1: float
+
+    @property
+    def angle(self) -> float:
+        return math.atan2(self.z1 - self.z0, self.x1 - self.x0)
+
+
+def ground_profile(scenario: Scenario) -> list[Piece]:
+    """The ground as straight pieces: level at z = 0 until the first feature, then each feature's change."""
+    pieces, x, z, slope = [], START_X, 0.0, 0.0
+    for feature in scenario.terrain:
+        end_z = z + (feature.x - x) * math.tan(slope)
+        if feature.x > x:
+            pieces.append(Piece(x, z, feature.x, end_z))
+        x, z = feature.x, end_z
+        if feature.kind is TerrainKind.STEP:
+            z += feature.height
+        else:
+            slope = feature.angle
+    end = max(x, 0.0) + RUN_OUT
+    pieces.append(Piece(x, z, end, z + (end - x) * math.tan(slope)))
+    return pieces
+
+
+def ground_height(pieces: list[Piece], x: float) -> float:
+    """[m] the ground's height at ``x`` (the higher side at a step)."""
+    for piece in pieces:
+        if piece.x0 <= x <= piece.x1:
+            return piece.z0 + (x - piece.x0) * math.tan(piece.angle)
+    return pieces[0].z0 if x < pieces[0].x0 else pieces[-1].z1
+
+
+def build_model(scenario: Scenario, mjcf_path: str):
+    """The compiled MjModel: the biped, its ground (floor or terrain boxes) and one free body per ball."""
+    import mujoco
+
+    spec = mujoco.MjSpec.from_file(str(mjcf_path))
+    world = spec.worldbody
+    if scenario.terrain:
+        floor = spec.geom("floor")
+        material = floor.material if floor is not None else ""
+        if floor is not None:
+            spec.delete(floor)
+        # in the world body, so that the contact sensors (body2="world") count the terrain as ground
+        for i, piece in enumerate(ground_profile(scenario)):
+            a = piece.angle
+            length = math.hypot(piece.x1 - piece.x0, piece.z1 - piece.z0)
+            normal = np.array([-math.sin(a), 0.0, math.cos(a)])
+            mid = np.array([(piece.x0 + piece.x1) / 2, 0.0, (piece.z0 + piece.z1) / 2])
+            world.add_geom(name=f"terrain_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                           size=[length / 2, 2.0, THICKNESS / 2], pos=mid - normal * THICKNESS / 2,
+                           quat=[math.cos(-a / 2), 0.0, math.sin(-a / 2), 0.0],
+                           contype=1, conaffinity=2, material=material, rgba=[1, 1, 1, 1])
+    park_z = ground_height(ground_profile(scenario), PARK_X)
+    for i, ball in enumerate(scenario.balls):
+        body = world.add_body(name=f"ball_{i}", pos=[PARK_X + 3 * i, 0.0, park_z + ball.radius])
+        body.add_freejoint(name=f"ball_{i}")
+        body.add_geom(name=f"ball_{i}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[ball.radius, 0, 0],
+                      mass=ball.mass, contype=BALL_CONTYPE, conaffinity=BALL_CONAFFINITY,
+                      rgba=[0.85, 0.2, 0.15, 1])
+    if scenario.friction is not None:
+        # MuJoCo takes the larger friction of two touching geoms: set every geom's
+        for geom in spec.geoms:
+            geom.friction = [scenario.friction, *list(geom.friction)[1:]]
+    return spec.compile()
+
+
+class World:
+    """A scenario in a batch run: the model to simulate and the perturbations applied at each control step.
+
+    The run loop calls ``start(sims, seed)`` once after reset and ``apply(sims, now, active)`` before every
+    control step. Every simulation of the batch gets the same perturbations; ``events[i]`` lists those that
+    simulation i received (while it was still up). With ``frame_rate``, the qpos of simulation 0 is kept at
+    that rate for rendering; ``progress(now, total)`` is called as simulated time advances.
+    """
+
+    def __init__(self, scenario: Scenario, model_name: str, duration: float, *,
+                 frame_rate: float | None = None, progress=None) -> None:
+        from fsmtool.sim.biped import bind_biped, bundled_model_path
+
+        self.scenario, self.duration = scenario, duration
+        self.pieces = ground_profile(scenario)
+        self.model = build_model(scenario, bundled_model_path(model_name))
+        self.biped = bind_biped(self.model, model_name)
+        self.frame_rate, self.progress = frame_rate, progress
+        self._pushes = self._push_table()
+        self._throws = sorted(((b.at - THROW_DISTANCE / b.speed, i) for i, b in enumerate(scenario.balls)))
+        self.frames: list[np.ndarray] = []
+        self.frame_times: list[float] = []
+
+    def _push_table(self) -> list[tuple[float, float, int, float, int]]:
+        """(start, end, body id, force, push index) of every push occurrence, by start."""
+        import mujoco
+
+        table = []
+        for index, push in enumerate(self.scenario.pushes):
+            body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, push.body)
+            if body < 0:
+                names = [self.model.body(b).name for b in range(1, self.model.nbody)]
+                raise ModelError(f"push {index + 1}: body {push.body!r} not in model; available: "
+                                 + ", ".join(names))
+            for start, force in push.times(self.duration):
+                table.append((start, start + push.duration, body, force, index))
+        return sorted(table)
+
+    def start(self, sims, seed: int) -> None:
+        self.qpos, self.qvel = sims.bind("qpos"), sims.bind("qvel")
+        self.xfrc = sims.bind("xfrc_applied")
+        self.xfrc[:] = 0.0
+        self.events: list[list[dict]] = [[] for _ in range(self.qpos.shape[0])]
+        self._next_push, self._on, self._next_throw = 0, [], 0
+        self._next_frame = 0.0
+        self._next_progress = 0.0
+
+    def apply(self, sims, now: float, active: np.ndarray) -> None:
+        eps = 1e-9
+        changed = False
+        if self._on and any(end <= now + eps for _, end, *_ in self._on):
+            self._on = [p for p in self._on if p[1] > now + eps]
+            changed = True
+        while self._next_push < len(self._pushes) and self._pushes[self._next_push][0] <= now + eps:
+            push = self._pushes[self._next_push]
+            self._on.append(push)
+            self._next_push += 1
+            changed = True
+            self._record(active, {"kind": "push", "index": push[4] + 1, "t": round(push[0], 6),
+                                  "force_n": push[3], "duration_s": round(push[1] - push[0], 6),
+                                  "body": self.model.body(push[2]).name})
+        if changed:
+            self.xfrc[:] = 0.0
+            for _, _, body, force, _ in self._on:
+                self.xfrc[:, body, 0] += force
+        while self._next_throw < len(self._throws) and self._throws[self._next_throw][0] <= now + eps:
+            self._throw(self._throws[self._next_throw][1], active)
+            self._next_throw += 1
+        if self.frame_rate and now >= self._next_frame - eps:
+            self.frames.append(self.qpos[0].copy())
+            self.frame_times.append(now)
+            self._next_frame += 1.0 / self.frame_rate
+        if self.progress is not None and now >= self._next_progress:
+            self.progress(now, self.duration)
+            self._next_progress = now + 0.05
+
+    def _throw(self, index: int, active: np.ndarray) -> None:
+        """Place ball ``index`` and give it the velocity that meets the torso at the ball's time."""
+        ball = self.scenario.balls[index]
+        joint = self.model.joint(f"ball_{index}")
+        qa, da = int(joint.qposadr[0]), int(joint.dofadr[0])
+        flight = THROW_DISTANCE / ball.speed  # [s]
+        direction = -1.0 if ball.side is BallSide.FRONT else 1.0  # a ball from the front flies to -x
+        root_x, root_vx = self.biped.root_x, int(self.model.joint("root_x").dofadr[0])
+        for sim in np.flatnonzero(active):
+            meet_x = self.qpos[sim, root_x] + self.qvel[sim, root_vx] * flight
+            z = ground_height(self.pieces, meet_x) + ball.height
+            self.qpos[sim, qa:qa + 7] = [meet_x - direction * THROW_DISTANCE, 0.0, z, 1, 0, 0, 0]
+            # thrown slightly upwards so that gravity brings it back to `height` at the meeting point
+            self.qvel[sim, da:da + 6] = [direction * ball.speed, 0.0, GRAVITY * flight / 2, 0, 0, 0]
+        self._record(active, {"kind": "ball", "index": index + 1, "t": round(ball.at, 6),
+                              "mass_kg": ball.mass, "speed_mps": ball.speed, "height_m": ball.height,
+                              "from": ball.side.value})
+
+    def _record(self, active: np.ndarray, event: dict) -> None:
+        for sim in np.flatnonzero(active):
+            self.events[sim].append(dict(event))
+
+
+def survived(events: list[dict], fall_time: float | None, end_time: float) -> list[dict]:
+    """Each event with ``up_2s_later``: True, False, or None when the run ended before it could tell."""
+    out = []
+    for event in events:
+        check = event["t"] + CHECK_AFTER
+        if fall_time is not None and fall_time <= check:
+            up = False
+        elif check <= end_time + 1e-9:
+            up = True
+        else:
+            up = None
+        out.append({**event, "up_2s_later": up})
+    return out

@@ -1,0 +1,99 @@
+"""A scenario as frozen data: the world a machine runs in (terrain, friction) and what happens to it."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+from fsmtool.spec.source import SourceMap
+
+
+class TerrainKind(enum.Enum):
+    """What a terrain feature changes from its ``x`` onward."""
+
+    STEP = "step"  # the ground rises (height > 0) or drops (height < 0) at x
+    SLOPE = "slope"  # the ground tilts to ``degrees`` (uphill > 0) at x; 0 returns to level
+
+
+class BallSide(enum.Enum):
+    """Where a ball comes from, seen by the biped walking towards +x."""
+
+    FRONT = "front"  # thrown backwards, against the walking direction
+    BACK = "back"  # thrown forwards, from behind
+
+
+@dataclass(frozen=True)
+class Push:
+    """A horizontal force on a body for ``duration``, at ``at`` and, with ``every``, repeatedly."""
+
+    at: float  # [s] first push
+    force: float  # [N] along +x (forward); negative pushes backwards
+    duration: float = 0.1  # [s]
+    body: str = "torso"
+    every: float | None = None  # [s] period of the repeats; None: once
+    until: float | None = None  # [s] no repeat starts after this; None: to the end of the run
+    alternate: bool = False  # flip the force's sign on every repeat
+
+    def times(self, end: float) -> list[tuple[float, float]]:
+        """(start [s], force [N]) of every occurrence that starts before ``end``."""
+        last = end if self.until is None else min(end, self.until)
+        if self.every is None:
+            return [(self.at, self.force)] if self.at < end else []
+        out, k = [], 0
+        while (start := self.at + k * self.every) < last - 1e-12:
+            sign = -1.0 if self.alternate and k % 2 else 1.0
+            out.append((start, sign * self.force))
+            k += 1
+        return out
+
+
+@dataclass(frozen=True)
+class Ball:
+    """A solid ball thrown horizontally at the biped; it hits through contact, then falls and rolls."""
+
+    at: float  # [s] when it reaches the biped
+    mass: float = 3.0  # [kg]
+    speed: float = 8.0  # [m/s] horizontal speed at impact
+    height: float = 1.2  # [m] above the ground under the biped at impact
+    side: BallSide = BallSide.FRONT
+    radius: float = 0.1  # [m]
+
+
+@dataclass(frozen=True)
+class Terrain:
+    """One change of the ground profile at ``x`` (the biped starts at x = 0 on level ground, z = 0)."""
+
+    kind: TerrainKind
+    x: float  # [m] where the change begins
+    height: float = 0.0  # [m] step only: rise (> 0) or drop (< 0)
+    degrees: float = 0.0  # [deg] slope only: ground angle from x on, uphill towards +x > 0
+
+    @property
+    def angle(self) -> float:
+        """[rad] the slope angle."""
+        return math.radians(self.degrees)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Terrain, friction and perturbations for one run; an empty Scenario is level ground, no pushes."""
+
+    name: str = "flat"
+    description: str = ""
+    duration: float | None = None  # [s] None: the machine's natural duration (or --duration)
+    friction: float | None = None  # [-] sliding friction of every geom; None: the model's own
+    pushes: tuple[Push, ...] = ()
+    balls: tuple[Ball, ...] = ()
+    terrain: tuple[Terrain, ...] = ()
+    version: int = 1
+    source: SourceMap = SourceMap()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "pushes", tuple(self.pushes))
+        object.__setattr__(self, "balls", tuple(self.balls))
+        object.__setattr__(self, "terrain", tuple(sorted(self.terrain, key=lambda t: t.x)))
+
+    @property
+    def is_flat(self) -> bool:
+        return not self.terrain
