@@ -162,3 +162,12 @@ def test_read_yaml_refuses_utf16_and_accepts_a_utf8_bom(tmp_path):
 def test_read_yaml_reports_a_missing_file(tmp_path):
     data, _, findings = read_yaml(tmp_path / "nope.yaml")
     assert data is None and findings[0].rule == "io.read"
+
+
+def test_read_yaml_refuses_a_huge_file(tmp_path):
+    from fsmtool.load.scalars import MAX_BYTES
+
+    path = tmp_path / "huge.yaml"
+    path.write_bytes(b"# " + b"x" * MAX_BYTES + b"\n")
+    data, _, findings = read_yaml(path)
+    assert data is None and [f.rule for f in findings] == ["yaml.too-large"]

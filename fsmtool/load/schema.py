@@ -11,7 +11,7 @@ from importlib import resources
 
 from fsmtool.check.finding import Finding, Location, error
 from fsmtool.errors import FsmtoolError
-from fsmtool.load.yamlsafe import escape_pointer
+from fsmtool.load.scalars import escape_pointer
 from fsmtool.spec.source import SourceMap
 
 _TYPE_NAMES = {

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -11,55 +10,15 @@ import yaml
 from yaml import events
 
 from fsmtool.check.finding import Finding, Location, error
+from fsmtool.load.scalars import decode, escape_pointer, resolve_plain
 from fsmtool.spec.source import Position, SourceMap
 
 # Limits that keep a hostile file cheap: an alias bomb expands to millions of nodes from a few lines.
 MAX_NODES = 10_000  # nodes after alias expansion
 MAX_DEPTH = 64  # nesting of mappings and lists
-MAX_BYTES = 1_000_000  # a machine file is a few kilobytes
-
-# YAML 1.2 core schema, on plain (unquoted) scalars only. Unlike PyYAML's YAML 1.1 resolver, `on`, `no`,
-# `y` stay strings and `1:30` is no sexagesimal number; a name or a duration never silently changes type.
-_NULL = re.compile(r"^(?:~|null|Null|NULL|)$")
-_TRUE = re.compile(r"^(?:true|True|TRUE)$")
-_FALSE = re.compile(r"^(?:false|False|FALSE)$")
-_INT = re.compile(r"^[-+]?[0-9]+$")
-_INT_OCT = re.compile(r"^0o[0-7]+$")
-_INT_HEX = re.compile(r"^0x[0-9a-fA-F]+$")
-_FLOAT = re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?$")
-_INF = re.compile(r"^[-+]?\.(?:inf|Inf|INF)$")
-_NAN = re.compile(r"^\.(?:nan|NaN|NAN)$")
 
 _CORE = "tag:yaml.org,2002:"
 _ALLOWED_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null", "seq", "map")}
-
-
-def resolve_plain(text: str):
-    """The value of a plain scalar under the YAML 1.2 core schema (anything else is a string)."""
-    if _NULL.match(text):
-        return None
-    if _TRUE.match(text):
-        return True
-    if _FALSE.match(text):
-        return False
-    if _INT.match(text):
-        return int(text, 10)
-    if _INT_OCT.match(text):
-        return int(text[2:], 8)
-    if _INT_HEX.match(text):
-        return int(text[2:], 16)
-    if _FLOAT.match(text):
-        return float(text)
-    if _INF.match(text):
-        return float("-inf") if text.startswith("-") else float("inf")
-    if _NAN.match(text):
-        return float("nan")
-    return text
-
-
-def escape_pointer(key: str) -> str:
-    """One JSON-pointer segment (RFC 6901)."""
-    return key.replace("~", "~0").replace("/", "~1")
 
 
 class _Stop(Exception):
@@ -285,24 +244,6 @@ class _Builder:
 def _text_position(text: str, index: int) -> Position:
     line = text.count("\n", 0, index) + 1
     return Position(line, index - (text.rfind("\n", 0, index) + 1) + 1)
-
-
-def decode(raw: bytes, file: str) -> tuple[str | None, list[Finding]]:
-    """UTF-8 text of a file (a BOM is dropped), or a finding saying why it is not."""
-    if raw.startswith((b"\xff\xfe", b"\xfe\xff")) or raw[:4] in (b"\x00\x00\xfe\xff", b"\xff\xfe\x00\x00"):
-        return None, [error("the file is UTF-16 or UTF-32; fsmtool reads UTF-8 only", "yaml.encoding",
-                            Location(file, 1, 1, ""))]
-    if len(raw) > MAX_BYTES:
-        return None, [error(f"the file is {len(raw)} bytes; more than {MAX_BYTES} is refused",
-                            "yaml.too-large", Location(file, 1, 1, ""))]
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (raw.rfind(b"\n", 0, exc.start) + 1) + 1
-        return None, [error(f"not valid UTF-8: byte 0x{raw[exc.start]:02x}; fsmtool reads UTF-8 only",
-                            "yaml.encoding", Location(file, line, column, ""))]
-    return text.removeprefix("\ufeff"), []
 
 
 def parse_yaml(text: str, file: str = "<string>") -> tuple[object, SourceMap, list[Finding]]:
