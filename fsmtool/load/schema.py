@@ -171,7 +171,10 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         expected = " or ".join(_TYPE_NAMES.get(t, t) for t in types)
         if not path and "title" in err.schema:
             expected += f" ({err.schema['title']})"
-        return [error(f"{what}: expected {expected}, got {show(err.instance)}", "schema.type", at)]
+        hint = ""
+        if "string" in types and isinstance(err.instance, (bool, int, float)):
+            hint = "; quote it to make it a string"
+        return [error(f"{what}: expected {expected}, got {show(err.instance)}{hint}", "schema.type", at)]
     if kind in ("enum", "const"):
         choices = err.validator_value if kind == "enum" else [err.validator_value]
         listed = str(choices[0]) if len(choices) == 1 else "one of: " + ", ".join(str(c) for c in choices)
