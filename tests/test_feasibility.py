@@ -1,0 +1,170 @@
+"""Feasibility checks: broken machines are caught with the constraint and numbers, sound ones pass."""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("casadi")
+
+from feasibility_machines import GAINS, simbicon_walk, stand  # noqa: E402
+
+from fsmtool.check.feasibility import check_machine_feasibility, check_switch  # noqa: E402
+from fsmtool.check.finding import Severity  # noqa: E402
+from fsmtool.cli.main import main  # noqa: E402
+from fsmtool.spec.machine import Exit, Machine, Stance, State  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+CORPUS = sorted((Path(__file__).resolve().parent / "corpus" / "feasibility").glob("*.yaml"))
+SHIPPED = sorted((ROOT / "machines").glob("*.yaml"))
+UPDATE = os.environ.get("FSMTOOL_UPDATE_GOLDEN") == "1"  # rewrite the .expected files, then review
+
+
+def _rules(findings) -> list[str]:
+    return [f.rule for f in findings]
+
+
+def _flick(duration: float, **machine) -> Machine:
+    """The swing ankle turns 1.5 rad in ``duration``: bound by the ankle's velocity limit."""
+    raise_ = {"swing_hip": 0.3, "swing_knee": -1.0, "swing_ankle": -0.7, "stance_knee": -0.05}
+    states = (State("raise", 1.0, Exit.TIMEOUT, Stance.LEFT, raise_),
+              State("flick", duration, Exit.TIMEOUT, Stance.LEFT, {**raise_, "swing_ankle": 0.8}))
+    return Machine("flick", states, GAINS, **machine)
+
+
+def _errors(machine) -> list:
+    """The error findings (the PD view may add warnings about the same states)."""
+    return [f for f in check_machine_feasibility(machine) if f.severity is Severity.ERROR]
+
+
+def _needed(finding) -> float:
+    return float(re.search(r"needs at least ([0-9.]+) s", finding.message).group(1))
+
+
+def test_corpus_is_there():
+    assert {p.stem for p in CORPUS} >= {"too_fast_velocity", "too_fast_torque", "swing_foot_through_floor",
+                                        "stand_falls_forward"}
+
+
+@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
+def test_corpus_gives_golden_findings(path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    rc = main(["validate", str(path.relative_to(ROOT))])
+    out, err = capsys.readouterr()
+    golden = path.with_suffix(".expected")
+    if UPDATE:
+        golden.write_text(out, encoding="utf-8")
+    assert err == ""
+    assert out == golden.read_text(encoding="utf-8")
+    lines = out.splitlines()[:-1]
+    assert lines and all(re.search(r":\d+:\d+: (error|warning): state '[^']+'.* \[feasibility\.[a-z-]+\]$", x)
+                         for x in lines)
+    assert rc == (1 if " error: " in out else 0)
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
+def test_shipped_machine_is_feasible(path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    rc = main(["validate", str(path.relative_to(ROOT))])
+    out, _ = capsys.readouterr()
+    assert rc == 0 and "0 errors, 0 warnings" in out, out
+
+
+def test_published_simbicon_walk_is_feasible():
+    assert check_machine_feasibility(simbicon_walk()) == []
+
+
+def test_shortest_duration_is_the_threshold():
+    """The time a finding says is needed is what the check itself accepts: a bit more passes, less fails."""
+    (finding,) = _errors(_flick(0.05))
+    assert finding.rule == "feasibility.transition-too-fast"
+    assert "state 'flick': transition from 'raise'" in finding.message
+    assert "ankle_r velocity limit 12 rad/s" in finding.message and "has 0.05 s" in finding.message
+    needed = _needed(finding)
+    assert 1.5 / 12 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
+    assert _errors(_flick(needed * 1.03)) == []
+    assert _rules(_errors(_flick(needed * 0.9))) == ["feasibility.transition-too-fast"]
+
+
+def test_velocity_limit_override_changes_the_answer():
+    (default,) = _errors(_flick(0.1))
+    assert _errors(_flick(0.1, limits={"velocity_limit": 30.0})) == []
+    (slow,) = _errors(_flick(0.1, limits={"velocity_limit": {"ankle": 6.0}}))
+    assert "ankle_r velocity limit 6 rad/s" in slow.message
+    assert _needed(slow) > _needed(default) >= 1.5 / 12
+
+
+BAD_LIMITS = [({"velocity_limit": -1}, "/feasibility/velocity_limit"),
+              ({"velocity_limit": {"elbow": 3}}, "/feasibility/velocity_limit/elbow"),
+              ({"ground_clearance": 0.1}, "/feasibility/ground_clearance")]
+
+
+@pytest.mark.parametrize("limits, pointer", BAD_LIMITS)
+def test_bad_limits_are_findings(limits, pointer):
+    (finding,) = check_machine_feasibility(_flick(1.0, limits=limits))
+    assert finding.rule == "feasibility.bad-limit" and finding.location.json_path == pointer
+
+
+def test_torque_bound_transition_names_the_motor():
+    walk = simbicon_walk()
+    fast = replace(walk, states=(replace(walk.states[0], duration=0.08), walk.states[1]))
+    (finding,) = check_machine_feasibility(fast)
+    assert finding.rule == "feasibility.transition-too-fast"
+    assert re.search(r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.2\d+ s "
+                     r"\((hip|knee)_[lr] torque limit 500 N m\), has 0\.08 s", finding.message)
+    assert finding.location.json_path == "/states/0/duration"
+
+
+def test_swing_foot_below_ground_and_its_tolerance():
+    walk = simbicon_walk()
+    sunk = {**walk.states[1].targets, "stance_knee": -0.6}
+    broken = replace(walk, states=(walk.states[0], replace(walk.states[1], targets=sunk)))
+    findings = check_machine_feasibility(broken)
+    assert _rules(findings) == ["feasibility.swing-foot-below-ground"]
+    assert re.search(r"state 'contact': key pose puts the swing foot \(foot_r\) 0\.0\d\d m below the ground",
+                     findings[0].message)
+    depth = float(re.search(r"foot_r\) ([0-9.]+) m", findings[0].message).group(1))
+    lenient = replace(broken, limits={"ground_tolerance": depth + 0.01})
+    assert check_machine_feasibility(lenient) == []
+
+
+@pytest.mark.parametrize("targets, side", [({"stance_ankle": 0.3}, "forward"), ({"torso": -1.3}, "forward"),
+                                           ({"stance_knee": -1.5}, "backward")])
+def test_held_pose_outside_support_falls(targets, side):
+    (finding,) = check_machine_feasibility(stand(**targets))
+    assert finding.rule == "feasibility.com-outside-support" and finding.severity is Severity.ERROR
+    assert finding.message.startswith("state 'stand': held pose puts the centre of mass")
+    assert finding.message.endswith(f"the pose falls {side}")
+
+
+def test_upright_stand_is_balanced():
+    assert check_machine_feasibility(stand(stance_ankle=0.05)) == []
+
+
+def test_pd_view_warns_of_a_soft_servo():
+    back = {"swing_hip": -0.3, "swing_knee": -0.3, "stance_knee": -0.05}
+    states = (State("back", 1.0, Exit.TIMEOUT, Stance.LEFT, back),
+              State("swing", 0.3, Exit.TIMEOUT, Stance.LEFT, {**back, "swing_hip": 0.6}))
+    soft = Machine("soft", states, {**GAINS, "hip": GAINS["hip"].__class__(60, 10)})
+    findings = check_machine_feasibility(soft)
+    assert _rules(findings) == ["feasibility.pd-settling"]
+    assert findings[0].severity is Severity.WARNING and "swing_hip (hip_r)" in findings[0].message
+    assert check_machine_feasibility(replace(soft, gains=GAINS)) == []
+
+
+def test_switch_from_stand_into_walk():
+    walk = simbicon_walk()
+    assert check_switch(stand(stance_ankle=0.05), walk) == []
+    rushed = replace(walk, states=(replace(walk.states[0], duration=0.03), walk.states[1]))
+    (finding,) = check_switch(stand(stance_ankle=0.05), rushed)
+    assert finding.message.startswith("switch to 'simbicon_walk': state 'swing': transition from 'stand' "
+                                      "state 'stand' needs at least")
+
+
+def test_library_prints_nothing(capsys):
+    check_machine_feasibility(_flick(0.05))
+    assert capsys.readouterr() == ("", "")
