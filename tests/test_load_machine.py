@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 
 from fsmtool.errors import MachineError
-from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine, load_schema
+from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine, load_schema, read_yaml
+from fsmtool.load.kinds import kind_of
 from fsmtool.spec import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Stance
 from fsmtool.spec.source import SourceMap
 
@@ -108,7 +109,12 @@ def _without_source(machine):
     return dataclasses.replace(machine, source=SourceMap())
 
 
-@pytest.mark.parametrize("path", sorted((CORPUS / "valid").glob("*.yaml")), ids=lambda p: p.stem)
+# Shipped machine files (composites in the same folder have their own tests).
+SHIPPED = [p for p in sorted((CORPUS.parent.parent / "machines").glob("*.yaml"))
+           if kind_of(read_yaml(p)[0]) == "machine"]
+
+
+@pytest.mark.parametrize("path", sorted((CORPUS / "valid").glob("*.yaml")) + SHIPPED, ids=lambda p: p.stem)
 def test_dump_load_round_trip(path, tmp_path):
     first = load_machine(path)
     text = dump_machine(first)
