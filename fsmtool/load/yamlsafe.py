@@ -57,8 +57,8 @@ class _Builder:
         self.keys: dict[str, Position] = {}
         self.values: dict[str, Position] = {}
         self.stack: list[_Frame] = []
-        self.anchors: dict[str, tuple] = {}  # name -> (value, size, pointer); None value while open
-        self.open_anchors: set[str] = set()
+        self.anchors: dict[str, tuple] = {}  # name -> (value, node count, pointer of its definition)
+        self.open_anchors: set[str] = set()  # anchors of containers still being read (recursion)
         self.nodes = 0
         self.documents = 0
         self.root = None
