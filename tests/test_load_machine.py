@@ -199,3 +199,12 @@ def test_models_helpers():
     assert "root_x" not in limits
     with pytest.raises(ModelError, match="available: biped2d"):
         model_path("biped3d")
+
+
+def test_format_reference_documents_every_key():
+    docs = (CORPUS.parent.parent / "docs" / "format.md").read_text(encoding="utf-8")
+    schema = load_schema("machine")
+    keys = set(schema["properties"]) | set(schema["definitions"]["state"]["properties"])
+    keys |= set(GAIN_KEYS) | set(ROLES) | {"kp", "kd", "cd", "cv"}
+    missing = sorted(k for k in keys if f"`{k}`" not in docs)
+    assert not missing, f"docs/format.md does not mention {missing}"
