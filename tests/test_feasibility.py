@@ -16,7 +16,7 @@ from feasibility_machines import GAINS, simbicon_walk, stand  # noqa: E402
 from fsmtool.check.feasibility import check_machine_feasibility, check_switch  # noqa: E402
 from fsmtool.check.finding import Severity  # noqa: E402
 from fsmtool.cli.main import main  # noqa: E402
-from fsmtool.spec.machine import Exit, Machine, Stance, State  # noqa: E402
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = sorted((Path(__file__).resolve().parent / "corpus" / "feasibility").glob("*.yaml"))
@@ -168,3 +168,14 @@ def test_switch_from_stand_into_walk():
 def test_library_prints_nothing(capsys):
     check_machine_feasibility(_flick(0.05))
     assert capsys.readouterr() == ("", "")
+
+
+def test_linear_interpolation_moves_within_the_earlier_state():
+    """`linear` blends from pose i to pose j across state i: state i's duration bounds that motion."""
+    hold = _errors(_flick(1.0))
+    assert hold == []
+    linear = replace(_flick(1.0), interpolation=Interpolation.LINEAR,
+                     states=(replace(_flick(1.0).states[0], duration=0.05), _flick(1.0).states[1]))
+    (finding,) = _errors(linear)
+    assert finding.message.startswith("state 'raise': blend to 'flick' needs at least 0.1")
+    assert finding.location.json_path == "/states/0/duration"

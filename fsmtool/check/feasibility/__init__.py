@@ -73,7 +73,7 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     for name in names:
         i = before.state_index(name)
         src = Phase(i, before.states[i], before.states[i].stance)
-        for finding in check_transition(engine, target, src, dst, limits, pointer):
+        for finding in check_transition(engine, target, src, dst, limits, pointer, switch=True):
             origin = f"from {before.name!r} state {src.label}"
             message = finding.message.replace(f"from {src.label}", origin, 1)
             out.append(Finding(finding.severity, f"switch to {after.name!r}: {message}", finding.rule,

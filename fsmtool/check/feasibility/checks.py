@@ -6,9 +6,9 @@ import numpy as np
 
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.limits import Limits
-from fsmtool.check.feasibility.poses import SIDE, Phase, available_time, joint_pose
+from fsmtool.check.feasibility.poses import SIDE, Phase, available_time, joint_pose, transition_time
 from fsmtool.check.finding import Finding, error, locate, warning
-from fsmtool.spec.machine import Machine, Stance
+from fsmtool.spec.machine import Interpolation, Machine, Stance
 
 _SLACK = 1e-3  # relative slack on the duration: IPOPT's tolerance, not a physical margin
 
@@ -40,8 +40,11 @@ def _describe(engine, mode: str, binding, limits_v: np.ndarray) -> str:
 
 
 def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: Limits,
-                     pointer: str | None = None) -> list[Finding]:
-    """Is there a rest-to-rest trajectory from ``src``'s key pose to ``dst``'s in ``dst``'s duration?"""
+                     pointer: str | None = None, switch: bool = False) -> list[Finding]:
+    """Is there a rest-to-rest trajectory from ``src``'s key pose to ``dst``'s in the time it is given?
+
+    The time is transition_time's; at a ``switch`` between machines, always ``dst``'s duration.
+    """
     mode = transition_mode(src.stance, dst.stance)
     planted = engine.planted(mode)
     start = engine.reduced(joint_pose(src.state, src.stance), mode)
@@ -50,7 +53,8 @@ def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: L
     velocity = np.array([limits.velocity_of(name) for name in planted.names])
     if np.max(np.abs(end - start)) < 1e-6:
         return []
-    duration = available_time(dst.state)
+    blend = machine.interpolation == Interpolation.LINEAR and not switch
+    duration = available_time(dst.state) if switch else transition_time(machine, src, dst)
     floor = -limits.ground_tolerance
     if mode != BOTH:  # a pose already below the floor is reported by the static check, not here
         heights = [float(np.min(np.array(planted.swing_sole(x))[1])) for x in (start, end)]
@@ -61,8 +65,10 @@ def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: L
     result = nlp.solve(start, end, velocity, floor, t_lower, guess)
     if not result.solved:
         result = nlp.solve(start, end, velocity, floor, t_lower, 2 * guess + 0.2)
-    location = locate(machine.source, pointer or f"/states/{dst.index}/duration")
-    name = f"state {dst.label}: transition from {src.label}"
+    bound = src if blend else dst  # the state whose duration is too short
+    location = locate(machine.source, pointer or f"/states/{bound.index}/duration")
+    name = (f"state {src.label}: blend to {dst.label}" if blend
+            else f"state {dst.label}: transition from {src.label}")
     if not result.solved:
         if t_lower > duration * (1 + _SLACK):
             k = int(np.argmax(np.abs(end - start) / velocity))

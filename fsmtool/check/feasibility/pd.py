@@ -8,7 +8,7 @@ from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.poses import Phase, available_time, joint_pose
 from fsmtool.check.feasibility.static import pose_mode
 from fsmtool.check.finding import Finding, locate, warning
-from fsmtool.spec.machine import Machine
+from fsmtool.spec.machine import Interpolation, Machine
 
 MIN_STEP = 0.05  # [rad] smaller steps are not worth a warning
 REACH = 0.9  # share of the step that counts as "reached"
@@ -40,8 +40,8 @@ def check_pd(engine, machine: Machine, src: Phase, dst: Phase) -> list[Finding]:
     one-joint PD response says nothing useful about them.
     """
     horizon = available_time(dst.state)
-    if not np.isfinite(horizon):
-        return []
+    if not np.isfinite(horizon) or machine.interpolation == Interpolation.LINEAR:
+        return []  # a held pose has all the time; a blended target is a ramp, not a step
     mode = pose_mode(dst.stance)
     planted = engine.planted(mode)
     before, after = joint_pose(src.state, src.stance), joint_pose(dst.state, dst.stance)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from fsmtool.spec.machine import Exit, Machine, Stance, State
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
 
 SIDE = {Stance.LEFT: "l", Stance.RIGHT: "r"}
 
@@ -65,9 +65,17 @@ def phases(machine: Machine) -> list[tuple[Phase, Phase]]:
 
 
 def available_time(state: State) -> float:
-    """[s] the time a state gives its PD controllers to reach its key pose (inf for a held pose).
-
-    The motion from pose i to pose j happens while state j is active, so state j's duration bounds it;
-    a swing_contact state may end earlier at touch-down, but never later than its duration.
-    """
+    """[s] how long a state lasts at most (inf for a held pose)."""
     return float("inf") if state.exit == Exit.NEVER else float(state.duration)
+
+
+def transition_time(machine: Machine, src: Phase, dst: Phase) -> float:
+    """[s] the time the controllers have to move the body from ``src``'s key pose to ``dst``'s.
+
+    ``hold``: state j's targets are pose j from its start, so the motion happens while j is active and
+    j's duration bounds it. ``linear``: state i blends its targets from pose i to pose j across its own
+    duration, so i's duration does. A swing_contact state may end earlier at touch-down, never later.
+    """
+    if machine.interpolation == Interpolation.LINEAR:
+        return available_time(src.state)
+    return available_time(dst.state)
