@@ -43,6 +43,11 @@ def test_held_state_ignores_a_missing_duration():
     assert _rules(_m(State("a", math.inf, Exit.NEVER))) == []
 
 
+def test_held_state_with_a_duration_gets_a_warning():
+    findings = check_machine(_m(State("a", 5.0, Exit.NEVER)))
+    assert [(f.severity.value, f.rule) for f in findings] == [("warning", "semantics.duration")]
+
+
 def test_gains_must_be_finite_and_non_negative():
     gains = dict(GAINS, knee=Gains(-1.0, 30.0), ankle=Gains(300.0, math.inf))
     m = _m(State("a", 0.3, gains={"hip": Gains(math.nan, 1.0)}), gains=gains)
