@@ -111,6 +111,7 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
         interpolation=Interpolation(data.get("interpolation", "hold")),
         balance=balance,
         initial=data.get("initial"),
+        limits=data.get("feasibility") or {},
         source=source if source is not None else SourceMap(),
     )
 
@@ -161,8 +162,9 @@ def _scalar(value) -> str:
     return json.dumps(value, ensure_ascii=False)  # a JSON string is a YAML double-quoted scalar
 
 
-def _flow(mapping: dict) -> str:
-    return "{" + ", ".join(f"{k}: {_scalar(v)}" for k, v in mapping.items()) + "}"
+def _flow(mapping) -> str:
+    items = (f"{k}: {_flow(v) if isinstance(v, dict) else _scalar(v)}" for k, v in mapping.items())
+    return "{" + ", ".join(items) + "}"
 
 
 def _gain_lines(gains, indent: str) -> list[str]:
@@ -184,6 +186,8 @@ def dump_machine(machine: Machine) -> str:
     ]
     if machine.initial is not None:
         lines.append("initial: " + _scalar(machine.initial))
+    if machine.limits:
+        lines.append("feasibility: " + _flow(dict(machine.limits)))
     if machine.gains:
         lines += ["gains:"] + _gain_lines(machine.gains, "  ")
     lines.append("states:")

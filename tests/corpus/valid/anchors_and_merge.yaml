@@ -10,6 +10,7 @@ gains:
 symmetric: true
 interpolation: linear
 initial: push
+feasibility: {velocity_limit: {knee: 15, hip: 10}, ground_tolerance: 0.02}
 states:
   - &step
     name: lift
