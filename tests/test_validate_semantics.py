@@ -43,9 +43,8 @@ def test_held_state_ignores_a_missing_duration():
     assert _rules(_m(State("a", math.inf, Exit.NEVER))) == []
 
 
-def test_held_state_with_a_duration_gets_a_warning():
-    findings = check_machine(_m(State("a", 5.0, Exit.NEVER)))
-    assert [(f.severity.value, f.rule) for f in findings] == [("warning", "semantics.duration")]
+def test_held_state_may_keep_a_duration():
+    assert _rules(_m(State("a", 5.0, Exit.NEVER))) == []
 
 
 def test_gains_must_be_finite_and_non_negative():

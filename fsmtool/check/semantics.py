@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 import math
 
-from fsmtool.check.finding import Finding, error, locate, warning
+from fsmtool.check.finding import Finding, error, locate
 from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
 
 # The torso target is a world-frame pitch with no joint of its own; beyond this the biped is falling.
@@ -102,11 +102,7 @@ def _check_durations(machine: Machine) -> list[Finding]:
     out = []
     for i, state in enumerate(machine.states):
         if state.exit is Exit.NEVER and state.duration > 0:
-            if math.isfinite(state.duration):  # an author may expect the pose to end after it
-                out.append(warning(f"the duration of state '{state.name}' is ignored: exit 'never' holds "
-                                   "the pose for ever", "semantics.duration",
-                                   _at(machine, f"/states/{i}/duration")))
-            continue
+            continue  # a held pose: its duration is not used
         pointer = f"/states/{i}/duration"
         if 0 < state.duration < math.inf:
             continue
