@@ -1,4 +1,4 @@
-"""``fsmtool simulate``: run a machine or composite headless, write metrics.json, print a summary."""
+"""``fsmtool simulate``: run a machine headless (in a scenario), write metrics.json and the report."""
 
 from __future__ import annotations
 
@@ -7,6 +7,8 @@ import math
 from pathlib import Path
 
 from fsmtool.errors import UsageError
+
+VIDEO_FPS = 30  # [1/s] frames kept for --video
 
 
 def _positive(text: str) -> float:
@@ -29,10 +31,26 @@ def add_parser(parser) -> None:
                         help="seed of everything random in the run (default 0)")
     parser.add_argument("--control-dt", metavar="S",
                         help="control period [s], a multiple of the physics timestep (default: every step)")
+    parser.add_argument("--scenario", metavar="FILE",
+                        help="scenario YAML: terrain, friction, pushes, balls (see docs/scenarios.md)")
+    parser.add_argument("--video", action="store_true",
+                        help="also render report.mp4 and report.gif offscreen (camera following the biped)")
+    parser.add_argument("--no-report", action="store_true",
+                        help="write metrics.json only: no time series, plots or report.html")
+    parser.add_argument("--progress", action="store_true",
+                        help="always draw the progress bar on stderr (default: on a terminal, after 2 s)")
 
 
 def run(args) -> int:
     from fsmtool.cli.outputs import prepare_dir, write_json
+    from fsmtool.cli.progress import ProgressBar
+
+    if args.video:
+        if args.no_report:
+            raise UsageError("--video makes a report; it cannot go with --no-report")
+        from fsmtool.report.video import choose_gl
+
+        choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
     from fsmtool.load import load_file
     from fsmtool.sim.simulate import simulate
 
@@ -42,17 +60,52 @@ def run(args) -> int:
     duration = _positive(args.duration) if args.duration is not None else None
     control_dt = _positive(args.control_dt) if args.control_dt is not None else None
     spec = load_file(path)
+    scenario = _scenario(args.scenario) if args.scenario is not None else None
+    if args.video:
+        from fsmtool.report.video import check_renderer
+
+        check_renderer()  # fail before a long run, not after it
     out = prepare_dir(args.out or Path("runs") / spec.name)
-    result = simulate(spec, duration=duration, control_dt=control_dt, seed=args.seed)
+    report = not args.no_report
+    bar = ProgressBar("simulating", always=args.progress)
+    try:
+        result = simulate(spec, duration=duration, control_dt=control_dt, seed=args.seed, scenario=scenario,
+                          record=report, frame_rate=VIDEO_FPS if args.video else None, progress=bar)
+        bar(result.metrics["duration_s"], result.metrics["duration_s"])
+    finally:
+        bar.close()
     write_json(out / "metrics.json", result.metrics)
+    if report:
+        from fsmtool.report.bundle import write_report
+
+        frames = ProgressBar("rendering", always=args.progress, unit="frames")
+        try:
+            write_report(result, out, video=args.video, progress=frames)
+        finally:
+            frames.close()
     if args.json:
         print(json.dumps(result.metrics, indent=2))
     else:
-        print(summary(result.metrics, out))
+        print(summary(result.metrics, out, report))
     return 0
 
 
-def summary(metrics: dict, out: Path) -> str:
+def _scenario(text: str):
+    """The Scenario of file ``text``; UsageError when it is missing or another kind of file."""
+    from fsmtool.load import load_file
+    from fsmtool.spec.scenario import Scenario
+
+    path = Path(text)
+    if not path.is_file():
+        raise UsageError(f"no such scenario file: '{path}'")
+    spec = load_file(path)
+    if not isinstance(spec, Scenario):
+        raise UsageError(f"'{path}' is a {type(spec).__name__.lower()} file, not a scenario "
+                         "(a scenario starts with `kind: scenario`)")
+    return spec
+
+
+def summary(metrics: dict, out: Path, report: bool = False) -> str:
     """A few human lines: did it stand, how far and fast, how it moved."""
     status = (f"FELL at {metrics['fall_time_s']:.2f} s ({metrics['fall_reason']})"
               if metrics["fell"] else "no fall")
@@ -67,5 +120,12 @@ def summary(metrics: dict, out: Path) -> str:
         lines.append(f"  {seg['t_start']:6.2f}-{seg['t_end']:6.2f} s  {seg['machine']:<12} "
                      f"{seg['distance_m']:6.2f} m  {seg['mean_speed_mps']:5.2f} m/s  "
                      f"flight {100 * seg['flight_fraction']:.0f}%")
+    for event in metrics.get("perturbations") or []:
+        up = {True: "up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[
+            event["up_2s_later"]]
+        what = f"push {event['force_n']:+.0f} N" if event["kind"] == "push" else f"ball {event['mass_kg']} kg"
+        lines.append(f"  {event['t']:6.2f} s  {what:<14} {up}")
     lines.append(f"  metrics: {out / 'metrics.json'}")
+    if report:
+        lines.append(f"  report: {out / 'report.html'}")
     return "\n".join(lines)

@@ -6,6 +6,7 @@ from fsmtool.check.finding import Finding, Location, Severity, error
 from fsmtool.errors import MachineError
 from fsmtool.load.composite import check_composite_data
 from fsmtool.load.machine import check_machine_data
+from fsmtool.load.scenario import check_scenario_data
 from fsmtool.load.schema import sort_findings, suggest
 from fsmtool.load.yamlsafe import read_yaml
 
@@ -13,6 +14,7 @@ from fsmtool.load.yamlsafe import read_yaml
 KINDS = {
     "machine": check_machine_data,
     "composite": check_composite_data,
+    "scenario": check_scenario_data,
 }
 DEFAULT_KIND = "machine"
 
