@@ -83,9 +83,9 @@ def test_shortest_duration_is_the_threshold():
     (finding,) = _errors(_flick(0.05))
     assert finding.rule == "feasibility.transition-too-fast"
     assert "state 'flick': transition from 'raise'" in finding.message
-    assert "ankle_r velocity limit 12 rad/s" in finding.message and "has 0.05 s" in finding.message
+    assert "ankle_r velocity limit 15 rad/s" in finding.message and "has 0.05 s" in finding.message
     needed = _needed(finding)
-    assert 1.5 / 12 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
+    assert 1.5 / 15 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
     assert _errors(_flick(needed * 1.03)) == []
     assert _rules(_errors(_flick(needed * 0.9))) == ["feasibility.transition-too-fast"]
 
@@ -95,7 +95,7 @@ def test_velocity_limit_override_changes_the_answer():
     assert _errors(_flick(0.1, limits={"velocity_limit": 30.0})) == []
     (slow,) = _errors(_flick(0.1, limits={"velocity_limit": {"ankle": 6.0}}))
     assert "ankle_r velocity limit 6 rad/s" in slow.message
-    assert _needed(slow) > _needed(default) >= 1.5 / 12
+    assert _needed(slow) > _needed(default) >= 1.5 / 15
 
 
 BAD_LIMITS = [({"velocity_limit": -1}, "/feasibility/velocity_limit"),
@@ -114,7 +114,7 @@ def test_torque_bound_transition_names_the_motor():
     fast = replace(walk, states=(replace(walk.states[0], duration=0.08), walk.states[1]))
     (finding,) = check_machine_feasibility(fast)
     assert finding.rule == "feasibility.transition-too-fast"
-    assert re.search(r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.2\d+ s "
+    assert re.search(r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.1\d+ s "
                      r"\((hip|knee)_[lr] torque limit 500 N m\), has 0\.08 s", finding.message)
     assert finding.location.json_path == "/states/0/duration"
 

@@ -10,7 +10,7 @@ from collections.abc import Iterable
 from fsmtool.check.finding import Finding, Severity, locate
 from fsmtool.spec.machine import Machine
 
-__all__ = ["check_machine_feasibility", "check_switch_poses", "check_switch"]
+__all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_switch", "check_switch_poses"]
 
 
 def check_machine_feasibility(machine: Machine) -> list[Finding]:
@@ -47,19 +47,20 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
 
 
 def check_switch(before: Machine, after: Machine, from_state: str | None = None,
-                 pointer: str | None = None, source=None) -> list[Finding]:
-    """Findings of switching from ``before`` (from ``from_state``, default every state) into ``after``.
+                 pointer: str | None = None, source=None, *, cycle_end: bool = False) -> list[Finding]:
+    """Findings of switching from ``before`` into ``after``'s initial state (played as written).
 
-    The motion goes from the old state's key pose to the key pose of ``after``'s initial state within
-    that state's duration. ``pointer`` and ``source`` (a composite's SourceMap) place the findings in the
-    composite file; by default they point at ``after``'s initial state.
+    From ``from_state`` (as written), else from every phase of ``before`` (mirrored ones too), or, with
+    ``cycle_end``, from the phases that complete its cycle. The motion goes from the old key pose to the
+    new one within the new state's duration. ``pointer`` and ``source`` (a composite's SourceMap) place
+    the findings in the composite file; by default they point at ``after``'s initial state.
     """
     from dataclasses import replace
 
     from fsmtool.check.feasibility.checks import check_transition
     from fsmtool.check.feasibility.engine import engine_for
     from fsmtool.check.feasibility.limits import limits_for
-    from fsmtool.check.feasibility.poses import Phase
+    from fsmtool.check.feasibility.poses import Phase, all_phases
 
     limits, findings = limits_for(after)
     if findings:
@@ -67,12 +68,14 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     engine = engine_for(after.model)
     j = after.state_index(after.initial_state)
     dst = Phase(j, after.states[j], after.states[j].stance)
-    names = [from_state] if from_state is not None else [s.name for s in before.states]
+    if from_state is not None:
+        i = before.state_index(from_state)
+        sources = [Phase(i, before.states[i], before.states[i].stance)]
+    else:
+        sources = [src for src, ends in all_phases(before) if ends or not cycle_end]
     target = after if source is None else replace(after, source=source)
     out = []
-    for name in names:
-        i = before.state_index(name)
-        src = Phase(i, before.states[i], before.states[i].stance)
+    for src in sources:
         for finding in check_transition(engine, target, src, dst, limits, pointer, switch=True):
             origin = f"from {before.name!r} state {src.label}"
             message = finding.message.replace(f"from {src.label}", origin, 1)
@@ -83,10 +86,17 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
 
 def check_switch_poses(switches: Iterable[tuple[Machine, Machine, str | None]], *, source=None,
                        pointers: Iterable[str] | None = None) -> list[Finding]:
-    """Findings of a composite's switches: each (machine before, machine after, state left or None)."""
+    """Findings of a list of switches: each (machine before, machine after, state left or None)."""
     switches = list(switches)
     pointers = list(pointers) if pointers is not None else [None] * len(switches)
     findings: list[Finding] = []
     for (before, after, from_state), pointer in zip(switches, pointers, strict=True):
         findings += check_switch(before, after, from_state, pointer, source)
     return findings
+
+
+def check_composite_feasibility(composite) -> list[Finding]:
+    """Every referenced machine's findings (in its own file) and those of each switch (in the composite)."""
+    from fsmtool.check.feasibility.composite import check_composite
+
+    return check_composite(composite)

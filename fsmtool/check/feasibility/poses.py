@@ -79,3 +79,19 @@ def transition_time(machine: Machine, src: Phase, dst: Phase) -> float:
     if machine.interpolation == Interpolation.LINEAR:
         return available_time(src.state)
     return available_time(dst.state)
+
+
+def all_phases(machine: Machine) -> list[tuple[Phase, bool]]:
+    """Every phase of a full cycle (mirrored ones too) and whether leaving it completes the cycle.
+
+    As the interpreter plays it: the cycle completes when the successor is the initial state as written.
+    """
+    initial = machine.state_index(machine.initial_state)
+    out = []
+    for mirrored in (False, True) if machine.symmetric else (False,):
+        for i, state in enumerate(machine.states):
+            j = machine.successor_index(i)
+            next_mirrored = (not mirrored) if (machine.symmetric and j <= i) else mirrored
+            stance = state.stance.mirrored() if mirrored else state.stance
+            out.append((Phase(i, state, stance), j == initial and not next_mirrored))
+    return out

@@ -1,4 +1,9 @@
-"""The transition NLP: the shortest rest-to-rest joint trajectory between two key poses, by IPOPT."""
+"""The transition NLP: the shortest joint trajectory from one key pose to the next, by IPOPT.
+
+The motion starts at rest (a PD servo that has settled on its key pose has no velocity left) and must
+pass through the next key pose by the end of the time it is given, at any speed within the velocity
+limits (the state may hand over before the body settles there).
+"""
 
 from __future__ import annotations
 
@@ -53,7 +58,7 @@ class TransitionNLP:
             dyn.append(q[:, k + 1] - (q[:, k] + h * v[:, k] + h * h / 2 * a[:, k]))
             dyn.append(v[:, k + 1] - (v[:, k] + h * a[:, k]))
         inverse = planted.inverse.map(knots)
-        last = planted.inverse(q[:, -1], v[:, -1], a[:, -1])  # the final pose, reached at rest
+        last = planted.inverse(q[:, -1], v[:, -1], a[:, -1])  # at the final pose, still accelerating
         tau = ca.horzcat(inverse(q[:, :knots], v[:, :knots], a), last)
         sole = []
         if planted.mode != BOTH:
@@ -76,7 +81,7 @@ class TransitionNLP:
         return t, q, v, a
 
     def solve(self, start, end, velocity, floor: float, t_lower: float, t_guess: float) -> TransitionResult:
-        """Shortest rest-to-rest motion start -> end within the limits; sole above ``floor`` [m]."""
+        """Shortest motion from rest at ``start`` through ``end`` within the limits; sole above ``floor`` [m]."""
         p, n, k = self.planted, self.n, self.knots
         start = np.clip(np.asarray(start, float), p.lower, p.upper)
         end = np.clip(np.asarray(end, float), p.lower, p.upper)
@@ -88,7 +93,7 @@ class TransitionNLP:
         ql[-1] = qu[-1] = end
         vl = np.tile(-velocity, (k + 1, 1))
         vu = np.tile(velocity, (k + 1, 1))
-        vl[0] = vu[0] = vl[-1] = vu[-1] = 0.0
+        vl[0] = vu[0] = 0.0  # start at rest; the end velocity is free within the limits
         lbx = np.concatenate([[t_lower], ql.ravel(), vl.ravel(), np.full(n * k, -big)])
         ubx = np.concatenate([[max(T_MAX, t_lower * 1.01)], qu.ravel(), vu.ravel(), np.full(n * k, big)])
         limit = np.where(np.isfinite(p.torque), p.torque, big)
@@ -120,7 +125,7 @@ class TransitionNLP:
         # Rank the active limits by the sensitivity of the shortest time to a relative change of each
         # limit (multiplier x limit), so that rad/s, N m and metres compare.
         weights = {
-            "velocity": lv[:, 1:-1].sum(axis=1) * velocity,  # endpoints are rest conditions
+            "velocity": lv[:, 1:].sum(axis=1) * velocity,  # the start is a rest condition
             "torque": tau_lam.sum(axis=1) * limit,
             "range": lq[:, 1:-1].sum(axis=1),  # per radian of range
         }
