@@ -81,7 +81,7 @@ class TransitionNLP:
         return t, q, v, a
 
     def solve(self, start, end, velocity, floor: float, t_lower: float, t_guess: float) -> TransitionResult:
-        """Shortest motion from rest at ``start`` through ``end`` within the limits; sole above ``floor`` [m]."""
+        """Shortest motion from rest at ``start`` through ``end`` in the limits; sole above ``floor`` [m]."""
         p, n, k = self.planted, self.n, self.knots
         start = np.clip(np.asarray(start, float), p.lower, p.upper)
         end = np.clip(np.asarray(end, float), p.lower, p.upper)
