@@ -179,3 +179,29 @@ def test_linear_interpolation_moves_within_the_earlier_state():
     (finding,) = _errors(linear)
     assert finding.message.startswith("state 'raise': blend to 'flick' needs at least 0.1")
     assert finding.location.json_path == "/states/0/duration"
+
+
+def test_composite_checks_its_switches(tmp_path):
+    """A composite that switches from a stand straight into a walk whose first state is far too short."""
+    from fsmtool.check.feasibility import check_composite_feasibility
+    from fsmtool.load import load_file
+
+    (tmp_path / "stand.yaml").write_text(
+        "version: 1\nname: stand\ngains: {torso: {kp: 1000, kd: 100}, hip: {kp: 300, kd: 30}, "
+        "knee: {kp: 300, kd: 30}, ankle: {kp: 1000, kd: 100}}\nstates:\n  - name: stand\n    exit: never\n"
+        "    stance: both\n    targets: {stance_ankle: 0.05}\n", encoding="utf-8")
+    (tmp_path / "kick.yaml").write_text(
+        "version: 1\nname: kick\ngains: {torso: {kp: 300, kd: 30}, hip: {kp: 300, kd: 30}, "
+        "knee: {kp: 300, kd: 30}, ankle: {kp: 300, kd: 30}}\nstates:\n  - name: kick\n    duration: 0.04\n"
+        "    stance: left\n    targets: {swing_hip: 1.0, swing_knee: -1.2, stance_ankle: 0.05}\n"
+        "  - name: back\n    duration: 1.0\n    stance: left\n    targets: {swing_hip: 0.3, swing_knee: -1.2, "
+        "stance_ankle: 0.05}\n", encoding="utf-8")
+    (tmp_path / "c.yaml").write_text(
+        "version: 1\nkind: composite\nname: c\nschedule:\n  - machine: stand.yaml\n    until: 1\n"
+        "  - machine: kick.yaml\n", encoding="utf-8")
+    composite = load_file(str(tmp_path / "c.yaml"))
+    switch = [f for f in check_composite_feasibility(composite) if f.message.startswith("switch")]
+    (finding,) = switch
+    assert finding.message.startswith("switch to 'kick': state 'kick': transition from 'stand' state 'stand' "
+                                      "needs at least")
+    assert finding.location.file.endswith("c.yaml") and finding.location.json_path == "/schedule/1/machine"

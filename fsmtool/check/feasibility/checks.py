@@ -63,8 +63,14 @@ def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: L
     nlp = engine.nlp(mode)
     guess = max(1.5 * t_lower, min(duration, 1.0))
     result = nlp.solve(start, end, velocity, floor, t_lower, guess)
-    if not result.solved:
-        result = nlp.solve(start, end, velocity, floor, t_lower, 2 * guess + 0.2)
+    # The problem is not convex: before calling a motion too slow (or giving up), start IPOPT elsewhere
+    # and keep the shortest answer, so that an error rests on more than one local optimum.
+    for retry in (1.5 * t_lower + 0.05, 2 * guess + 0.2):
+        if result.solved and result.min_time <= duration * (1 + _SLACK):
+            break
+        other = nlp.solve(start, end, velocity, floor, t_lower, retry)
+        if other.solved and (not result.solved or other.min_time < result.min_time):
+            result = other
     bound = src if blend else dst  # the state whose duration is too short
     location = locate(machine.source, pointer or f"/states/{bound.index}/duration")
     name = (f"state {src.label}: blend to {dst.label}" if blend
