@@ -24,9 +24,16 @@ def _machine_feasibility(machine) -> list[Finding]:
     return list(check_machine_feasibility(machine))
 
 
+def _composite_feasibility(composite) -> list[Finding]:
+    from fsmtool.check.feasibility import check_composite_feasibility
+
+    return list(check_composite_feasibility(composite))
+
+
 # Spec type name -> feasibility checker, run once a file has no error finding.
 FEASIBILITY = {
     "Machine": _machine_feasibility,
+    "Composite": _composite_feasibility,
 }
 
 
