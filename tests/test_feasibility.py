@@ -194,8 +194,8 @@ def test_composite_checks_its_switches(tmp_path):
         "version: 1\nname: kick\ngains: {torso: {kp: 300, kd: 30}, hip: {kp: 300, kd: 30}, "
         "knee: {kp: 300, kd: 30}, ankle: {kp: 300, kd: 30}}\nstates:\n  - name: kick\n    duration: 0.04\n"
         "    stance: left\n    targets: {swing_hip: 1.0, swing_knee: -1.2, stance_ankle: 0.05}\n"
-        "  - name: back\n    duration: 1.0\n    stance: left\n    targets: {swing_hip: 0.3, swing_knee: -1.2, "
-        "stance_ankle: 0.05}\n", encoding="utf-8")
+        "  - name: back\n    duration: 1.0\n    stance: left\n"
+        "    targets: {swing_hip: 0.3, swing_knee: -1.2, stance_ankle: 0.05}\n", encoding="utf-8")
     (tmp_path / "c.yaml").write_text(
         "version: 1\nkind: composite\nname: c\nschedule:\n  - machine: stand.yaml\n    until: 1\n"
         "  - machine: kick.yaml\n", encoding="utf-8")
