@@ -205,3 +205,16 @@ def test_composite_checks_its_switches(tmp_path):
     assert finding.message.startswith("switch to 'kick': state 'kick': transition from 'stand' state 'stand' "
                                       "needs at least")
     assert finding.location.file.endswith("c.yaml") and finding.location.json_path == "/schedule/1/machine"
+
+
+def test_machine_file_overrides_the_velocity_limit(tmp_path, capsys, monkeypatch):
+    """The YAML key `feasibility` reaches the checks: a faster ankle makes the flick feasible."""
+    text = (Path(__file__).resolve().parent / "corpus" / "feasibility" / "too_fast_velocity.yaml").read_text()
+    text = text.replace("duration: 0.05", "duration: 0.08")
+    path = tmp_path / "flick.yaml"
+    path.write_text(text)
+    assert main(["validate", str(path)]) == 1
+    assert "ankle_r velocity limit 15 rad/s), has 0.08 s" in capsys.readouterr().out
+    path.write_text(text.replace("states:\n", "feasibility: {velocity_limit: {ankle: 40}}\nstates:\n", 1))
+    assert main(["validate", str(path)]) == 0
+    assert "0 errors" in capsys.readouterr().out

@@ -126,7 +126,7 @@ class TransitionNLP:
         # limit (multiplier x limit), so that rad/s, N m and metres compare.
         weights = {
             "velocity": lv[:, 1:].sum(axis=1) * velocity,  # the start is a rest condition
-            "torque": tau_lam.sum(axis=1) * limit,
+            "torque": tau_lam.sum(axis=1) * np.where(limit < big, limit, 0.0),  # free ankles never bind
             "range": lq[:, 1:-1].sum(axis=1),  # per radian of range
         }
         # the lower bound on T is the velocity bound of the joint that has the farthest to go
