@@ -14,6 +14,7 @@ VERBS = {
     "validate": ("fsmtool.cli.validate", "check machine, composite and scenario files"),
     "simulate": ("fsmtool.cli.simulate", "run a machine on the biped and write metrics"),
     "models": ("fsmtool.cli.models", "list the bundled biped models"),
+    "view": ("fsmtool.cli.view", "play a machine (in a scenario) in MuJoCo's interactive viewer"),
     "optimize": ("fsmtool.cli.optimize", "search a machine's PD gains (local search or CMA-ES)"),
 }
 
