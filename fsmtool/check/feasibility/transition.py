@@ -35,6 +35,7 @@ class TransitionResult:
     binding: tuple[str, int] | None  # ("velocity" | "torque" | "ground" | "range", reduced index)
     peak_torque: np.ndarray | None  # [N m] per reduced coordinate on the shortest trajectory
     status: str  # IPOPT's return status
+    path: np.ndarray | None = None  # (n, knots + 1) [rad] the shortest trajectory's joint angles at the knots
 
 
 class TransitionNLP:
@@ -138,7 +139,7 @@ class TransitionNLP:
             candidates.append((0.05 * float(lam_g[self.n_dyn + self.n_tau :].sum()), "ground", -1))
         best = max(candidates)
         binding = (best[1], best[2]) if best[0] > 1e-9 else None
-        return TransitionResult(True, float(t), binding, np.max(np.abs(tau), axis=1), status)
+        return TransitionResult(True, float(t), binding, np.max(np.abs(tau), axis=1), status, q)
 
 
 class MirroredNLP:
@@ -157,4 +158,5 @@ class MirroredNLP:
         if binding is not None and binding[1] >= 0:
             binding = (binding[0], int(sw[binding[1]]))
         peak = None if res.peak_torque is None else res.peak_torque[sw]
-        return TransitionResult(res.solved, res.min_time, binding, peak, res.status)
+        path = None if res.path is None else res.path[sw]
+        return TransitionResult(res.solved, res.min_time, binding, peak, res.status, path)
