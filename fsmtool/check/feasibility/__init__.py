@@ -19,7 +19,7 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
     from fsmtool.check.feasibility.engine import engine_for
     from fsmtool.check.feasibility.limits import limits_for
     from fsmtool.check.feasibility.pd import check_pd
-    from fsmtool.check.feasibility.poses import phases
+    from fsmtool.check.feasibility.poses import Phase, phases
     from fsmtool.check.feasibility.static import check_pose
     from fsmtool.errors import ModelError
 
@@ -32,10 +32,10 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
         return [Finding(Severity.ERROR, str(exc), "feasibility.model", locate(machine.source, "/model"))]
     pairs = phases(machine)
     holdable = {}
-    for src, _ in pairs:
-        pose_findings, ok = check_pose(engine, machine, src, limits)
+    for index, state in enumerate(machine.states):
+        pose_findings, ok = check_pose(engine, machine, Phase(index, state, state.stance), limits)
         findings += pose_findings
-        holdable[src.index] = ok
+        holdable[index] = ok
     for src, dst in pairs:
         if not (holdable[src.index] and holdable[dst.index]):
             continue  # a pose that cannot be held even at rest has been reported; its NLP has no answer

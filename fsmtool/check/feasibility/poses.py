@@ -56,7 +56,10 @@ def phases(machine: Machine) -> list[tuple[Phase, Phase]]:
     """
     pairs = []
     for i, state in enumerate(machine.states):
-        j = machine.successor_index(i)
+        try:
+            j = machine.successor_index(i)
+        except ValueError:  # a `next` naming no state: the semantic checks report it
+            continue
         mirrored = machine.symmetric and j <= i
         nxt = machine.states[j]
         stance = nxt.stance.mirrored() if mirrored else nxt.stance
@@ -90,7 +93,10 @@ def all_phases(machine: Machine) -> list[tuple[Phase, bool]]:
     out = []
     for mirrored in (False, True) if machine.symmetric else (False,):
         for i, state in enumerate(machine.states):
-            j = machine.successor_index(i)
+            try:
+                j = machine.successor_index(i)
+            except ValueError:
+                continue
             next_mirrored = (not mirrored) if (machine.symmetric and j <= i) else mirrored
             stance = state.stance.mirrored() if mirrored else state.stance
             out.append((Phase(i, state, stance), j == initial and not next_mirrored))
