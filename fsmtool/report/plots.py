@@ -30,8 +30,13 @@ def _bands(phase: np.ndarray, time: np.ndarray) -> list[tuple[float, float, int]
 
 
 def _shade(axes, bands, labels: list[str], colours: dict[str, tuple]) -> None:
+    """Each state's stretches as one collection of full-height bands (one artist per state: fast)."""
+    spans: dict[str, list] = {}
     for start, end, phase in bands:
-        axes.axvspan(start, end, color=colours[labels[phase]], alpha=0.25, lw=0)
+        spans.setdefault(labels[phase], []).append((start, end - start))
+    for name, pieces in spans.items():
+        axes.broken_barh(pieces, (0, 1), transform=axes.get_xaxis_transform(), color=colours[name],
+                         alpha=0.25, lw=0)
 
 
 def _colours(labels: list[str]) -> dict[str, tuple]:

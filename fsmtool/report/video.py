@@ -40,8 +40,11 @@ def choose_gl(environ=os.environ) -> str:
 
 
 def _renderer(model, width: int, height: int):
-    """An offscreen mujoco.Renderer with shadows and reflections off (5x faster in software)."""
+    """An offscreen mujoco.Renderer with shadows, reflections and multisampling off (software rendering
+    is about 5 times faster without the first two and twice as fast again without the last)."""
     import mujoco
+
+    model.vis.quality.offsamples = 0  # visual only: the physics never reads it
 
     backend = os.environ.get("MUJOCO_GL", "(unset)")
     try:
@@ -104,8 +107,8 @@ def write_video(model, states: np.ndarray, labels: list[str], mp4: Path, gif: Pa
     with atomic(mp4) as mp4_tmp:
         # macro_block_size 8: 480x360 needs no resize; yuv420p plays in every browser
         with imageio.get_writer(mp4_tmp, format="FFMPEG", fps=fps, codec="libx264", quality=7,
-                                macro_block_size=8, pixelformat="yuv420p",
-                                ffmpeg_log_level="error") as writer:
+                                macro_block_size=8, pixelformat="yuv420p", ffmpeg_log_level="error",
+                                output_params=["-preset", "veryfast"]) as writer:
             for i, frame in enumerate(render_frames(model, states, labels)):
                 writer.append_data(frame)
                 count += 1
