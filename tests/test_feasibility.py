@@ -83,7 +83,7 @@ def test_shortest_duration_is_the_threshold():
     (finding,) = _errors(_flick(0.05))
     assert finding.rule == "feasibility.transition-too-fast"
     assert "state 'flick': transition from 'raise'" in finding.message
-    assert "ankle_r velocity limit 15 rad/s" in finding.message and "has 0.05 s" in finding.message
+    assert "(swing ankle ankle_r: velocity limit 15 rad/s), has 0.05 s" in finding.message
     needed = _needed(finding)
     assert 1.5 / 15 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
     assert _errors(_flick(needed * 1.03)) == []
@@ -94,7 +94,7 @@ def test_velocity_limit_override_changes_the_answer():
     (default,) = _errors(_flick(0.1))
     assert _errors(_flick(0.1, limits={"velocity_limit": 30.0})) == []
     (slow,) = _errors(_flick(0.1, limits={"velocity_limit": {"ankle": 6.0}}))
-    assert "ankle_r velocity limit 6 rad/s" in slow.message
+    assert "swing ankle ankle_r: velocity limit 6 rad/s" in slow.message
     assert _needed(slow) > _needed(default) >= 1.5 / 15
 
 
@@ -115,7 +115,7 @@ def test_torque_bound_transition_names_the_motor():
     (finding,) = check_machine_feasibility(fast)
     assert finding.rule == "feasibility.transition-too-fast"
     assert re.search(r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.1\d+ s "
-                     r"\((hip|knee)_[lr] torque limit 500 N m\), has 0\.08 s", finding.message)
+                     r"\(stance (hip|knee) (hip|knee)_r: torque limit 500 N m\), has 0\.08 s", finding.message)
     assert finding.location.json_path == "/states/0/duration"
 
 
@@ -214,7 +214,7 @@ def test_machine_file_overrides_the_velocity_limit(tmp_path, capsys, monkeypatch
     path = tmp_path / "flick.yaml"
     path.write_text(text)
     assert main(["validate", str(path)]) == 1
-    assert "ankle_r velocity limit 15 rad/s), has 0.08 s" in capsys.readouterr().out
+    assert "swing ankle ankle_r: velocity limit 15 rad/s), has 0.08 s" in capsys.readouterr().out
     path.write_text(text.replace("states:\n", "feasibility: {velocity_limit: {ankle: 40}}\nstates:\n", 1))
     assert main(["validate", str(path)]) == 0
     assert "0 errors" in capsys.readouterr().out

@@ -32,11 +32,17 @@ def _describe(engine, mode: str, binding, limits_v: np.ndarray) -> str:
         return "the swing foot's clearance above the ground"
     planted = engine.planted(mode)
     name = engine.names(mode)[k]
+    joint_kind, _, side = name.partition("_")
+    # the role too: an author thinks in stance and swing legs, the model in left and right
+    if mode == BOTH:
+        name = f"{joint_kind}s of both legs"
+    else:
+        name = f"{'stance' if side == mode else 'swing'} {joint_kind} {name}"
     if kind == "velocity":
-        return f"{name} velocity limit {limits_v[k]:g} rad/s"
+        return f"{name}: velocity limit {limits_v[k]:g} rad/s"
     if kind == "torque":
-        return f"{name} torque limit {planted.torque[k]:g} N m"
-    return f"{name} joint range {planted.lower[k]:g} to {planted.upper[k]:g} rad"
+        return f"{name}: torque limit {planted.torque[k]:g} N m"
+    return f"{name}: joint range {planted.lower[k]:g} to {planted.upper[k]:g} rad"
 
 
 def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: Limits,
