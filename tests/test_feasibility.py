@@ -114,8 +114,9 @@ def test_torque_bound_transition_names_the_motor():
     fast = replace(walk, states=(replace(walk.states[0], duration=0.08), walk.states[1]))
     (finding,) = check_machine_feasibility(fast)
     assert finding.rule == "feasibility.transition-too-fast"
-    assert re.search(r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.1\d+ s "
-                     r"\(stance (hip|knee) (hip|knee)_r: torque limit 500 N m\), has 0\.08 s", finding.message)
+    pattern = (r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.1\d+ s "
+               r"\(stance (hip|knee) (hip|knee)_r: torque limit 500 N m\), has 0\.08 s")
+    assert re.search(pattern, finding.message)
     assert finding.location.json_path == "/states/0/duration"
 
 
