@@ -41,3 +41,24 @@ def simbicon_torques(
 def balance_offset(cd, cv, com_x, stance_ankle_x, com_vx):
     """SIMBICON's swing-hip feedback cd d + cv v [rad], d and v horizontal, forward positive."""
     return cd * (com_x - stance_ankle_x) + cv * com_vx
+
+
+def linear_form(kp, kd, hip_world, hip_stance, stance_share):
+    """The law above as matrices: simbicon_torques(a, v, t, ...) = T @ t - A @ a - V @ v.
+
+    For fixed gains and rules the law is linear in targets, angles and velocities, so the step loop can
+    apply it as one matrix product per simulation. The matrices are read off simbicon_torques itself,
+    column by column on unit inputs, so they cannot drift from it. Arguments are stacked (m, ...) rows;
+    returns T, A, V, each (m, 6, 7).
+    """
+    m, c = kp.shape
+    unit = np.tile(np.eye(c), (m, 1))  # (m*7, 7): each simulation's seven unit vectors
+    zero = np.zeros_like(unit)
+    rows = [np.repeat(np.asarray(a, float), c, axis=0) for a in (kp, kd, hip_world, hip_stance)]
+    share = np.repeat(np.asarray(stance_share, float), c)
+
+    def columns(angles, velocities, targets):
+        tau = simbicon_torques(angles, velocities, targets, *rows[:2], rows[2], rows[3], share)
+        return tau.reshape(m, c, -1).transpose(0, 2, 1)
+
+    return columns(zero, zero, unit), -columns(unit, zero, zero), -columns(zero, unit, zero)

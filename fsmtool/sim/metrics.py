@@ -1,4 +1,10 @@
-"""What a run measured, per simulation: falls, distance, speed, flight, steps, effort, timeline."""
+"""What a run measured, per simulation: falls, distance, speed, flight, steps, effort, timeline.
+
+Per control step the accumulator integrates the effort (one array operation); the step loop screens
+for contact changes and possible falls (``attach_screens``: rows of the control's matrix product) and
+calls ``contacts`` and ``falls`` only when a screen fires. A simulation that stops (fall or MuJoCo
+error) is no longer stepped, so its state is frozen; its figures are snapshotted when it stops.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.sim.biped import NONFOOT_CONTACT_SENSORS, Biped
+from fsmtool.sim.feedback import Layout, columns
 from fsmtool.sim.program import Program
 
 # A fall: the hips closer than this to the lower ankle, the torso pitched past this, or any body but a
@@ -15,6 +22,8 @@ FALL_HIP_HEIGHT = 0.45  # [m] hip above the lower ankle
 FALL_TORSO_PITCH = 1.0  # [rad] |torso pitch| (57 degrees)
 # A foot strike counts when a foot lands after this long in the air: heel-toe chatter is not a step.
 STRIKE_MIN_AIRTIME = 0.05  # [s]
+_TINY = float(np.finfo(float).smallest_subnormal)
+EFFORT_RING = 32  # control steps of |joint velocity| buffered before they are summed
 
 
 @dataclass
@@ -38,30 +47,65 @@ class SimResult:
         return dict(self.__dict__)
 
 
+def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
+    """(width, 8) matrix R and bounds b: a simulation whose row x has x @ R <= b everywhere stands.
+
+    The converse needs the exact test (MetricsAccumulator.falls): the hip-height rule is on the lower
+    ankle, so the linear screen tests the sum of both ankles' gaps, which a fall always brings below
+    twice the limit. A non-finite qpos or qvel makes every product NaN, and NaN <= b is false.
+    """
+    rules = np.zeros((layout.width, 3 + len(biped.nonfoot_contact)))
+    bounds = np.zeros(rules.shape[1])
+    ankle_z = layout.sensor + biped.ankle_pos + 2
+    rules[ankle_z, 0] = 1.0
+    rules[biped.root_z, 0] = -2.0
+    bounds[0] = 2.0 * (biped.hip_height - FALL_HIP_HEIGHT)
+    pitch = biped.channel_qpos[0]
+    rules[pitch, 1], rules[pitch, 2] = 1.0, -1.0
+    bounds[1:3] = FALL_TORSO_PITCH
+    for k, column in enumerate(biped.nonfoot_contact):
+        rules[layout.sensor + column, 3 + k] = 1.0
+    return rules, bounds
+
+
 class MetricsAccumulator:
     """Accumulates every simulation's metrics on arrays, one update per control step."""
 
-    def __init__(self, program: Program, biped: Biped, n: int, dt: float, k: int) -> None:
-        self.program, self.biped, self.n, self.dt, self.k = program, biped, n, dt, k
+    def __init__(self, program: Program, biped: Biped, n: int, dt: float, k: int, layout: Layout) -> None:
+        self.program, self.biped, self.n, self.dt, self.k, self.layout = program, biped, n, dt, k, layout
         n_seg = len(program.seg_end)
+        self.rules, self.bounds = fall_rules(biped, layout)
         self.fall_time = np.full(n, np.nan)
         self.fall_reason: list[str | None] = [None] * n
-        self.flight = np.zeros((n, n_seg))
-        self.samples = np.zeros((n, n_seg))
+        self.flight = np.zeros((n, n_seg), int)  # control steps with both feet off, per segment
+        self.samples = np.zeros((n, n_seg), int)  # control steps per segment
         self.strikes = np.zeros(n, int)
-        self.airtime = np.zeros((n, 2))  # [s] each foot's time off the ground so far
-        self.abs_velocity = np.zeros(n)
-        self.control_steps = np.zeros(n, int)
+        self.leg_speed = columns(np.sort(biped.channel_dof[1:]), layout.qvel)
+        self.abs_velocity = np.zeros((n, len(biped.channel_dof) - 1))  # [rad] integral of |qdot| / dt
+        self.stopped_at = np.full(n, -1)  # control step at which a simulation stopped; -1: running
+        self.stopped_com = np.full(n, np.nan)  # [m] centre of mass x when it stopped
+        self.stopped_velocity = np.zeros(n)  # abs_velocity summed over joints when it stopped
         self.timeline: list[list[dict]] = [[] for _ in range(n)]
         self.segment_log: list[list[dict]] = [[] for _ in range(n)]
+        self.min_air_steps = STRIKE_MIN_AIRTIME / dt - 1e-6
+        self._ring = np.zeros((EFFORT_RING, *self.abs_velocity.shape))
+        self._slots = list(self._ring)
+        self._slot = 0
 
-    def begin(self, qpos: np.ndarray, sensordata: np.ndarray) -> None:
-        self.com_x0 = self.biped.com_position(sensordata)[:, 0].copy()
-        self.prev_feet = self.biped.feet_on_ground(sensordata).copy()
-        self._last_com_x = self.com_x0.copy()
+    def _com_x(self, obs: np.ndarray) -> np.ndarray:
+        return obs[:, self.layout.sensor + self.biped.com]
+
+    def begin(self, obs: np.ndarray, feet: np.ndarray) -> None:
+        """Start from the state in ``obs`` with contacts ``feet`` (n, 2)."""
+        self.com_x0 = self._com_x(obs).copy()
+        self.prev_feet = feet.copy()
+        self.lift_step = np.zeros((self.n, 2), int)  # step at which each foot last left the ground
+        self.air_start = np.zeros(self.n, int)  # step at which both feet last left the ground
+        self.seg_start = np.zeros(self.n, int)  # step at which the current segment started
+        self.segment = np.zeros(self.n, int)
         first = int(self.program.seg_first[0])
         for i in range(self.n):
-            self._enter(i, 0.0, first, self.com_x0[i])
+            self._enter(i, 0.0, first, float(self.com_x0[i]))
 
     def _enter(self, sim: int, now: float, phase: int, com_x: float) -> None:
         info = self.program.phases[phase]
@@ -73,54 +117,143 @@ class MetricsAccumulator:
                 log[-1]["t_end"], log[-1]["com_x_end"] = now, com_x
             log.append({"index": info.segment, "t_start": now, "com_x_start": com_x})
 
-    def transitions(self, now: float, sims: np.ndarray, phases: np.ndarray) -> None:
+    def transitions(self, step: int, now: float, sims: np.ndarray, phases: np.ndarray,
+                    obs: np.ndarray) -> None:
+        """Log the phases ``sims`` entered at this step; split step counts where a segment changed."""
+        com_x = self._com_x(obs)
         for i in sims:
-            self._enter(int(i), now, int(phases[i]), float(self._last_com_x[i]))
+            i = int(i)
+            segment = int(self.program.segment[phases[i]])
+            if segment != self.segment[i]:
+                self._close_segment(i, step)
+                self.segment[i] = segment
+            self._enter(i, now, int(phases[i]), float(com_x[i]))
 
-    def update(self, now, qpos, qvel, sensordata, feet, phase, active) -> np.ndarray:
-        """Count this control step; returns the (n,) mask of simulations that fell at it."""
-        biped = self.biped
-        self._last_com_x = biped.com_position(sensordata)[:, 0]
-        seg = self.program.segment[phase]
-        rows = np.arange(self.n)
-        alive = active.astype(float)
-        self.samples[rows, seg] += alive
-        self.flight[rows, seg] += alive * (~feet.any(axis=1))
-        landed = feet & ~self.prev_feet & (self.airtime >= STRIKE_MIN_AIRTIME)
-        self.strikes += landed.sum(axis=1) * active
-        self.airtime = np.where(feet, 0.0, self.airtime + self.dt)
-        self.prev_feet = feet.copy()
-        self.abs_velocity += alive * np.abs(qvel[:, biped.channel_dof[1:]]).sum(axis=1) * self.dt
-        self.control_steps += active
-        hip_height = qpos[:, biped.root_z] + biped.hip_height - biped.ankle_z(sensordata).min(axis=1)
-        pitch = qpos[:, biped.channel_qpos[0]]
-        nonfoot = sensordata[:, biped.nonfoot_contact] > 0
-        finite = np.isfinite(qpos).all(axis=1) & np.isfinite(qvel).all(axis=1)
-        fell = active & (~finite | (hip_height < FALL_HIP_HEIGHT) | (np.abs(pitch) > FALL_TORSO_PITCH)
-                         | nonfoot.any(axis=1))
-        for i in np.flatnonzero(fell):
-            if not finite[i]:
+    def _close_segment(self, i: int, step: int) -> None:
+        """Credit sim i's current segment with its steps (and flight) up to, not including, ``step``."""
+        s = self.segment[i]
+        self.samples[i, s] += step - self.seg_start[i]
+        self.seg_start[i] = step
+        if not self.prev_feet[i].any():
+            self.flight[i, s] += step - self.air_start[i]
+            self.air_start[i] = step
+
+    @property
+    def n_screens(self) -> int:
+        """Rows of the linear screen (``attach_screens``): the fall rules, then one per foot."""
+        return self.rules.shape[1] + 2
+
+    def attach_screens(self, screens: np.ndarray, bounds: np.ndarray) -> None:
+        """Fill (n, n_screens, width) rows and (n, n_screens) bounds: while screens @ x <= bounds
+        everywhere, no simulation has fallen and no foot has changed contact since the last call to
+        ``contacts``. The step loop evaluates them with the torques, in one matrix product.
+        """
+        self.screens, self.screen_bounds = screens, bounds
+        k = self.rules.shape[1]
+        screens[:, :k] = self.rules.T
+        bounds[:, :k] = self.bounds
+        self._contact_screens(np.arange(self.n))
+
+    def _contact_screens(self, sims: np.ndarray) -> None:
+        # A foot off the ground stays off while its contact count is <= 0; one on it stays on while
+        # -count <= -(smallest double), that is count > 0.
+        k = self.rules.shape[1]
+        on = self.prev_feet[sims]
+        for foot, column in enumerate(self.biped.foot_contact):
+            self.screens[sims, k + foot, self.layout.sensor + column] = np.where(on[:, foot], -1.0, 1.0)
+            self.screen_bounds[sims, k + foot] = np.where(on[:, foot], -_TINY, 0.0)
+
+    def landings(self, feet: np.ndarray) -> np.ndarray:
+        """(n, 2) bool: feet on the ground now that were off it at the previous control step."""
+        return feet & ~self.prev_feet
+
+    def track_effort(self, obs: np.ndarray) -> None:
+        """Remember the observation rows the effort integral reads each step (``effort``)."""
+        self._leg_speed_view = obs[:, self.leg_speed]
+
+    def effort(self) -> None:
+        """Add this control step's |joint velocity| to the effort integral.
+
+        One array operation per step: |v| goes into a ring of EFFORT_RING slots, summed when it is full.
+        """
+        np.abs(self._leg_speed_view, out=self._slots[self._slot])
+        self._slot += 1
+        if self._slot == EFFORT_RING:
+            self._flush()
+
+    def _flush(self) -> None:
+        self.abs_velocity += self._ring[:self._slot].sum(axis=0)
+        self._slot = 0
+
+    def contacts(self, step: int, feet: np.ndarray, active: np.ndarray) -> None:
+        """Some foot changed contact at ``step``: count strikes and flight, then remember ``feet``."""
+        changed = feet != self.prev_feet
+        landed = changed & feet
+        strike = landed & (step - self.lift_step >= self.min_air_steps)
+        self.strikes += strike.sum(axis=1) * active
+        self.lift_step[changed & ~feet] = step
+        was_air, now_air = ~self.prev_feet.any(axis=1), ~feet.any(axis=1)
+        self.air_start[now_air & ~was_air] = step
+        ended = np.flatnonzero(was_air & ~now_air)
+        self.flight[ended, self.segment[ended]] += step - self.air_start[ended]
+        self.prev_feet[...] = feet
+        self._contact_screens(np.flatnonzero(changed.any(axis=1)))
+
+    def falls(self, now: float, obs: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """The exact fall rules on the simulations the linear screen (fall_rules) flagged.
+
+        Returns the simulations among ``rows`` that fell, and records the time and reason of each.
+        """
+        biped, layout = self.biped, self.layout
+        fell = []
+        for i in rows:
+            x = obs[i]
+            ankle_z = x[layout.sensor + biped.ankle_pos + 2]
+            hip_height = x[biped.root_z] + biped.hip_height - ankle_z.min()
+            pitch = x[biped.channel_qpos[0]]
+            nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
+            if not np.isfinite(x[:layout.sensor]).all():
                 reason = "diverged: non-finite state"
-            elif nonfoot[i].any():
-                body = NONFOOT_CONTACT_SENSORS[int(np.argmax(nonfoot[i]))].removeprefix("contact_")
+            elif nonfoot.any():
+                body = NONFOOT_CONTACT_SENSORS[int(np.argmax(nonfoot))].removeprefix("contact_")
                 reason = f"{body} touched the ground"
-            elif hip_height[i] < FALL_HIP_HEIGHT:
-                reason = f"hips {hip_height[i]:.2f} m above the lower ankle (< {FALL_HIP_HEIGHT} m)"
+            elif hip_height < FALL_HIP_HEIGHT:
+                reason = f"hips {hip_height:.2f} m above the lower ankle (< {FALL_HIP_HEIGHT} m)"
+            elif abs(pitch) > FALL_TORSO_PITCH:
+                reason = f"torso pitched {pitch:.2f} rad (|pitch| > {FALL_TORSO_PITCH} rad)"
             else:
-                reason = f"torso pitched {pitch[i]:.2f} rad (|pitch| > {FALL_TORSO_PITCH} rad)"
+                continue
             self.fall_time[i], self.fall_reason[i] = now, reason
-        return fell
+            fell.append(i)
+        return np.array(fell, np.intp)
 
     def diverged(self, now: float, sims, messages) -> None:
         for i, message in zip(sims, messages, strict=True):
             self.fall_time[int(i)] = now
             self.fall_reason[int(i)] = f"diverged: {message.strip() or 'MuJoCo error'}"
 
-    def finish(self, end_time: float, qpos, sensordata, wall: float) -> list[SimResult]:
-        com_x = self.biped.com_position(sensordata)[:, 0]
-        com_x = np.where(np.isfinite(com_x), com_x, self._last_com_x)
+    def stop(self, step: int, sims: np.ndarray, obs: np.ndarray) -> None:
+        """Simulations ``sims`` stop after control step ``step``: freeze their figures."""
+        self._flush()
+        self.screen_bounds[sims] = np.inf  # a stopped simulation is frozen: nothing more to screen
+        for i in sims:
+            self._close_segment(int(i), step + 1)
+        self.stopped_at[sims] = step
+        self.stopped_com[sims] = self._com_x(obs)[sims]
+        self.stopped_velocity[sims] = self.abs_velocity[sims].sum(axis=1)
+
+    def finish(self, end_time: float, steps_done: int, obs: np.ndarray, wall: float) -> list[SimResult]:
+        """Results after ``steps_done`` control steps; ``obs`` holds the final state."""
+        self._flush()
+        com_x = self._com_x(obs).copy()
+        stopped = self.stopped_at >= 0
+        com_x = np.where(stopped & ~np.isfinite(com_x), self.stopped_com, com_x)
+        velocity = np.where(stopped, self.stopped_velocity, self.abs_velocity.sum(axis=1)) * self.dt
         results = []
         for i in range(self.n):
+            if not stopped[i]:
+                self._close_segment(i, steps_done)
+            control_steps = self.stopped_at[i] + 1 if stopped[i] else steps_done
             fell = not np.isnan(self.fall_time[i])
             elapsed = float(self.fall_time[i]) if fell else end_time
             distance = float(com_x[i] - self.com_x0[i])
@@ -131,13 +264,13 @@ class MetricsAccumulator:
                 s = entry["index"]
                 span = max(entry["t_end"] - entry["t_start"], 1e-9)
                 seg_dist = entry["com_x_end"] - entry["com_x_start"]
-                samples = max(self.samples[i, s], 1.0)
+                samples = max(self.samples[i, s], 1)
                 segments.append({
                     "machine": self.program.seg_labels[s], "t_start": round(entry["t_start"], 6),
                     "t_end": round(entry["t_end"], 6), "distance_m": seg_dist,
                     "mean_speed_mps": seg_dist / span,
                     "flight_fraction": float(self.flight[i, s] / samples)})
-            total = max(self.samples[i].sum(), 1.0)
+            total = max(self.samples[i].sum(), 1)
             results.append(SimResult(
                 duration_s=end_time,
                 fell=fell,
@@ -147,8 +280,8 @@ class MetricsAccumulator:
                 mean_speed_mps=distance / max(elapsed, 1e-9),
                 flight_fraction=float(self.flight[i].sum() / total),
                 steps=int(self.strikes[i]),
-                sum_abs_joint_velocity=float(self.abs_velocity[i]),
-                physics_steps=int(self.control_steps[i] * self.k),
+                sum_abs_joint_velocity=float(velocity[i]),
+                physics_steps=int(control_steps * self.k),
                 timeline=self.timeline[i],
                 segments=segments,
             ))

@@ -1,4 +1,9 @@
-"""The step loop: one numpy control computation per control step for a whole batch, physics in MuJoCo."""
+"""The step loop: a few array operations per control step for a whole batch, physics in MuJoCo.
+
+Per control step: copy the state into the observation rows, advance the FSM clocks, one stacked matrix
+product for the torques (feedback.compile_gains), and the metrics' screens. Work that depends on the
+phase is done only for the simulations that changed phase; see docs/performance.md for the costs.
+"""
 
 from __future__ import annotations
 
@@ -11,6 +16,7 @@ import numpy as np
 from fsmtool.errors import FsmtoolError
 from fsmtool.sim import control, fsm
 from fsmtool.sim.biped import Biped
+from fsmtool.sim.feedback import Layout, aligned_zeros, columns, compile_gains, has_blends
 from fsmtool.sim.metrics import MetricsAccumulator, SimResult
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program
@@ -71,63 +77,123 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     sims.reset()
     if world is not None:
         world.start(sims, options.seed)
-    rows = np.arange(n)
-    clocks = fsm.Clocks.start(program, n)
-    metrics = MetricsAccumulator(program, biped, n, dt, k)
-    metrics.begin(qpos, sensordata)
-    recorder = _Recorder() if options.record else None
+
+    layout = Layout.of(model)
+    obs = layout.new_rows(n)
+    copies = layout.copies(obs, qpos, qvel, sensordata)
+    for dst, src in copies:
+        np.copyto(dst, src)
+    obs_column = obs[:, :, None]
+    blend = obs[:, layout.blend] if has_blends(params) else None
+    contact = np.zeros((n, 2), bool)
+    foot_sensor = sensordata[:, columns(biped.foot_contact)]
+    np.greater(foot_sensor, 0, out=contact)
+
+    clocks = fsm.Clocks.start(program, params.duration)
+    ramps = fsm.has_ramps(program)
+    metrics = MetricsAccumulator(program, biped, n, dt, k, layout)
+    metrics.begin(obs, contact)
+    metrics.track_effort(obs)
+    every_gain = compile_gains(program, params, biped, layout)
+    # One product per step gives the torques (rows :6) and the metrics' screens (rows 6:), which stay
+    # below their bounds while no simulation may have fallen and no foot changed contact.
+    gains = aligned_zeros((n, 6 + metrics.n_screens, layout.width))
+    gains[:, :6] = every_gain[np.arange(n), clocks.phase]
+    bounds = np.zeros((n, metrics.n_screens))
+    metrics.attach_screens(gains[:, 6:], bounds)
+    product = aligned_zeros((n, gains.shape[1], 1))
+    tau, screens = product[:, :6, 0], product[:, 6:, 0]
+    quiet = np.zeros(bounds.shape, bool)
+    wake = float(clocks.wake.min())  # [s] no exit or switch is due before
+    ctrl_legs = ctrl[:, columns(biped.leg_ctrl)]
+    # MuJoCo clamps the controls of ctrllimited actuators to their range, exactly as np.clip would.
+    clip = not bool(model.actuator_ctrllimited[biped.leg_ctrl].all())
+
+    recorder = _Recorder(program, params, biped) if options.record else None
     active = np.ones(n, bool)
-    ctrl_index = biped.leg_ctrl
+    ids = None  # None: step every simulation
+    durations = params.duration
+    done = 0
     start = wallclock.perf_counter()
     for step in range(n_control):
         now = step * dt
-        feet = biped.feet_on_ground(sensordata)
-        swing = program.swing_side[clocks.phase]
-        swing_contact = (swing >= 0) & feet[rows, np.maximum(swing, 0)]
-        progress = fsm.segment_progress(program, clocks, now)
-        durations = fsm.current_durations(program, params.duration, clocks, progress)
-        changed = fsm.advance(program, clocks, now, dt, swing_contact, durations, active)
-        if changed.any():
-            metrics.transitions(now, np.flatnonzero(changed), clocks.phase)
-            durations = fsm.current_durations(program, params.duration, clocks, progress)
-        phase = clocks.phase
-        blend = np.clip(clocks.time_in_phase / durations, 0.0, 1.0)[:, None]
-        start_pose = params.target[rows, phase]
-        targets = start_pose + blend * (params.target_next[rows, phase] - start_pose)
-        com = biped.com_position(sensordata)
-        com_vel = biped.com_velocity(sensordata)
-        stance_x = biped.ankle_x(sensordata)[rows, program.stance_side[phase]]
-        offset = control.balance_offset(params.cd[rows, phase], params.cv[rows, phase],
-                                        com[:, 0], stance_x, com_vel[:, 0])
-        hip_world = program.hip_world[phase]
-        targets[:, 1:3] += hip_world * offset[:, None]
-        scale = fsm.ramp(program.seg_gain_ramp[program.segment[phase]], progress)[:, None]
-        torques = control.simbicon_torques(
-            biped.angles(qpos), biped.velocities(qvel), targets,
-            params.kp[rows, phase] * scale, params.kd[rows, phase] * scale,
-            hip_world, program.hip_stance[phase], program.stance_share[phase])
-        torques = np.clip(torques, biped.ctrl_low, biped.ctrl_high)
-        ctrl[:, ctrl_index] = torques
+        if step:
+            for dst, src in copies:
+                np.copyto(dst, src)
+        if ramps:
+            progress = fsm.refresh_ramps(program, clocks, durations, now)
+            wake = float(clocks.wake.min())
+        if blend is not None:
+            _blend(clocks, now, blend)
+        np.matmul(gains, obs_column, out=product)
+        np.less_equal(screens, bounds, out=quiet)
+        fell = None
+        if now >= wake or np.count_nonzero(quiet) != quiet.size:
+            np.greater(foot_sensor, 0, out=contact)
+            landed = metrics.landings(contact)
+            moved = bool((contact != metrics.prev_feet).any())
+            touched = fsm.touch_downs(clocks, landed, step) if moved else None
+            changed = fsm.advance(program, clocks, durations, step, now, touched, active)
+            if len(changed):
+                gains[changed, :6] = every_gain[changed, clocks.phase[changed]]
+                metrics.transitions(step, now, changed, clocks.phase, obs)
+                if blend is not None:
+                    _blend(clocks, now, blend)
+                np.matmul(gains, obs_column, out=product)
+                wake = float(clocks.wake.min())
+            if moved:
+                metrics.contacts(step, contact, active)
+            falling = ~quiet[:, :metrics.rules.shape[1]].all(axis=1) & active
+            if falling.any():
+                fell = metrics.falls(now, obs, np.flatnonzero(falling))
+        if ramps:
+            tau *= fsm.gain_scale(program, clocks, progress)[:, None]
+        if clip:
+            np.clip(tau, biped.ctrl_low, biped.ctrl_high, out=tau)
+        np.copyto(ctrl_legs, tau)
+        metrics.effort()
         if world is not None:
             world.apply(sims, now, active)
         if recorder is not None:
-            # angles in the frame of their targets: the swing hip as a world-frame thigh angle
-            seen = biped.angles(qpos)
-            seen[:, 1:3] += hip_world * seen[:, :1]
-            recorder.add(now, phase, seen, targets, torques, com, com_vel, feet)
-        active &= ~metrics.update(now, qpos, qvel, sensordata, feet, phase, active)
-        if not active.any():
-            break
+            np.greater(foot_sensor, 0, out=contact)
+            recorder.add(now, clocks, obs, layout, tau, contact)
+        done = step + 1
+        if fell is not None and len(fell):
+            ids = _stop(fell, step, active, clocks, metrics, obs)
+            wake = float(clocks.wake.min())
+            if not len(ids):
+                break
         try:
-            sims.step(ids=None if active.all() else np.flatnonzero(active), nstep=k)
+            sims.step(ids=ids, nstep=k)
         except mjbatch.SimulationError as exc:
             metrics.diverged(now + dt, exc.ids, [sims.error(int(i)) for i in exc.ids])
-            active[exc.ids] = False
+            ids = _stop(np.asarray(exc.ids, np.intp), step, active, clocks, metrics, obs)
+            wake = float(clocks.wake.min())
+            if not len(ids):
+                break
     wall = wallclock.perf_counter() - start
+    for dst, src in copies:
+        np.copyto(dst, src)
     end_time = min(n_control * dt, options.duration)
-    results = metrics.finish(end_time, qpos, sensordata, wall)
+    results = metrics.finish(end_time, done, obs, wall)
     return BatchResult(results, dt, biped.timestep, wall,
-                       recorder.arrays(program) if recorder is not None else {})
+                       recorder.arrays() if recorder is not None else {})
+
+
+def _blend(clocks: fsm.Clocks, now: float, out: np.ndarray) -> None:
+    """Each simulation's fraction of its phase elapsed, in [0, 1]: how far a linear blend has gone."""
+    np.divide(fsm.time_in_phase(clocks, now), clocks.duration, out=out)
+    np.minimum(out, 1.0, out=out)
+
+
+def _stop(sims: np.ndarray, step: int, active: np.ndarray, clocks: fsm.Clocks,
+          metrics: MetricsAccumulator, obs: np.ndarray) -> np.ndarray:
+    """Stop simulations ``sims`` after control step ``step``; returns the ids still to step."""
+    sims = sims[active[sims]]
+    active[sims] = False
+    fsm.freeze(clocks, sims)
+    metrics.stop(step, sims, obs)
+    return np.flatnonzero(active)
 
 
 def _cores() -> int:
@@ -137,17 +203,35 @@ def _cores() -> int:
 
 
 class _Recorder:
-    """Collects the time series of every control step."""
+    """Collects the time series of every control step, in the frames of the machine's targets."""
 
-    def __init__(self) -> None:
+    def __init__(self, program: Program, params: BatchParams, biped: Biped) -> None:
+        self.program, self.params, self.biped = program, params, biped
         self.columns: dict[str, list] = {k: [] for k in (
             "time", "phase", "angle", "target", "torque", "com", "com_vel", "contact")}
 
-    def add(self, now, phase, angle, target, torque, com, com_vel, contact) -> None:
+    def add(self, now, clocks: fsm.Clocks, obs, layout: Layout, tau, contact) -> None:
+        program, params, biped = self.program, self.params, self.biped
+        phase = clocks.phase
+        rows = np.arange(len(phase))
+        sensors = obs[:, layout.sensor:layout.one]
+        com, com_vel = biped.com_position(sensors), biped.com_velocity(sensors)
+        hip_world = program.hip_world[phase]
+        # angles in the frame of their targets: the swing hip as a world-frame thigh angle
+        angle = obs[:, biped.channel_qpos]
+        angle[:, 1:3] += hip_world * angle[:, :1]
+        blend = np.minimum(fsm.time_in_phase(clocks, now) / clocks.duration, 1.0)[:, None]
+        start_pose = params.target[rows, phase]
+        target = start_pose + blend * (params.target_next[rows, phase] - start_pose)
+        stance_x = biped.ankle_x(sensors)[rows, program.stance_side[phase]]
+        offset = control.balance_offset(params.cd[rows, phase], params.cv[rows, phase],
+                                        com[:, 0], stance_x, com_vel[:, 0])
+        target[:, 1:3] += hip_world * offset[:, None]
+        torque = np.clip(tau, biped.ctrl_low, biped.ctrl_high)
         for key, value in (("time", now), ("phase", phase), ("angle", angle), ("target", target),
                            ("torque", torque), ("com", com), ("com_vel", com_vel),
                            ("contact", contact)):
             self.columns[key].append(np.array(value, copy=True))
 
-    def arrays(self, program: Program) -> dict[str, np.ndarray]:
+    def arrays(self) -> dict[str, np.ndarray]:
         return {k: np.stack(v) for k, v in self.columns.items()}

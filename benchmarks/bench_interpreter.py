@@ -1,0 +1,216 @@
+"""Cost of fsmtool's interpreter against raw MuJoCo on the bundled biped, measured in one run.
+
+    python benchmarks/bench_interpreter.py [--repeat 3] [--json out.json]
+
+Every configuration runs in its own subprocess (so that its peak memory is its own) on the same model
+and the same trajectory: the SIMBICON walk (machines/simbicon_walk.yaml). The raw references replay the
+torques fsmtool computed for that walk, open loop, so MuJoCo integrates the same motion with the same
+contacts. Each configuration is run --repeat times and the fastest run is kept: other processes on the
+machine only ever make a run slower. Figures are per physics step of one simulation.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+MACHINE = ROOT / "machines" / "simbicon_walk.yaml"
+SINGLE_DURATION = 10.0  # [s] simulated, one simulation
+BATCH_DURATION = 2.0  # [s] simulated, per simulation of a batch
+CHUNK = 200  # physics steps per rollout call: bounds the (n, steps, nu) control copy rollout makes
+
+
+def _walk_torques(duration: float, control_dt: float | None):
+    """The walk's model and the torques fsmtool applied, (control steps, 6), with steps per update."""
+    from fsmtool.load.machine import load_machine
+    from fsmtool.sim.simulate import simulate
+
+    run = simulate(load_machine(MACHINE), duration=duration, control_dt=control_dt, record=True)
+    k = round(run.metrics["control_dt_s"] / run.metrics["timestep_s"])
+    return run.biped, run.timeseries["torque"], k
+
+
+def _timed(fn) -> dict:
+    cpu, wall = time.process_time(), time.perf_counter()
+    steps = fn()
+    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    return {"sim_steps": steps, "wall_s": wall, "cpu_s": cpu}
+
+
+def raw_mj_step(control_dt):
+    """mj_step in a Python loop on one MjData, setting the recorded torques at the control rate."""
+    import mujoco
+
+    biped, torques, k = _walk_torques(SINGLE_DURATION, control_dt)
+    model, data = biped.model, mujoco.MjData(biped.model)
+    legs = biped.leg_ctrl
+
+    def go():
+        step = mujoco.mj_step
+        for u in torques:
+            data.ctrl[legs] = u
+            for _ in range(k):
+                step(model, data)
+        return len(torques) * k
+
+    result = _timed(go)
+    result["final_x"] = float(data.qpos[biped.root_x])
+    return result
+
+
+def raw_rollout(n: int, nthread: int, control_dt=None):
+    """mujoco.batch rollout of n simulations on nthread threads, replaying the torques natively."""
+    import numpy as np
+    from mujoco import batch
+
+    biped, torques, k = _walk_torques(BATCH_DURATION, control_dt)
+    per_step = np.zeros((1, len(torques) * k, biped.model.nu))
+    per_step[0][:, biped.leg_ctrl] = np.repeat(torques, k, axis=0)
+    sims = batch.Batch(biped.model, n, nthread=nthread)
+    qpos = sims.bind("qpos")
+    sims.reset()
+
+    def go():
+        total = per_step.shape[1]
+        for first in range(0, total, CHUNK):
+            chunk = per_step[:, first:first + CHUNK]
+            sims.rollout(chunk.shape[1], control=chunk, record=())
+        return total * n
+
+    result = _timed(go)
+    result["final_x"] = float(qpos[0, biped.root_x])
+    return result
+
+
+def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
+    """fsmtool's interpreter: n simulations of the walk, each with its own FSM, on nthread threads."""
+    from fsmtool.load.machine import load_machine
+    from fsmtool.sim.biped import load_bundled
+    from fsmtool.sim.params import BatchParams
+    from fsmtool.sim.program import compile_program
+    from fsmtool.sim.run import RunOptions, run_batch
+
+    machine = load_machine(MACHINE)
+    biped = load_bundled(machine.model)
+    program = compile_program(machine)
+    params = BatchParams.repeat(program, n)
+    options = RunOptions(duration=duration, control_dt=control_dt, nthread=nthread)
+    holder = {}
+
+    def go():
+        holder["batch"] = run_batch(program, params, biped, options)
+        return sum(s.physics_steps for s in holder["batch"].sims)
+
+    result = _timed(go)
+    first = holder["batch"].sims[0]
+    result.update(speed_mps=first.mean_speed_mps, fell=first.fell)
+    return result
+
+
+CONFIGS = {
+    "raw_mj_step": lambda a: raw_mj_step(a["control_dt"]),
+    "raw_rollout": lambda a: raw_rollout(a["n"], a["nthread"], a["control_dt"]),
+    "fsmtool": lambda a: fsmtool_run(a["n"], a["nthread"], a["control_dt"], a["duration"]),
+}
+
+
+def _child(spec: str) -> None:
+    args = json.loads(spec)
+    result = CONFIGS[args["kind"]](args)
+    result["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(json.dumps(result))
+
+
+def measure(kind: str, repeat: int, **args) -> dict:
+    """Best of ``repeat`` subprocess runs (least wall time); peak memory is the largest seen."""
+    spec = json.dumps({"kind": kind, **args})
+    runs = []
+    for _ in range(repeat):
+        out = subprocess.run([sys.executable, __file__, "--child", spec], capture_output=True, text=True,
+                             check=True, cwd=ROOT)
+        runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
+    best = min(runs, key=lambda r: r["wall_s"])
+    best["peak_rss_mb"] = max(r["peak_rss_mb"] for r in runs)
+    best["us_per_step"] = best["wall_s"] / best["sim_steps"] * 1e6
+    best["steps_per_s"] = best["sim_steps"] / best["wall_s"]
+    best["cpu_us_per_step"] = best["cpu_s"] / best["sim_steps"] * 1e6
+    return {"kind": kind, **args, **best}
+
+
+def machine_info() -> dict:
+    import mujoco
+    import numpy
+
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": len(os.sched_getaffinity(0)), "python": platform.python_version(),
+            "numpy": numpy.__version__, "mujoco": mujoco.__version__, "platform": platform.platform(),
+            "load_average": os.getloadavg()}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--json", type=Path, help="also write every figure to this file")
+    parser.add_argument("--child", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        _child(args.child)
+        return
+    info = machine_info()
+    r = args.repeat
+    rows = {}
+    for cdt in (None, 0.001, 0.002, 0.003, 0.004):
+        label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
+        rows[f"raw mj_step, control {label} ms"] = measure("raw_mj_step", r, control_dt=cdt)
+        rows[f"fsmtool n=1, control {label} ms"] = measure("fsmtool", r, n=1, nthread=1, control_dt=cdt,
+                                                           duration=SINGLE_DURATION)
+    for n in (64, 256):
+        for cdt in (None, 0.001):
+            label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
+            rows[f"raw rollout n={n} 2 threads, control {label} ms"] = measure(
+                "raw_rollout", r, n=n, nthread=2, control_dt=cdt)
+            rows[f"fsmtool n={n} 2 threads, control {label} ms"] = measure(
+                "fsmtool", r, n=n, nthread=2, control_dt=cdt, duration=BATCH_DURATION)
+    info["load_average_end"] = os.getloadavg()
+
+    print(f"machine: {info['cpu']}, {info['cores']} cores; Python {info['python']}, numpy {info['numpy']}, "
+          f"MuJoCo {info['mujoco']}; load average {info['load_average'][0]:.2f} -> "
+          f"{info['load_average_end'][0]:.2f}")
+    print(f"{'configuration':48s} {'us/step':>8s} {'steps/s':>10s} {'cpu us':>7s} {'peak MB':>8s}")
+    for name, row in rows.items():
+        print(f"{name:48s} {row['us_per_step']:8.2f} {row['steps_per_s']:10.0f} "
+              f"{row['cpu_us_per_step']:7.2f} {row['peak_rss_mb']:8.0f}")
+    print("\nratios")
+    for cdt in ("0.5", "1", "2", "3", "4"):
+        single, raw = rows[f"fsmtool n=1, control {cdt} ms"], rows[f"raw mj_step, control {cdt} ms"]
+        base = rows["raw mj_step, control 0.5 ms"]
+        print(f"  single, control {cdt} ms: {single['us_per_step'] / base['us_per_step']:.2f}x raw mj_step "
+              f"(same-rate replay {single['us_per_step'] / raw['us_per_step']:.2f}x); "
+              f"walk {single['speed_mps']:.3f} m/s, fell {single['fell']}")
+    for n in (64, 256):
+        for cdt in ("0.5", "1"):
+            ours = rows[f"fsmtool n={n} 2 threads, control {cdt} ms"]
+            native = rows[f"raw rollout n={n} 2 threads, control {cdt} ms"]
+            print(f"  batch n={n}, control {cdt} ms: {ours['steps_per_s'] / native['steps_per_s']:.0%} of "
+                  f"native rollout throughput; peak memory {ours['peak_rss_mb']:.0f} MB")
+    if args.json:
+        args.json.write_text(json.dumps({"machine": info, "rows": rows}, indent=1))
+
+
+if __name__ == "__main__":
+    main()

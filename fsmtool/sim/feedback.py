@@ -1,0 +1,124 @@
+"""The control law compiled per (simulation, phase) into one gain matrix over an observation row.
+
+The observation row of a simulation holds its qpos, qvel and sensordata side by side, then a constant 1
+and the phase's blend fraction. For fixed phase parameters SIMBICON's law (control.simbicon_torques, with
+the balance offset of control.balance_offset) is linear in that row, so the step loop computes every
+simulation's six torques with one stacked matrix product instead of some thirty small numpy calls.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.sim import control
+from fsmtool.sim.biped import Biped
+from fsmtool.sim.params import BatchParams
+from fsmtool.sim.program import Program
+
+_ROW_ALIGN = 8  # doubles: rows of 64 bytes, so every simulation's row is laid out alike in any batch
+
+
+def aligned_zeros(shape: tuple[int, ...]) -> np.ndarray:
+    """Zeros starting on a 64-byte boundary: BLAS then sees a batch's rows as it sees a single run's."""
+    count = int(np.prod(shape))
+    raw = np.zeros(count + 8)
+    skip = (-raw.ctypes.data % 64) // 8
+    return raw[skip:skip + count].reshape(shape)
+
+
+def columns(indices: np.ndarray, offset: int = 0):
+    """A slice when the indices are one ascending run (a view, no gather), else offset + indices."""
+    indices = np.asarray(indices)
+    start = int(indices[0])
+    if np.array_equal(indices, np.arange(start, start + len(indices))):
+        return slice(offset + start, offset + start + len(indices))
+    return offset + indices
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Column offsets of the observation row."""
+
+    nq: int
+    nv: int
+    nsensor: int
+
+    @property
+    def qvel(self) -> int:
+        return self.nq
+
+    @property
+    def sensor(self) -> int:
+        return self.nq + self.nv
+
+    @property
+    def one(self) -> int:
+        return self.sensor + self.nsensor
+
+    @property
+    def blend(self) -> int:
+        return self.one + 1
+
+    @property
+    def width(self) -> int:
+        return -(-(self.blend + 1) // _ROW_ALIGN) * _ROW_ALIGN
+
+    @classmethod
+    def of(cls, model) -> Layout:
+        return cls(int(model.nq), int(model.nv), int(model.nsensordata))
+
+    def new_rows(self, n: int) -> np.ndarray:
+        """(n, width) observation buffer with the constant column set."""
+        obs = aligned_zeros((n, self.width))
+        obs[:, self.one] = 1.0
+        return obs
+
+    def copies(self, obs: np.ndarray, qpos: np.ndarray, qvel: np.ndarray,
+               sensordata: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(destination, source) views that refresh ``obs`` from the live arrays, for np.copyto.
+
+        mujoco.batch keeps qvel right after qpos in each simulation's state row: then one copy moves both.
+        """
+        pairs = [(obs[:, self.sensor:self.one], sensordata)]
+        row = qpos.strides[0]
+        if qvel.strides == qpos.strides and qvel.ctypes.data == qpos.ctypes.data + self.nq * qpos.itemsize:
+            state = np.lib.stride_tricks.as_strided(qpos, (len(qpos), self.nq + self.nv),
+                                                    (row, qpos.itemsize), writeable=False)
+            return [(obs[:, :self.sensor], state), *pairs]
+        return [(obs[:, :self.nq], qpos), (obs[:, self.qvel:self.sensor], qvel), *pairs]
+
+
+def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: Layout) -> np.ndarray:
+    """(n, P, 6, width) matrices K with torques = K[sim, phase] @ observation row, before limits."""
+    n, p = params.n_sim, program.n_phase
+    m = n * p
+    flat = lambda a: a.reshape(m, *a.shape[2:])  # noqa: E731  (sim, phase) -> one axis
+    per_phase = lambda a: np.tile(a, (n,) + (1,) * (a.ndim - 1))  # noqa: E731
+    hip_world = per_phase(program.hip_world)
+    targets, stiffness, damping = control.linear_form(
+        flat(params.kp), flat(params.kd), hip_world, per_phase(program.hip_stance),
+        per_phase(program.stance_share))
+    gains = np.zeros((m, 6, layout.width))
+    gains[:, :, biped.channel_qpos] = -stiffness
+    gains[:, :, layout.qvel + biped.channel_dof] = -damping
+    # The balance offset cd (com_x - stance ankle x) + cv com_vx moves the world-frame hip targets.
+    hip_gain = np.einsum("mjc,mc->mj", targets[:, :, 1:3], hip_world)
+    cd, cv = flat(params.cd)[:, None], flat(params.cv)[:, None]
+    stance_ankle = biped.ankle_pos[per_phase(program.stance_side)]
+    sims = np.arange(m)
+    gains[:, :, layout.sensor + biped.com] += cd * hip_gain
+    gains[sims, :, layout.sensor + stance_ankle] -= cd * hip_gain
+    gains[:, :, layout.sensor + biped.com_vel] += cv * hip_gain
+    start = flat(params.target)
+    gains[:, :, layout.one] = np.einsum("mjc,mc->mj", targets, start)
+    gains[:, :, layout.blend] = np.einsum("mjc,mc->mj", targets, flat(params.target_next) - start)
+    out = aligned_zeros((n, p, 6, layout.width))
+    out[...] = gains.reshape(n, p, 6, layout.width)
+    return out
+
+
+def has_blends(params: BatchParams) -> bool:
+    """True if any phase of any simulation blends its targets (linear interpolation)."""
+    return bool((params.target_next != params.target).any())
