@@ -166,9 +166,11 @@ def test_switch_from_stand_into_walk():
                                       "state 'stand' needs at least")
 
 
-def test_library_prints_nothing(capsys):
+def test_library_prints_nothing(capfd):
+    """Not even IPOPT's banner or casadi's warnings, at the file-descriptor level."""
     check_machine_feasibility(_flick(0.05))
-    assert capsys.readouterr() == ("", "")
+    check_machine_feasibility(stand(stance_ankle=0.3))
+    assert capfd.readouterr() == ("", "")
 
 
 def test_linear_interpolation_moves_within_the_earlier_state():
