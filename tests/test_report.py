@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 
 from fsmtool.load import load_file
-from fsmtool.spec.scenario import Push, Scenario
 
 ROOT = Path(__file__).resolve().parent.parent
 WALK = ROOT / "machines" / "simbicon_walk.yaml"
@@ -26,29 +25,32 @@ DURATION = 2.0  # [s]
 FPS = 30
 
 
+def _cli(cwd, *argv, env=None):
+    environ = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "MUJOCO_GL")} | (env or {})
+    return subprocess.run([sys.executable, "-m", "fsmtool", *argv], capture_output=True, text=True,
+                          env=environ, cwd=cwd, timeout=300)
+
+
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    """A 2 s walk with a push, reported with video (rendered once for the module)."""
-    from fsmtool.report.bundle import write_report
-    from fsmtool.report.video import choose_gl
-
-    choose_gl()
-    from fsmtool.sim.simulate import simulate
-
-    out = tmp_path_factory.mktemp("report")
-    run = simulate(load_file(WALK), duration=DURATION, record=True, frame_rate=FPS,
-                   scenario=Scenario(name="one-push", pushes=(Push(at=0.5, force=300),)))
-    written = write_report(run, out, video=True)
-    return out, run, written
+    """A 2 s walk with a push, reported with video by the CLI (in its own process: MuJoCo picks its GL
+    backend once per process, at import), run once for the module."""
+    tmp = tmp_path_factory.mktemp("report")
+    scenario = tmp / "one-push.yaml"
+    scenario.write_text("kind: scenario\nversion: 1\nname: one-push\npushes: [{at: 0.5, force: 300}]\n")
+    proc = _cli(tmp, "simulate", str(WALK), "--scenario", str(scenario), "--duration", str(DURATION),
+                "--video", "--out", "out")
+    assert proc.returncode == 0, proc.stderr
+    out = tmp / "out"
+    return out, json.loads((out / "metrics.json").read_text()), sorted(out.iterdir())
 
 
 def test_every_report_file_is_written(report):
     out, _, written = report
-    expected = {"timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif"}
+    expected = {"metrics.json", "timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif"}
     assert {p.name for p in written} == expected
-    for name in expected:
+    for name in expected - {"metrics.json"}:
         assert (out / name).stat().st_size > 1000, name
-    assert not list(out.glob(".*")), "no temporary file left behind"
 
 
 def test_the_video_decodes_to_one_frame_per_thirtieth_of_a_second(report):
@@ -77,7 +79,7 @@ def test_no_plot_is_blank(report, name):
 
 
 def test_the_html_shows_every_plot_and_the_video_by_relative_links(report):
-    out, run, _ = report
+    out, _, _ = report
     text = (out / "report.html").read_text()
     for name in PLOTS:
         assert f'src="{name}"' in text
@@ -90,10 +92,10 @@ def test_the_html_shows_every_plot_and_the_video_by_relative_links(report):
 
 
 def test_the_time_series_file_holds_what_docs_promise(report):
-    out, run, _ = report
+    out, metrics, _ = report
     with np.load(out / "timeseries.npz") as ts:
         n = ts["time"].shape[0]
-        assert ts["time"][-1] == pytest.approx(DURATION - run.metrics["control_dt_s"])
+        assert ts["time"][-1] == pytest.approx(DURATION - metrics["control_dt_s"])
         assert ts["angle"].shape == ts["target"].shape == (n, 7)
         assert ts["torque"].shape == (n, 6) and ts["contact"].shape == (n, 2)
         assert ts["com"].shape == ts["com_vel"].shape == (n, 3)
@@ -123,12 +125,6 @@ def test_choose_gl_prefers_the_users_then_a_display_then_headless():
     assert choose_gl(env) in ("egl", "osmesa") and env["MUJOCO_GL"] in ("egl", "osmesa")
     with pytest.raises(RenderError, match="MUJOCO_GL='nope' is not a renderer"):
         choose_gl({"MUJOCO_GL": "nope"})
-
-
-def _cli(tmp_path, *argv, env=None):
-    environ = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "MUJOCO_GL")} | (env or {})
-    return subprocess.run([sys.executable, "-m", "fsmtool", *argv], capture_output=True, text=True,
-                          env=environ, cwd=tmp_path, timeout=300)
 
 
 def test_an_invalid_renderer_is_a_clear_error_before_the_run(tmp_path):

@@ -48,9 +48,10 @@ def run(args) -> int:
     if args.video:
         if args.no_report:
             raise UsageError("--video makes a report; it cannot go with --no-report")
-        from fsmtool.report.video import choose_gl
+        from fsmtool.report.video import check_renderer, choose_gl
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
+        check_renderer()  # fail now, not after a long run
     from fsmtool.load import load_file
     from fsmtool.sim.simulate import simulate
 
@@ -61,10 +62,6 @@ def run(args) -> int:
     control_dt = _positive(args.control_dt) if args.control_dt is not None else None
     spec = load_file(path)
     scenario = _scenario(args.scenario) if args.scenario is not None else None
-    if args.video:
-        from fsmtool.report.video import check_renderer
-
-        check_renderer()  # fail before a long run, not after it
     out = prepare_dir(args.out or Path("runs") / spec.name)
     report = not args.no_report
     bar = ProgressBar("simulating", always=args.progress)

@@ -39,21 +39,33 @@ def choose_gl(environ=os.environ) -> str:
     return chosen
 
 
+def _hint() -> str:
+    return ("Install software EGL (libegl1, libegl-mesa0) or OSMesa (libosmesa6) and set MUJOCO_GL=egl or "
+            "osmesa before mujoco is first imported, or run with a display")
+
+
+def import_mujoco():
+    """Import mujoco (which loads its OpenGL backend at import); RenderError when that backend fails."""
+    backend = os.environ.get("MUJOCO_GL", "(unset)")
+    try:
+        import mujoco
+    except Exception as exc:  # noqa: BLE001 - a broken GL backend raises anything from ImportError up
+        raise RenderError(f"no offscreen renderer works here (MUJOCO_GL={backend}): mujoco cannot load it "
+                          f"({type(exc).__name__}: {exc}). {_hint()}") from None
+    return mujoco
+
+
 def _renderer(model, width: int, height: int):
     """An offscreen mujoco.Renderer with shadows, reflections and multisampling off (software rendering
     is about 5 times faster without the first two and twice as fast again without the last)."""
-    import mujoco
-
-    model.vis.quality.offsamples = 0  # visual only: the physics never reads it
-
+    mujoco = import_mujoco()
     backend = os.environ.get("MUJOCO_GL", "(unset)")
+    model.vis.quality.offsamples = 0  # visual only: the physics never reads it
     try:
         renderer = mujoco.Renderer(model, height, width)
     except Exception as exc:  # noqa: BLE001 - every GL failure means the same to the user
-        raise RenderError(
-            f"no offscreen renderer works here (MUJOCO_GL={backend}): {exc}. Install software EGL "
-            "(libegl1, libegl-mesa0) or OSMesa (libosmesa6) and set MUJOCO_GL=egl or osmesa, "
-            "or run with a display") from None
+        raise RenderError(f"no offscreen renderer works here (MUJOCO_GL={backend}): {exc}. {_hint()}") \
+            from None
     renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
     renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = 0
     return renderer
@@ -61,7 +73,7 @@ def _renderer(model, width: int, height: int):
 
 def check_renderer() -> None:
     """RenderError now, with its clear message, when no offscreen renderer works here."""
-    import mujoco
+    mujoco = import_mujoco()
 
     model = mujoco.MjModel.from_xml_string("<mujoco><worldbody><geom size='1'/></worldbody></mujoco>")
     _renderer(model, 32, 32).close()
