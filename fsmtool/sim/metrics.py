@@ -234,13 +234,14 @@ class MetricsAccumulator:
 
     def stop(self, step: int, sims: np.ndarray, obs: np.ndarray) -> None:
         """Simulations ``sims`` stop after control step ``step``: freeze their figures."""
-        self._flush()
         self.screen_bounds[sims] = np.inf  # a stopped simulation is frozen: nothing more to screen
         for i in sims:
             self._close_segment(int(i), step + 1)
         self.stopped_at[sims] = step
         self.stopped_com[sims] = self._com_x(obs)[sims]
-        self.stopped_velocity[sims] = self.abs_velocity[sims].sum(axis=1)
+        # the ring is summed for these rows only, so that the others' sums are grouped as in a run alone
+        buffered = self._ring[:self._slot, sims].sum(axis=0)
+        self.stopped_velocity[sims] = (self.abs_velocity[sims] + buffered).sum(axis=1)
 
     def finish(self, end_time: float, steps_done: int, obs: np.ndarray, wall: float) -> list[SimResult]:
         """Results after ``steps_done`` control steps; ``obs`` holds the final state."""
