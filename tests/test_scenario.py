@@ -170,3 +170,15 @@ def test_friction_is_set_on_every_geom():
 
     model = build_model(Scenario(friction=0.4), bundled_model_path("biped2d"))
     assert np.all(model.geom_friction[:, 0] == 0.4)
+
+
+def test_balls_wait_apart_and_behind_all_terrain():
+    from fsmtool.sim.biped import bundled_model_path
+    from fsmtool.sim.world import build_model
+
+    scenario = Scenario(balls=tuple(Ball(at=float(i)) for i in range(20)),
+                        terrain=(Terrain(TerrainKind.SLOPE, -40.0, degrees=-30),))
+    model = build_model(scenario, bundled_model_path("biped2d"))
+    xs = [model.body(f"ball_{i}").pos[0] for i in range(20)]
+    assert max(xs) < -40.0 and min(np.diff(sorted(xs))) >= 2 * 0.1
+    assert min(xs) > ground_profile(scenario)[0].x0  # on the ground, not beyond its start

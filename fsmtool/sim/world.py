@@ -10,10 +10,12 @@ import numpy as np
 from fsmtool.errors import ModelError
 from fsmtool.spec.scenario import BallSide, Scenario, TerrainKind
 
-START_X = -50.0  # [m] where the ground begins, well behind the biped
+START_X = -200.0  # [m] where the ground begins, well behind the biped and the parked balls
 RUN_OUT = 150.0  # [m] how far the last terrain piece reaches beyond the last feature
 THICKNESS = 2.0  # [m] of every terrain box: deeper than any step
-PARK_X = -40.0  # [m] balls wait on the ground here, out of the camera's sight, until thrown
+# [m] balls wait on the ground here (3 m apart), out of the camera's sight, until thrown; the schema keeps
+# terrain changes at x >= -40 m, so the ground is level at z = 0 there
+PARK_X = -45.0
 THROW_DISTANCE = 1.5  # [m] a ball starts this far from where it meets the torso
 GRAVITY = 9.81  # [m/s^2] the bundled model's
 CHECK_AFTER = 2.0  # [s] a perturbation is survived when the biped is still up this long after it
@@ -81,9 +83,8 @@ def build_model(scenario: Scenario, mjcf_path: str):
                            size=[length / 2, 2.0, THICKNESS / 2], pos=mid - normal * THICKNESS / 2,
                            quat=[math.cos(-a / 2), 0.0, math.sin(-a / 2), 0.0],
                            contype=1, conaffinity=2, material=material, rgba=[1, 1, 1, 1])
-    park_z = ground_height(ground_profile(scenario), PARK_X)
     for i, ball in enumerate(scenario.balls):
-        body = world.add_body(name=f"ball_{i}", pos=[PARK_X + 3 * i, 0.0, park_z + ball.radius])
+        body = world.add_body(name=f"ball_{i}", pos=[PARK_X - 3 * i, 0.0, ball.radius])
         body.add_freejoint(name=f"ball_{i}")
         body.add_geom(name=f"ball_{i}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[ball.radius, 0, 0],
                       mass=ball.mass, contype=BALL_CONTYPE, conaffinity=BALL_CONAFFINITY,
