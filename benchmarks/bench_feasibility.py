@@ -8,24 +8,32 @@ next to the same with --no-feasibility, then an in-process breakdown (model, NLP
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import statistics
 import subprocess
 import sys
 import time
 from pathlib import Path
 
+from fsmtool.errors import FsmtoolError
+
 ROOT = Path(__file__).resolve().parent.parent
 BUDGET = 2.0  # [s] issue 5: validate with feasibility on a shipped machine
 
 
-def _wall(args: list[str], repeat: int) -> float:
-    times = []
+def _wall(args: list[str], repeat: int) -> tuple[float, float]:
+    """Median wall and CPU (user + sys) seconds of a fresh `fsmtool validate` process."""
+    walls, cpus = [], []
     for _ in range(repeat):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         subprocess.run([sys.executable, "-m", "fsmtool", "validate", *args], cwd=ROOT, check=False,
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        walls.append(time.perf_counter() - start)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def _breakdown(path: Path) -> dict[str, float]:
@@ -42,15 +50,12 @@ def _breakdown(path: Path) -> dict[str, float]:
     t1 = time.perf_counter()
     eng = engine.engine_for(machine.model)
     t2 = time.perf_counter()
-    for mode in {"l", "r"}:
-        eng.nlp(mode)
+    check_machine_feasibility(machine)  # builds the planted models, witnesses and NLPs it needs
     t3 = time.perf_counter()
     check_machine_feasibility(machine)
     t4 = time.perf_counter()
-    check_machine_feasibility(machine)
-    t5 = time.perf_counter()
-    return {"import casadi+mujoco": t1 - t0, "symbolic model": t2 - t1, "NLP build": t3 - t2,
-            "checks (cold)": t4 - t3, "checks (warm)": t5 - t4}
+    return {"import casadi+mujoco": t1 - t0, "symbolic model": t2 - t1, "checks (cold)": t3 - t2,
+            "checks (warm)": t4 - t3, "NLPs built": len(eng._nlp)}
 
 
 def main() -> int:
@@ -59,18 +64,25 @@ def main() -> int:
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     files = args.files or sorted((ROOT / "machines").glob("*.yaml"))
-    print(f"{'machine':<28} {'validate':>9} {'--no-feas':>9} {'feasibility':>11}  budget {BUDGET:.1f} s")
+    load = os.getloadavg()[0]
+    print(f"load average {load:.1f} on {os.cpu_count()} cores; seconds, median of {args.repeat}")
+    print(f"{'file':<46} {'wall':>6} {'cpu':>6} {'wall --no-feasibility':>22}")
     worst = 0.0
     for path in files:
         rel = str(path.relative_to(ROOT)) if path.is_absolute() else str(path)
-        full = _wall([rel], args.repeat)
-        bare = _wall(["--no-feasibility", rel], args.repeat)
+        full, cpu = _wall([rel], args.repeat)
+        bare, _ = _wall(["--no-feasibility", rel], args.repeat)
         worst = max(worst, full)
-        print(f"{rel:<28} {full:9.2f} {bare:9.2f} {full - bare:11.2f}  {'ok' if full < BUDGET else 'OVER'}")
-    print(f"worst: {worst:.2f} s wall (median of {args.repeat})")
-    print("in-process breakdown of the first file [s]:")
-    for part, seconds in _breakdown(ROOT / files[0] if not files[0].is_absolute() else files[0]).items():
-        print(f"  {part:<22} {seconds:6.3f}")
+        print(f"{rel:<46} {full:6.2f} {cpu:6.2f} {bare:22.2f}  {'ok' if full < BUDGET else 'OVER'}")
+    print(f"worst: {worst:.2f} s wall (budget {BUDGET:.1f} s)")
+    first = files[0] if files[0].is_absolute() else ROOT / files[0]
+    try:
+        parts = _breakdown(first)
+    except FsmtoolError:  # a composite or scenario: no single machine to break down
+        return 0
+    print(f"in-process breakdown of {first.name} [s]:")
+    for part, value in parts.items():
+        print(f"  {part:<22} {value:6.3f}" if isinstance(value, float) else f"  {part:<22} {value:6d}")
     return 0
 
 

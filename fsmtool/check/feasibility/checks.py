@@ -65,6 +65,8 @@ def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: L
     if mode != BOTH:  # a pose already below the floor is reported by the static check, not here
         heights = [float(np.min(np.array(planted.swing_sole(x))[1])) for x in (start, end)]
         floor = min([0.0, *heights]) - limits.ground_tolerance
+    if engine.profile(mode).feasible(start, end, velocity, floor, duration):
+        return []  # a smooth motion over the whole time already keeps every limit
     t_lower = max(float(np.max(np.abs(end - start) / velocity)), 1e-3)
     nlp = engine.nlp(mode)
     guess = max(1.5 * t_lower, min(duration, 1.0))

@@ -44,6 +44,7 @@ class Engine:
         self._planted: dict[str, Planted] = {}
         self._nlp: dict = {}
         self._symmetric: bool | None = None
+        self._profile: dict = {}
 
     def planted(self, mode: str) -> Planted:
         if mode not in self._planted:
@@ -60,6 +61,14 @@ class Engine:
             else:
                 self._nlp[mode] = TransitionNLP(self.planted(mode))
         return self._nlp[mode]
+
+    def profile(self, mode: str):
+        """The fast smooth-profile witness of a planted mode."""
+        from fsmtool.check.feasibility.transition import ProfileCheck
+
+        if mode not in self._profile:
+            self._profile[mode] = ProfileCheck(self.planted(mode))
+        return self._profile[mode]
 
     def mirror_symmetric(self) -> bool:
         """Do the legs mirror each other (same dynamics with left and right swapped)? Tested numerically."""

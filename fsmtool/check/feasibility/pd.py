@@ -12,7 +12,7 @@ from fsmtool.spec.machine import Interpolation, Machine
 
 MIN_STEP = 0.05  # [rad] smaller steps are not worth a warning
 REACH = 0.9  # share of the step that counts as "reached"
-_DT = 1e-4  # [s] integration step of the one-joint response
+_DT = 5e-4  # [s] longest integration step of the one-joint response
 _MAX_STEPS = 20000
 
 
@@ -21,13 +21,16 @@ def _reach_time(inertia, kp, kd, limit, step, horizon: float) -> np.ndarray:
     theta = np.zeros_like(step)
     omega = np.zeros_like(step)
     reached = np.full(step.shape, np.inf)
-    steps = min(int(np.ceil(horizon / _DT)), _MAX_STEPS)
+    # semi-implicit Euler is stable and accurate well inside dt < I / kd and dt < sqrt(I / kp)
+    stiff = np.min(np.minimum(inertia / np.maximum(kd, 1e-9), np.sqrt(inertia / np.maximum(kp, 1e-9))))
+    dt = min(_DT, 0.1 * float(stiff))
+    steps = min(int(np.ceil(horizon / dt)), _MAX_STEPS)
     for n in range(1, steps + 1):
         tau = np.clip(kp * (step - theta) - kd * omega, -limit, limit)
-        omega = omega + _DT * tau / inertia  # semi-implicit Euler: stable for these gains at this step
-        theta = theta + _DT * omega
+        omega = omega + dt * tau / inertia
+        theta = theta + dt * omega
         newly = np.isinf(reached) & (np.abs(theta) >= REACH * np.abs(step))
-        reached[newly] = n * _DT
+        reached[newly] = n * dt
         if not np.isinf(reached).any():
             break
     return reached

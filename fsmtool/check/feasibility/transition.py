@@ -160,3 +160,36 @@ class MirroredNLP:
         peak = None if res.peak_torque is None else res.peak_torque[sw]
         path = None if res.path is None else res.path[sw]
         return TransitionResult(res.solved, res.min_time, binding, peak, res.status, path)
+
+
+class ProfileCheck:
+    """A fast witness: a smooth rest-to-rest profile over the whole time, checked at sample points.
+
+    When it keeps every limit, the transition is feasible and IPOPT is not needed; most sound machines
+    are decided this way. Only when it fails does the NLP look for a faster or cleverer motion.
+    """
+
+    SAMPLES = 2 * KNOTS + 1  # twice as fine as the NLP's knots
+
+    def __init__(self, planted: Planted):
+        self.planted = planted
+        self.inverse = planted.inverse.map(self.SAMPLES)
+        self.sole = None if planted.mode == BOTH else planted.swing_sole.map(self.SAMPLES - 2)
+
+    def feasible(self, start, end, velocity, floor: float, duration: float) -> bool:
+        p = self.planted
+        t = min(duration, T_MAX)
+        s = np.linspace(0.0, 1.0, self.SAMPLES)
+        delta = (np.asarray(end, float) - np.asarray(start, float))[:, None]
+        q = np.asarray(start, float)[:, None] + delta * (1 - np.cos(np.pi * s)) / 2
+        v = delta * np.pi / (2 * t) * np.sin(np.pi * s)
+        a = delta * np.pi**2 / (2 * t**2) * np.cos(np.pi * s)
+        if np.any(np.abs(v) > np.asarray(velocity)[:, None]):
+            return False
+        tau = np.abs(np.array(self.inverse(q, v, a)))
+        limited = [k for k in range(len(p.names)) if k not in p.free_torque]
+        if np.any(tau[limited] > p.torque[limited][:, None]):
+            return False
+        if self.sole is not None and np.min(np.array(self.sole(q[:, 1:-1]))[1]) < floor:
+            return False
+        return True
