@@ -47,7 +47,7 @@ def _describe(engine, mode: str, binding, limits_v: np.ndarray) -> str:
 
 def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: Limits,
                      pointer: str | None = None, switch: bool = False) -> list[Finding]:
-    """Is there a rest-to-rest trajectory from ``src``'s key pose to ``dst``'s in the time it is given?
+    """Is there a trajectory from rest at ``src``'s key pose through ``dst``'s in the time it is given?
 
     The time is transition_time's; at a ``switch`` between machines, always ``dst``'s duration.
     """
