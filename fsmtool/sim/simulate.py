@@ -82,10 +82,8 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
     if isinstance(spec, Machine):
         metrics.pop("segments")
     if scenario is not None:
-        from fsmtool.sim.world import survived
-
         metrics["scenario"] = scenario.name
-        metrics["perturbations"] = survived(world.events[0], result.fall_time_s, result.duration_s)
+        metrics["perturbations"] = world.outcomes(0, result.fall_time_s, result.duration_s)
     # time is one column for the batch; every other series has a simulation axis after the step axis
     timeseries = {k: v[:, 0] if k != "time" else v for k, v in batch.timeseries.items()} if record else {}
     return SimulationRun(_plain(metrics), program, biped, timeseries, world)

@@ -190,6 +190,10 @@ class World:
                               "mass_kg": ball.mass, "speed_mps": ball.speed, "height_m": ball.height,
                               "from": ball.side.value})
 
+    def outcomes(self, sim: int, fall_time: float | None, end_time: float) -> list[dict]:
+        """Simulation ``sim``'s perturbations, each with whether it was still up 2 s later."""
+        return survived(self.events[sim], fall_time, end_time)
+
     def _record(self, active: np.ndarray, event: dict) -> None:
         for sim in np.flatnonzero(active):
             self.events[sim].append(dict(event))
