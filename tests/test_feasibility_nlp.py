@@ -71,3 +71,26 @@ def test_faster_motors_or_joints_never_slow_a_motion(engine):
         times.append(best)
     assert times[0] > times[1] >= times[2] * (1 - 0.02)
     assert times[0] >= 1.0 / 8.0  # the knee's 1 rad at 8 rad/s
+
+
+def test_witness_agrees_with_the_nlp(engine):
+    """Whenever the smooth-profile witness accepts a duration, the NLP started from that very profile finds
+    a motion at least as fast; and a duration the NLP proves too short, the witness rejects."""
+    planted, nlp, witness = engine.planted("l"), engine.nlp("l"), engine.profile("l")
+    rng = np.random.default_rng(11)
+    accepted = rejected = 0
+    for _ in range(8):
+        start = rng.uniform(planted.lower * 0.5, planted.upper * 0.5 + 0.01)
+        end = rng.uniform(planted.lower * 0.5, planted.upper * 0.5 + 0.01)
+        start[1] = end[1] = -0.1  # stance knee
+        t_lower = float(np.max(np.abs(end - start) / VELOCITY))
+        for duration in (0.1, 0.4):
+            result = nlp.solve(start, end, VELOCITY, -0.5, t_lower, duration)
+            assert result.solved
+            if witness.feasible(start, end, VELOCITY, -0.5, duration):
+                accepted += 1
+                assert result.min_time <= duration * (1 + 1e-6)
+            if result.min_time > duration * 1.01:
+                rejected += 1
+                assert not witness.feasible(start, end, VELOCITY, -0.5, duration)
+    assert accepted and rejected  # both branches were exercised
