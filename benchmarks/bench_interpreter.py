@@ -48,15 +48,18 @@ def _timed(fn) -> dict:
 def raw_mj_step(control_dt):
     """mj_step in a Python loop on one MjData, setting the recorded torques at the control rate."""
     import mujoco
+    import numpy as np
 
     biped, torques, k = _walk_torques(SINGLE_DURATION, control_dt)
     model, data = biped.model, mujoco.MjData(biped.model)
-    legs = biped.leg_ctrl
+    controls = np.zeros((len(torques), model.nu))
+    controls[:, biped.leg_ctrl] = torques
+    ctrl = data.ctrl
 
     def go():
         step = mujoco.mj_step
-        for u in torques:
-            data.ctrl[legs] = u
+        for u in controls:
+            ctrl[:] = u
             for _ in range(k):
                 step(model, data)
         return len(torques) * k
@@ -145,6 +148,16 @@ def measure(kind: str, repeat: int, **args) -> dict:
     return {"kind": kind, **args, **best}
 
 
+def _dedicated(ours: dict, native: dict) -> float:
+    """Throughput ratio on two cores of our own, from CPU times: MuJoCo's workers do not spin, so the
+    physics (the native run's CPU time) splits over both threads while the interpreter's own Python
+    (the CPU time it adds) runs alone between steps. Other processes on the machine do not enter it.
+    """
+    physics = native["cpu_s"] / native["sim_steps"]
+    python = max(ours["cpu_s"] / ours["sim_steps"] - physics, 0.0)
+    return (physics / 2) / (physics / 2 + python)
+
+
 def machine_info() -> dict:
     import mujoco
     import numpy
@@ -198,16 +211,16 @@ def main() -> None:
     print("\nratios")
     for cdt in ("0.5", "1", "2", "3", "4"):
         single, raw = rows[f"fsmtool n=1, control {cdt} ms"], rows[f"raw mj_step, control {cdt} ms"]
-        base = rows["raw mj_step, control 0.5 ms"]
-        print(f"  single, control {cdt} ms: {single['us_per_step'] / base['us_per_step']:.2f}x raw mj_step "
-              f"(same-rate replay {single['us_per_step'] / raw['us_per_step']:.2f}x); "
-              f"walk {single['speed_mps']:.3f} m/s, fell {single['fell']}")
+        print(f"  single, control {cdt} ms: {single['us_per_step'] / raw['us_per_step']:.2f}x raw mj_step by "
+              f"wall, {single['cpu_us_per_step'] / raw['cpu_us_per_step']:.2f}x by CPU time (raw replaying "
+              f"the same motion); walk {single['speed_mps']:.3f} m/s, fell {single['fell']}")
     for n in (64, 256):
         for cdt in ("0.5", "1"):
             ours = rows[f"fsmtool n={n} 2 threads, control {cdt} ms"]
             native = rows[f"raw rollout n={n} 2 threads, control {cdt} ms"]
             print(f"  batch n={n}, control {cdt} ms: {ours['steps_per_s'] / native['steps_per_s']:.0%} of "
-                  f"native rollout throughput; peak memory {ours['peak_rss_mb']:.0f} MB")
+                  f"native rollout throughput by wall, {_dedicated(ours, native):.0%} on two dedicated cores "
+                  f"(from CPU times); peak memory {ours['peak_rss_mb']:.0f} MB")
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "rows": rows}, indent=1))
 
