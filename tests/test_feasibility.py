@@ -221,3 +221,9 @@ def test_machine_file_overrides_the_velocity_limit(tmp_path, capsys, monkeypatch
     path.write_text(text.replace("states:\n", "feasibility: {velocity_limit: {ankle: 40}}\nstates:\n", 1))
     assert main(["validate", str(path)]) == 0
     assert "0 errors" in capsys.readouterr().out
+
+
+def test_model_the_checks_cannot_use_is_a_finding(tmp_path):
+    (finding,) = check_machine_feasibility(_flick(1.0, model=str(tmp_path / "missing.xml")))
+    assert finding.rule == "feasibility.model" and "not found" in finding.message
+    assert finding.location.json_path == "/model"
