@@ -61,11 +61,15 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     from fsmtool.check.feasibility.engine import engine_for
     from fsmtool.check.feasibility.limits import limits_for
     from fsmtool.check.feasibility.poses import Phase, all_phases
+    from fsmtool.errors import ModelError
 
     limits, findings = limits_for(after)
     if findings:
         return findings
-    engine = engine_for(after.model)
+    try:
+        engine = engine_for(after.model)
+    except ModelError:
+        return []  # reported by the machine's own check
     j = after.state_index(after.initial_state)
     dst = Phase(j, after.states[j], after.states[j].stance)
     if from_state is not None:
