@@ -142,6 +142,7 @@ class World:
         self._next_push, self._on, self._next_throw = 0, [], 0
         self._next_frame = 0.0
         self._next_progress = 0.0
+        self.frames, self.frame_times = [], []  # a World may run more than once
 
     def apply(self, sims, now: float, active: np.ndarray) -> None:
         eps = 1e-9
