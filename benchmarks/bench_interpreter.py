@@ -133,14 +133,16 @@ def _child(spec: str) -> None:
 
 
 def measure(kind: str, repeat: int, **args) -> dict:
-    """Best of ``repeat`` subprocess runs (least wall time); peak memory is the largest seen."""
+    """Fastest of ``repeat`` subprocess runs, by wall time and by CPU time separately (other processes
+    only ever slow a run down); peak memory is the largest seen."""
     spec = json.dumps({"kind": kind, **args})
     runs = []
     for _ in range(repeat):
         out = subprocess.run([sys.executable, __file__, "--child", spec], capture_output=True, text=True,
                              check=True, cwd=ROOT)
         runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
-    best = min(runs, key=lambda r: r["wall_s"])
+    best = dict(min(runs, key=lambda r: r["wall_s"]))
+    best["cpu_s"] = min(r["cpu_s"] for r in runs)
     best["peak_rss_mb"] = max(r["peak_rss_mb"] for r in runs)
     best["us_per_step"] = best["wall_s"] / best["sim_steps"] * 1e6
     best["steps_per_s"] = best["sim_steps"] / best["wall_s"]
@@ -189,9 +191,9 @@ def main() -> None:
     rows = {}
     for cdt in (None, 0.001, 0.002, 0.003, 0.004):
         label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
-        rows[f"raw mj_step, control {label} ms"] = measure("raw_mj_step", r, control_dt=cdt)
-        rows[f"fsmtool n=1, control {label} ms"] = measure("fsmtool", r, n=1, nthread=1, control_dt=cdt,
-                                                           duration=SINGLE_DURATION)
+        rows[f"raw mj_step, control {label} ms"] = measure("raw_mj_step", 2 * r, control_dt=cdt)
+        rows[f"fsmtool n=1, control {label} ms"] = measure("fsmtool", 2 * r, n=1, nthread=1,
+                                                           control_dt=cdt, duration=SINGLE_DURATION)
     for n in (64, 256):
         for cdt in (None, 0.001):
             label = "0.5" if cdt is None else f"{cdt * 1e3:g}"

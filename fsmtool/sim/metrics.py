@@ -176,7 +176,7 @@ class MetricsAccumulator:
 
         One array operation per step: |v| goes into a ring of EFFORT_RING slots, summed when it is full.
         """
-        np.abs(self._leg_speed_view, out=self._slots[self._slot])
+        np.abs(self._leg_speed_view, self._slots[self._slot])
         self._slot += 1
         if self._slot == EFFORT_RING:
             self._flush()

@@ -115,20 +115,28 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     durations = params.duration
     done = 0
     start = wallclock.perf_counter()
+    (state_to, state_from), *rest = copies
+    copy_more = rest[0] if len(rest) == 1 else None
+    n_flags = quiet.size
+    copyto, matmul, less_equal, count_nonzero = np.copyto, np.matmul, np.less_equal, np.count_nonzero
     for step in range(n_control):
         now = step * dt
-        if step:
-            for dst, src in copies:
-                np.copyto(dst, src)
+        if step:  # ufuncs take out positionally: keyword parsing is a measurable part of a step here
+            copyto(state_to, state_from)
+            if copy_more is not None:
+                copyto(*copy_more)
+            else:
+                for dst, src in rest:
+                    copyto(dst, src)
         if ramps:
             progress = fsm.refresh_ramps(program, clocks, durations, now)
             wake = float(clocks.wake.min())
         if blend is not None:
             _blend(clocks, now, blend)
-        np.matmul(gains, obs_column, out=product)
-        np.less_equal(screens, bounds, out=quiet)
+        matmul(gains, obs_column, product)
+        less_equal(screens, bounds, quiet)
         fell = None
-        if now >= wake or np.count_nonzero(quiet) != quiet.size:
+        if now >= wake or count_nonzero(quiet) != n_flags:
             np.greater(foot_sensor, 0, out=contact)
             landed = metrics.landings(contact)
             moved = bool((contact != metrics.prev_feet).any())
@@ -150,7 +158,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
             tau *= fsm.gain_scale(program, clocks, progress)[:, None]
         if clip:
             np.clip(tau, biped.ctrl_low, biped.ctrl_high, out=tau)
-        np.copyto(ctrl_legs, tau)
+        copyto(ctrl_legs, tau)
         metrics.effort()
         if world is not None:
             world.apply(sims, now, active)
