@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -79,14 +80,25 @@ def check_renderer() -> None:
     _renderer(model, 32, 32).close()
 
 
+@cache
+def _font():
+    from PIL import ImageFont
+
+    try:
+        return ImageFont.load_default(size=16)  # Pillow >= 10.1: a scalable font
+    except TypeError:
+        return ImageFont.load_default()
+
+
 def _label(image: np.ndarray, text: str) -> np.ndarray:
-    """The frame with ``text`` (time and FSM state) written in its top-left corner."""
+    """The frame with ``text`` (time and FSM state) written white on black in its top-left corner."""
     from PIL import Image, ImageDraw
 
     picture = Image.fromarray(image)
     draw = ImageDraw.Draw(picture)
-    draw.rectangle((0, 0, 8 + 7 * len(text), 20), fill=(0, 0, 0))
-    draw.text((5, 4), text, fill=(255, 255, 255))
+    left, top, right, bottom = draw.textbbox((6, 4), text, font=_font())
+    draw.rectangle((0, 0, right + 6, bottom + 4), fill=(0, 0, 0))
+    draw.text((6, 4), text, fill=(255, 255, 255), font=_font())
     return np.asarray(picture)
 
 
