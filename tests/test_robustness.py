@@ -18,18 +18,12 @@ SCENARIOS = MACHINES / "scenarios"
 DURATION = 20.0  # [s]
 
 
-def _walk_file() -> Path:
-    """The shipped walk; the published SIMBICON walk until machines/walk.yaml exists."""
-    walk = MACHINES / "walk.yaml"
-    return walk if walk.is_file() else MACHINES / "simbicon_walk.yaml"
-
-
 @cache
 def run(machine: str, scenario: str | None) -> dict:
     """metrics.json of ``machine`` (a file name under machines/) in a shipped scenario, or on flat ground."""
     from fsmtool.sim.simulate import simulate
 
-    path = _walk_file() if machine == "walk" else MACHINES / f"{machine}.yaml"
+    path = MACHINES / f"{machine}.yaml"
     world = load_file(SCENARIOS / f"{scenario}.yaml") if scenario else None
     return simulate(load_file(path), scenario=world, duration=DURATION).metrics
 
