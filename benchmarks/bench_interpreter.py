@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[1]
 MACHINE = ROOT / "machines" / "simbicon_walk.yaml"
 SINGLE_DURATION = 10.0  # [s] simulated, one simulation
 BATCH_DURATION = 2.0  # [s] simulated, per simulation of a batch
+BATCHES = (64, 256)
 CHUNK = 200  # physics steps per rollout call: bounds the (n, steps, nu) control copy rollout makes
 
 
@@ -93,6 +94,28 @@ def raw_rollout(n: int, nthread: int, control_dt=None):
     return result
 
 
+def raw_batch_step(n: int, nthread: int, control_dt=None):
+    """A bare mujoco.batch step loop: the recorded torques written with numpy, Batch.step(nstep=k)."""
+    from mujoco import batch
+
+    biped, torques, k = _walk_torques(BATCH_DURATION, control_dt)
+    sims = batch.Batch(biped.model, n, nthread=nthread)
+    ctrl, qpos = sims.bind("ctrl"), sims.bind("qpos")
+    sims.bind("sensordata")  # the interpreter reads it, so the batch copies it out after every call
+    sims.reset()
+    legs = ctrl[:, biped.leg_ctrl[0]:biped.leg_ctrl[-1] + 1]
+
+    def go():
+        for u in torques:
+            legs[...] = u
+            sims.step(nstep=k)
+        return len(torques) * k * n
+
+    result = _timed(go)
+    result["final_x"] = float(qpos[0, biped.root_x])
+    return result
+
+
 def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
     """fsmtool's interpreter: n simulations of the walk, each with its own FSM, on nthread threads."""
     from fsmtool.load.machine import load_machine
@@ -121,6 +144,7 @@ def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
 CONFIGS = {
     "raw_mj_step": lambda a: raw_mj_step(a["control_dt"]),
     "raw_rollout": lambda a: raw_rollout(a["n"], a["nthread"], a["control_dt"]),
+    "raw_batch_step": lambda a: raw_batch_step(a["n"], a["nthread"], a["control_dt"]),
     "fsmtool": lambda a: fsmtool_run(a["n"], a["nthread"], a["control_dt"], a["duration"]),
 }
 
@@ -194,11 +218,13 @@ def main() -> None:
         rows[f"raw mj_step, control {label} ms"] = measure("raw_mj_step", 2 * r, control_dt=cdt)
         rows[f"fsmtool n=1, control {label} ms"] = measure("fsmtool", 2 * r, n=1, nthread=1,
                                                            control_dt=cdt, duration=SINGLE_DURATION)
-    for n in (64, 256):
-        for cdt in (None, 0.001):
+    for n in BATCHES:
+        for cdt in (None, 0.001, 0.002):
             label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
             rows[f"raw rollout n={n} 2 threads, control {label} ms"] = measure(
                 "raw_rollout", r, n=n, nthread=2, control_dt=cdt)
+            rows[f"raw Batch.step n={n} 2 threads, control {label} ms"] = measure(
+                "raw_batch_step", r, n=n, nthread=2, control_dt=cdt)
             rows[f"fsmtool n={n} 2 threads, control {label} ms"] = measure(
                 "fsmtool", r, n=n, nthread=2, control_dt=cdt, duration=BATCH_DURATION)
     info["load_average_end"] = os.getloadavg()
@@ -216,13 +242,15 @@ def main() -> None:
         print(f"  single, control {cdt} ms: {single['us_per_step'] / raw['us_per_step']:.2f}x raw mj_step by "
               f"wall, {single['cpu_us_per_step'] / raw['cpu_us_per_step']:.2f}x by CPU time (raw replaying "
               f"the same motion); walk {single['speed_mps']:.3f} m/s, fell {single['fell']}")
-    for n in (64, 256):
-        for cdt in ("0.5", "1"):
+    for n in BATCHES:
+        for cdt in ("0.5", "1", "2"):
             ours = rows[f"fsmtool n={n} 2 threads, control {cdt} ms"]
             native = rows[f"raw rollout n={n} 2 threads, control {cdt} ms"]
+            bare = rows[f"raw Batch.step n={n} 2 threads, control {cdt} ms"]
             print(f"  batch n={n}, control {cdt} ms: {ours['steps_per_s'] / native['steps_per_s']:.0%} of "
                   f"native rollout throughput by wall, {_dedicated(ours, native):.0%} on two dedicated cores "
-                  f"(from CPU times); peak memory {ours['peak_rss_mb']:.0f} MB")
+                  f"(from CPU times; a bare Batch.step loop: {_dedicated(bare, native):.0%}); "
+                  f"peak memory {ours['peak_rss_mb']:.0f} MB")
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "rows": rows}, indent=1))
 
