@@ -83,19 +83,19 @@ def test_shortest_duration_is_the_threshold():
     (finding,) = _errors(_flick(0.05))
     assert finding.rule == "feasibility.transition-too-fast"
     assert "state 'flick': transition from 'raise'" in finding.message
-    assert "(swing ankle ankle_r: velocity limit 15 rad/s), has 0.05 s" in finding.message
+    assert "(swing ankle ankle_r: velocity limit 20 rad/s), has 0.05 s" in finding.message
     needed = _needed(finding)
-    assert 1.5 / 15 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
+    assert 1.5 / 20 <= needed < 0.2  # at least the pure velocity bound, plus the time to accelerate
     assert _errors(_flick(needed * 1.03)) == []
     assert _rules(_errors(_flick(needed * 0.9))) == ["feasibility.transition-too-fast"]
 
 
 def test_velocity_limit_override_changes_the_answer():
-    (default,) = _errors(_flick(0.1))
-    assert _errors(_flick(0.1, limits={"velocity_limit": 30.0})) == []
-    (slow,) = _errors(_flick(0.1, limits={"velocity_limit": {"ankle": 6.0}}))
+    (default,) = _errors(_flick(0.07))
+    assert _errors(_flick(0.07, limits={"velocity_limit": 60.0})) == []
+    (slow,) = _errors(_flick(0.07, limits={"velocity_limit": {"ankle": 6.0}}))
     assert "swing ankle ankle_r: velocity limit 6 rad/s" in slow.message
-    assert _needed(slow) > _needed(default) >= 1.5 / 15
+    assert _needed(slow) > _needed(default) >= 1.5 / 20
 
 
 BAD_LIMITS = [({"velocity_limit": -1}, "/feasibility/velocity_limit"),
@@ -114,7 +114,7 @@ def test_torque_bound_transition_names_the_motor():
     fast = replace(walk, states=(replace(walk.states[0], duration=0.08), walk.states[1]))
     (finding,) = check_machine_feasibility(fast)
     assert finding.rule == "feasibility.transition-too-fast"
-    pattern = (r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.1\d+ s "
+    pattern = (r"state 'swing' \(right stance\): transition from 'contact' needs at least 0\.0[89]\d* s "
                r"\(stance (hip|knee) (hip|knee)_r: torque limit 500 N m\), has 0\.08 s")
     assert re.search(pattern, finding.message)
     assert finding.location.json_path == "/states/0/duration"
@@ -180,7 +180,7 @@ def test_linear_interpolation_moves_within_the_earlier_state():
     linear = replace(_flick(1.0), interpolation=Interpolation.LINEAR,
                      states=(replace(_flick(1.0).states[0], duration=0.05), _flick(1.0).states[1]))
     (finding,) = _errors(linear)
-    assert finding.message.startswith("state 'raise': blend to 'flick' needs at least 0.1")
+    assert finding.message.startswith("state 'raise': blend to 'flick' needs at least 0.08")
     assert finding.location.json_path == "/states/0/duration"
 
 
@@ -211,14 +211,14 @@ def test_composite_checks_its_switches(tmp_path):
 
 
 def test_machine_file_overrides_the_velocity_limit(tmp_path, capsys, monkeypatch):
-    """The YAML key `feasibility` reaches the checks: a faster ankle makes the flick feasible."""
+    """The YAML key `feasibility` reaches the checks: faster joints make the flick feasible."""
     text = (Path(__file__).resolve().parent / "corpus" / "feasibility" / "too_fast_velocity.yaml").read_text()
-    text = text.replace("duration: 0.05", "duration: 0.08")
+    text = text.replace("duration: 0.05", "duration: 0.07")
     path = tmp_path / "flick.yaml"
     path.write_text(text)
     assert main(["validate", str(path)]) == 1
-    assert "swing ankle ankle_r: velocity limit 15 rad/s), has 0.08 s" in capsys.readouterr().out
-    path.write_text(text.replace("states:\n", "feasibility: {velocity_limit: {ankle: 40}}\nstates:\n", 1))
+    assert "swing ankle ankle_r: velocity limit 20 rad/s), has 0.07 s" in capsys.readouterr().out
+    path.write_text(text.replace("states:\n", "feasibility: {velocity_limit: 60}\nstates:\n", 1))
     assert main(["validate", str(path)]) == 0
     assert "0 errors" in capsys.readouterr().out
 

@@ -26,7 +26,8 @@ class Planted:
     lower: np.ndarray  # [rad]
     upper: np.ndarray  # [rad]
     torque: np.ndarray  # [N m] per-joint actuator limit of each reduced coordinate
-    free_torque: tuple[int, ...]  # the planted ankles: the bolted-foot model cannot judge their torque
+    free_torque: tuple[int, ...]  # the planted legs' knees and ankles: not limited in motion (see below)
+    ankles: tuple[int, ...]  # the planted ankles: not limited even at rest
     support: tuple[float, float]  # [m] x range of the planted sole (heel, toe) in the world
     full: object  # Function r -> q (full configuration)
     inverse: object  # Function (r, v, a) -> joint torques per reduced coordinate [N m] (per leg in BOTH)
@@ -93,8 +94,13 @@ def build_planted(sym: SymbolicModel, mode: str) -> Planted:
     torque = np.array([min(sym.torque[i] for i in idx) for idx in qpos])
     # A bolted foot would let the stance ankle hold the whole body like a flagpole; a real one rolls long
     # before its motor saturates, and a gait falls forward over it instead. Its torque is left free.
-    ankles = {legs[side].joints[2] for side in (SIDES if mode == BOTH else (mode,))}
-    free_torque = tuple(k for k, idx in enumerate(qpos) if set(idx) & ankles)
+    # The planted knee carries the body as it vaults over the stance foot, an inverted pendulum driven by
+    # momentum and gravity that a motion starting from rest cannot see: it would have to start the whole
+    # body moving. Both are left free here; held poses check them at rest (static.py).
+    planted_legs = SIDES if mode == BOTH else (mode,)
+    carrying = {legs[side].joints[k] for side in planted_legs for k in (1, 2)}
+    free_torque = tuple(k for k, idx in enumerate(qpos) if set(idx) & carrying)
+    ankles = tuple(k for k in free_torque if set(qpos[k]) & {legs[side].joints[2] for side in planted_legs})
     support = (float(np.min(anchor_leg.sole[:, 0])), float(np.max(anchor_leg.sole[:, 0])))
     return Planted(
         mode=mode,
@@ -104,6 +110,7 @@ def build_planted(sym: SymbolicModel, mode: str) -> Planted:
         upper=upper,
         torque=torque,
         free_torque=free_torque,
+        ankles=ankles,
         support=support,
         full=ca.Function("full", [r], [q]),
         inverse=ca.Function("inverse", [r, v, a], [tau]),

@@ -63,7 +63,7 @@ def check_pose(engine, machine: Machine, phase: Phase, limits: Limits) -> tuple[
     ok = True
     names = engine.names(mode)
     load = np.abs(holding) / planted.torque
-    load[list(planted.free_torque)] = 0.0  # the stance ankle: balance is the centre-of-mass check's job
+    load[list(planted.ankles)] = 0.0  # the stance ankle: balance is the centre-of-mass check's job
     for k in np.argsort(-load):
         if load[k] <= 1.0:
             break

@@ -1,6 +1,7 @@
 # yaml-language-server: $schema=../../../schemas/machine.schema.json
 # Broken on purpose: SIMBICON's walk with a lift state of 0.08 s instead of 0.3 s. Swapping legs and
-# swinging the thigh forward from rest in that time needs more than the 500 N m of the hip and knee motors.
+# swinging the thigh forward from rest in that time needs more than the 500 N m of the stance hip, which
+# holds the torso against the swing.
 version: 1
 name: too_fast_torque
 model: biped2d

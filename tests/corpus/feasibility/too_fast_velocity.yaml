@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../../../schemas/machine.schema.json
 # Broken on purpose: state 'flick' turns the swing ankle through 1.5 rad in 0.05 s. The light foot could
-# be accelerated that fast, but not beyond the ankle's velocity limit (15 rad/s by default).
+# be accelerated that fast, but not beyond the ankle's velocity limit (20 rad/s by default).
 version: 1
 name: too_fast_velocity
 model: biped2d
