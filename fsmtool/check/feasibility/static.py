@@ -61,7 +61,7 @@ def check_pose(engine, machine: Machine, phase: Phase, limits: Limits) -> tuple[
                 "feasibility.com-outside-support", locate(machine.source, _target_pointer(phase, "torso"))))
     holding = np.array(planted.inverse(r, np.zeros_like(r), np.zeros_like(r))).ravel()
     ok = True
-    names = engine.names(mode)
+    names = [f"each {n}" for n in engine.names(mode)] if mode == BOTH else engine.names(mode)
     load = np.abs(holding) / planted.torque
     load[list(planted.ankles)] = 0.0  # the stance ankle: balance is the centre-of-mass check's job
     for k in np.argsort(-load):
