@@ -163,10 +163,11 @@ class MirroredNLP:
 
 
 class ProfileCheck:
-    """A fast witness: a smooth rest-to-rest profile over the whole time, checked at sample points.
+    """A fast witness: smooth profiles from rest over the whole time, checked at sample points.
 
-    When it keeps every limit, the transition is feasible and IPOPT is not needed; most sound machines
-    are decided this way. Only when it fails does the NLP look for a faster or cleverer motion.
+    A quarter cosine (from rest, arriving at speed: half the peak acceleration) and a half cosine (rest
+    to rest: gentler arrival). When one keeps every limit the transition is feasible and IPOPT is not
+    needed; most sound machines are decided this way. Only when both fail does the NLP look further.
     """
 
     SAMPLES = 2 * KNOTS + 1  # twice as fine as the NLP's knots
@@ -177,13 +178,19 @@ class ProfileCheck:
         self.sole = None if planted.mode == BOTH else planted.swing_sole.map(self.SAMPLES - 2)
 
     def feasible(self, start, end, velocity, floor: float, duration: float) -> bool:
-        p = self.planted
         t = min(duration, T_MAX)
         s = np.linspace(0.0, 1.0, self.SAMPLES)
-        delta = (np.asarray(end, float) - np.asarray(start, float))[:, None]
-        q = np.asarray(start, float)[:, None] + delta * (1 - np.cos(np.pi * s)) / 2
-        v = delta * np.pi / (2 * t) * np.sin(np.pi * s)
-        a = delta * np.pi**2 / (2 * t**2) * np.cos(np.pi * s)
+        start = np.asarray(start, float)[:, None]
+        delta = np.asarray(end, float)[:, None] - start
+        w = np.pi / 2  # quarter cosine: q = 1 - cos(w s), at rest at s = 0 only
+        quarter = (start + delta * (1 - np.cos(w * s)), delta * w / t * np.sin(w * s),
+                   delta * (w / t) ** 2 * np.cos(w * s))
+        half = (start + delta * (1 - np.cos(np.pi * s)) / 2, delta * np.pi / (2 * t) * np.sin(np.pi * s),
+                delta * np.pi**2 / (2 * t**2) * np.cos(np.pi * s))
+        return any(self._keeps_limits(*profile, velocity, floor) for profile in (quarter, half))
+
+    def _keeps_limits(self, q, v, a, velocity, floor: float) -> bool:
+        p = self.planted
         if np.any(np.abs(v) > np.asarray(velocity)[:, None]):
             return False
         tau = np.abs(np.array(self.inverse(q, v, a)))
