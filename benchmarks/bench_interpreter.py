@@ -156,22 +156,30 @@ def _child(spec: str) -> None:
     print(json.dumps(result))
 
 
-def measure(kind: str, repeat: int, **args) -> dict:
-    """Fastest of ``repeat`` subprocess runs, by wall time and by CPU time separately (other processes
-    only ever slow a run down); peak memory is the largest seen."""
-    spec = json.dumps({"kind": kind, **args})
-    runs = []
+def _run_child(spec: dict) -> dict:
+    out = subprocess.run([sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True,
+                         text=True, check=True, cwd=ROOT)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def measure_all(configs: dict[str, dict], repeat: int) -> dict[str, dict]:
+    """Every configuration ``repeat`` times, round robin, so that a busy spell of the machine hits all
+    alike; keeps the fastest wall time and the smallest CPU time of each (other processes only ever
+    slow a run down) and the largest peak memory."""
+    runs: dict[str, list[dict]] = {name: [] for name in configs}
     for _ in range(repeat):
-        out = subprocess.run([sys.executable, __file__, "--child", spec], capture_output=True, text=True,
-                             check=True, cwd=ROOT)
-        runs.append(json.loads(out.stdout.strip().splitlines()[-1]))
-    best = dict(min(runs, key=lambda r: r["wall_s"]))
-    best["cpu_s"] = min(r["cpu_s"] for r in runs)
-    best["peak_rss_mb"] = max(r["peak_rss_mb"] for r in runs)
-    best["us_per_step"] = best["wall_s"] / best["sim_steps"] * 1e6
-    best["steps_per_s"] = best["sim_steps"] / best["wall_s"]
-    best["cpu_us_per_step"] = best["cpu_s"] / best["sim_steps"] * 1e6
-    return {"kind": kind, **args, **best}
+        for name, spec in configs.items():
+            runs[name].append(_run_child(spec))
+    rows = {}
+    for name, spec in configs.items():
+        best = dict(min(runs[name], key=lambda r: r["wall_s"]))
+        best["cpu_s"] = min(r["cpu_s"] for r in runs[name])
+        best["peak_rss_mb"] = max(r["peak_rss_mb"] for r in runs[name])
+        best["us_per_step"] = best["wall_s"] / best["sim_steps"] * 1e6
+        best["steps_per_s"] = best["sim_steps"] / best["wall_s"]
+        best["cpu_us_per_step"] = best["cpu_s"] / best["sim_steps"] * 1e6
+        rows[name] = {**spec, **best}
+    return rows
 
 
 def _dedicated(ours: dict, native: dict) -> float:
@@ -211,22 +219,22 @@ def main() -> None:
         _child(args.child)
         return
     info = machine_info()
-    r = args.repeat
-    rows = {}
+    single, batched = {}, {}
     for cdt in (None, 0.001, 0.002, 0.003, 0.004):
         label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
-        rows[f"raw mj_step, control {label} ms"] = measure("raw_mj_step", 2 * r, control_dt=cdt)
-        rows[f"fsmtool n=1, control {label} ms"] = measure("fsmtool", 2 * r, n=1, nthread=1,
-                                                           control_dt=cdt, duration=SINGLE_DURATION)
+        single[f"raw mj_step, control {label} ms"] = {"kind": "raw_mj_step", "control_dt": cdt}
+        single[f"fsmtool n=1, control {label} ms"] = {
+            "kind": "fsmtool", "n": 1, "nthread": 1, "control_dt": cdt, "duration": SINGLE_DURATION}
     for n in BATCHES:
         for cdt in (None, 0.001, 0.002):
             label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
-            rows[f"raw rollout n={n} 2 threads, control {label} ms"] = measure(
-                "raw_rollout", r, n=n, nthread=2, control_dt=cdt)
-            rows[f"raw Batch.step n={n} 2 threads, control {label} ms"] = measure(
-                "raw_batch_step", r, n=n, nthread=2, control_dt=cdt)
-            rows[f"fsmtool n={n} 2 threads, control {label} ms"] = measure(
-                "fsmtool", r, n=n, nthread=2, control_dt=cdt, duration=BATCH_DURATION)
+            common = {"n": n, "nthread": 2, "control_dt": cdt}
+            batched[f"raw rollout n={n} 2 threads, control {label} ms"] = {"kind": "raw_rollout", **common}
+            batched[f"raw Batch.step n={n} 2 threads, control {label} ms"] = {
+                "kind": "raw_batch_step", **common}
+            batched[f"fsmtool n={n} 2 threads, control {label} ms"] = {
+                "kind": "fsmtool", **common, "duration": BATCH_DURATION}
+    rows = {**measure_all(single, 2 * args.repeat), **measure_all(batched, args.repeat)}
     info["load_average_end"] = os.getloadavg()
 
     print(f"machine: {info['cpu']}, {info['cores']} cores; Python {info['python']}, numpy {info['numpy']}, "
