@@ -31,6 +31,8 @@
   </default>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.55 0.7 0.9" rgb2="0.95 0.97 1"
+             width="64" height="64"/>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.85 0.88" rgb2="0.68 0.72 0.76"
              width="256" height="256"/>
     <material name="grid" texture="grid" texrepeat="40 4" reflectance="0"/>
