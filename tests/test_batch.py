@@ -96,3 +96,20 @@ def test_recorded_torques_respect_the_actuator_limits(walk):
     torque = run(program, biped, params).timeseries["torque"][:, 0]
     assert (torque <= biped.ctrl_high + 1e-12).all() and (torque >= biped.ctrl_low - 1e-12).all()
     assert np.isclose(np.abs(torque), biped.ctrl_high).any()
+
+
+def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
+    from fsmtool.spec import Composite, Ramp, Segment, SwitchRule
+
+    walk = load_machine(WALK)
+    spec = Composite("c", (Segment(walk, "walk.yaml", until=1.0, switch=SwitchRule.IMMEDIATE),
+                           Segment(walk, "walk.yaml", until=3.0, gain_scale=Ramp(0.0, 1.0))))
+    program, biped = compile_program(spec), load_bundled("biped2d")
+    result = run_batch(program, BatchParams.repeat(program, 1), biped,
+                       RunOptions(duration=1.2, nthread=1, record=True))
+    series = result.timeseries
+    switch = int(np.flatnonzero(np.isclose(series["time"], 1.0))[0])
+    assert program.segment[series["phase"][switch, 0]] == 1
+    np.testing.assert_array_equal(series["torque"][switch, 0], 0.0)  # scale 0 at progress 0
+    assert np.abs(series["torque"][switch - 1, 0]).max() > 1.0
+    assert np.abs(series["torque"][switch + 100, 0]).max() > 0.0

@@ -145,6 +145,8 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
             if len(changed):
                 gains[changed, :6] = every_gain[changed, clocks.phase[changed]]
                 metrics.transitions(step, now, changed, clocks.phase, obs)
+                if ramps:  # a simulation that switched segment starts its new segment's ramps at 0
+                    progress = fsm.segment_progress(program, clocks, now)
                 if blend is not None:
                     _blend(clocks, now, blend)
                 np.matmul(gains, obs_column, out=product)
