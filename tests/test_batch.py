@@ -113,3 +113,27 @@ def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
     np.testing.assert_array_equal(series["torque"][switch, 0], 0.0)  # scale 0 at progress 0
     assert np.abs(series["torque"][switch - 1, 0]).max() > 1.0
     assert np.abs(series["torque"][switch + 100, 0]).max() > 0.0
+
+
+class _BlowUp:
+    """A world that gives simulation 1 an absurd velocity: MuJoCo warns and resets it."""
+
+    def __init__(self, model):
+        self.model = model
+
+    def start(self, sims, seed):
+        sims.bind("qvel")[1, 3] = 1e12
+
+    def apply(self, sims, now, active):
+        pass
+
+
+def test_a_simulation_mujoco_resets_is_a_divergence_fall_and_the_others_go_on(walk):
+    program, biped = walk
+    result = run_batch(program, BatchParams.repeat(program, 2), biped, RunOptions(duration=0.5),
+                       world=_BlowUp(biped.model))
+    calm, blown = result.sims
+    assert not calm.fell
+    assert blown.fell and blown.fall_reason.startswith("diverged: ")
+    assert "velocity" in blown.fall_reason
+    assert blown.fall_time_s == pytest.approx(0.0005)

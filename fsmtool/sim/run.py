@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import time as wallclock
 from dataclasses import dataclass, field
+from functools import cache
 
 import numpy as np
 
@@ -20,6 +21,21 @@ from fsmtool.sim.feedback import Layout, aligned_zeros, columns, compile_gains, 
 from fsmtool.sim.metrics import MetricsAccumulator, SimResult
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program
+
+
+@cache
+def _unstable_warnings() -> slice:
+    """mjWARN_BADQPOS, _BADQVEL and _BADQACC in MuJoCo's warning counters (consecutive: a slice keeps
+    the live view that fancy indexing would copy)."""
+    import mujoco
+
+    codes = [int(getattr(mujoco.mjtWarning, f"mjWARN_BAD{name}")) for name in ("QPOS", "QVEL", "QACC")]
+    if codes != list(range(codes[0], codes[0] + 3)):
+        raise FsmtoolError(f"unexpected MuJoCo warning codes {codes}; fsmtool expects three in a row")
+    return slice(codes[0], codes[0] + 3)
+
+
+UNSTABLE_NAMES = ("position", "velocity", "acceleration")
 
 
 @dataclass
@@ -118,6 +134,9 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     (state_to, state_from), *rest = copies
     copy_more = rest[0] if len(rest) == 1 else None
     n_flags = quiet.size
+    # MuJoCo resets a simulation whose state blows up (and only warns): without this it would carry on
+    # from the rest pose as if nothing had happened. The counters are live views, per simulation.
+    unstable = sims.warning[:, _unstable_warnings(), 0]
     copyto, matmul, less_equal, count_nonzero = np.copyto, np.matmul, np.less_equal, np.count_nonzero
     for step in range(n_control):
         now = step * dt
@@ -181,6 +200,14 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
             wake = float(clocks.wake.min())
             if not len(ids):
                 break
+        if unstable.any():
+            blown = np.flatnonzero(unstable.any(axis=1) & active)
+            if len(blown):
+                metrics.diverged(now + dt, blown, [_unstable_message(unstable[i]) for i in blown])
+                ids = _stop(blown, step, active, clocks, metrics, obs)
+                wake = float(clocks.wake.min())
+                if not len(ids):
+                    break
     wall = wallclock.perf_counter() - start
     for dst, src in copies:
         np.copyto(dst, src)
@@ -188,6 +215,11 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     results = metrics.finish(end_time, done, obs, wall)
     return BatchResult(results, dt, biped.timestep, wall,
                        recorder.arrays() if recorder is not None else {})
+
+
+def _unstable_message(counts: np.ndarray) -> str:
+    what = [name for name, count in zip(UNSTABLE_NAMES, counts, strict=True) if count]
+    return f"MuJoCo found a non-finite or huge {' and '.join(what)} and reset the simulation"
 
 
 def _blend(clocks: fsm.Clocks, now: float, out: np.ndarray) -> None:
