@@ -1,4 +1,4 @@
-"""``fsmtool view``: simulate a machine (in a scenario) and play it in MuJoCo's viewer, state shown."""
+"""``fsmtool view``: run a machine (in a scenario) live in MuJoCo's viewer, its current state shown."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
 
-FRAME_RATE = 60  # [1/s] states kept for playback
+FRAME_RATE = 60  # [1/s] viewer refreshes per second of simulated time
+SPACE, BACKSPACE = 32, 259  # GLFW key codes
 NO_DISPLAY = ("fsmtool view needs a display, and none is set (DISPLAY and WAYLAND_DISPLAY are empty); "
               "on a headless machine use `fsmtool simulate MACHINE --video` to get report.mp4")
 
@@ -18,7 +19,7 @@ def add_parser(parser) -> None:
     parser.add_argument("file", help="machine or composite YAML file")
     parser.add_argument("--scenario", metavar="FILE", help="scenario YAML: terrain, friction, pushes, balls")
     parser.add_argument("--duration", metavar="S", help="simulated time [s] (default: the scenario's, "
-                        "else 10 s for a machine)")
+                        "else 10 s for a machine, the schedule's end for a composite)")
     parser.add_argument("--speed", metavar="X", default="1",
                         help="playback speed, 1 = real time (default 1)")
 
@@ -30,8 +31,82 @@ def has_display(environ=os.environ, platform: str = sys.platform) -> bool:
     return bool(environ.get("DISPLAY") or environ.get("WAYLAND_DISPLAY"))
 
 
+class Restart(Exception):
+    """The user asked to run again from the start."""
+
+
+class Closed(Exception):
+    """The user closed the viewer window."""
+
+
+class LivePlayer:
+    """An observer for run_batch: shows simulation 0 in a viewer, paced to real time, state written on it.
+
+    ``viewer`` is a mujoco.viewer handle (launch_passive) on ``data``; space pauses, backspace restarts.
+    """
+
+    def __init__(self, viewer, model, data, labels: list[str], speed: float = 1.0,
+                 clock=time.perf_counter, sleep=time.sleep) -> None:
+        self.viewer, self.model, self.data, self.labels = viewer, model, data, labels
+        self.speed, self.clock, self.sleep = speed, clock, sleep
+        self.paused = self.restart = False
+        self.start = clock()
+        self.next_frame = 0.0
+        self.label = ""
+
+    def key(self, code: int) -> None:
+        if code == SPACE:
+            self.paused = not self.paused
+        elif code == BACKSPACE:
+            self.restart = True
+
+    def __call__(self, now: float, phase, sims) -> None:
+        if now < self.next_frame:
+            return
+        self.next_frame = now + 1.0 / FRAME_RATE
+        self.label = f"t = {now:5.2f} s  {self.labels[int(phase[0])]}"
+        self.show(sims)
+        while self.paused and not self.restart:
+            pause_began = self.clock()
+            self.check()
+            self.viewer.sync()
+            self.sleep(1.0 / FRAME_RATE)
+            self.start += self.clock() - pause_began  # a pause does not count as elapsed time
+        self.check()
+        ahead = now / self.speed - (self.clock() - self.start)
+        if ahead > 0:
+            self.sleep(ahead)
+
+    def check(self) -> None:
+        if not self.viewer.is_running():
+            raise Closed
+        if self.restart:
+            raise Restart
+
+    def show(self, sims, text: str | None = None) -> None:
+        import mujoco
+
+        with self.viewer.lock():
+            sims.get_data(0, self.data)
+            mujoco.mj_forward(self.model, self.data)
+        # set_texts takes the viewer's lock itself: calling it under lock() deadlocks
+        self.viewer.set_texts((mujoco.mjtFontScale.mjFONTSCALE_150, mujoco.mjtGridPos.mjGRID_TOPLEFT,
+                               "state", text or self.label))
+        self.viewer.sync()
+
+    def hold(self, text: str) -> None:
+        """After the run: keep the last frame and ``text`` up until the window closes or a restart."""
+        import mujoco
+
+        self.viewer.set_texts((mujoco.mjtFontScale.mjFONTSCALE_150, mujoco.mjtGridPos.mjGRID_TOPLEFT,
+                               "state", f"{self.label}\n{text}"))
+        while True:
+            self.check()
+            self.viewer.sync()
+            self.sleep(1.0 / FRAME_RATE)
+
+
 def run(args) -> int:
-    from fsmtool.cli.progress import ProgressBar
     from fsmtool.cli.simulate import _positive, _scenario
 
     if not has_display():
@@ -40,7 +115,10 @@ def run(args) -> int:
         os.environ.pop("MUJOCO_GL")  # offscreen-only backends: the viewer needs a window (glfw)
     from fsmtool.load import load_file
     from fsmtool.report.plots import state_labels
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.program import compile_program
+    from fsmtool.sim.simulate import model_name, natural_duration
+    from fsmtool.sim.world import World
+    from fsmtool.spec.scenario import Scenario
 
     path = Path(args.file)
     if not path.is_file():
@@ -48,60 +126,46 @@ def run(args) -> int:
     speed = _positive(args.speed)
     duration = _positive(args.duration) if args.duration is not None else None
     spec = load_file(path)
-    scenario = _scenario(args.scenario) if args.scenario is not None else None
-    bar = ProgressBar("simulating")
-    try:
-        result = simulate(spec, duration=duration, scenario=scenario, record=True, frame_rate=FRAME_RATE,
-                          progress=bar)
-    finally:
-        bar.close()
-    from fsmtool.report.video import frame_labels
-
-    names = [f"{label}  (stance {p.stance})" for label, p in
-             zip(state_labels(result.program), result.program.phases, strict=True)]
-    labels = frame_labels(result.world.frame_times, result.timeseries, names)
-    status = "FELL at {:.2f} s: {}".format(result.metrics["fall_time_s"], result.metrics["fall_reason"]) \
-        if result.metrics["fell"] else "no fall"
-    print(f"{spec.name}: {status}; playing {len(labels) / FRAME_RATE:.1f} s in the viewer "
-          "(space: pause, backspace: restart, close the window to quit)", file=sys.stderr)
-    play(result.world.model, result.world.frames, labels, speed)
-    return 0
+    scenario = _scenario(args.scenario) if args.scenario is not None else Scenario()
+    duration = duration or (scenario.duration if args.scenario else None) or natural_duration(spec)
+    program = compile_program(spec)
+    labels = [f"{label}  (stance {p.stance})"
+              for label, p in zip(state_labels(program), program.phases, strict=True)]
+    print(f"{spec.name}: live in the viewer (space: pause, backspace: restart, close the window to quit)",
+          file=sys.stderr)
+    while True:
+        world = World(scenario, model_name(spec), duration)
+        try:
+            _live(spec, world, labels, speed, duration)
+        except Restart:
+            continue
+        except Closed:
+            return 0
 
 
-def play(model, frames, labels: list[str], speed: float) -> None:
-    """Play the kept states in mujoco.viewer at ``speed`` times real time, looping, until it is closed."""
+def _live(spec, world, labels, speed: float, duration: float) -> None:
     import mujoco
     import mujoco.viewer
 
-    data = mujoco.MjData(model)
-    control = {"paused": False, "restart": False}
+    from fsmtool.sim.simulate import simulate
+
+    data = mujoco.MjData(world.model)
+    player = None
 
     def key(code: int) -> None:
-        if code == 32:  # space
-            control["paused"] = not control["paused"]
-        elif code == 259:  # backspace
-            control["restart"] = True
+        if player is not None:
+            player.key(code)
 
     try:
-        viewer = mujoco.viewer.launch_passive(model, data, key_callback=key)
+        viewer = mujoco.viewer.launch_passive(world.model, data, key_callback=key)
     except Exception as exc:  # noqa: BLE001 - any window-system failure means the same to the user
         raise FsmtoolError(f"cannot open MuJoCo's viewer: {exc}") from None
-    camera = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "follow")
     with viewer:
+        camera = mujoco.mj_name2id(world.model, mujoco.mjtObj.mjOBJ_CAMERA, "follow")
         if camera >= 0:
             viewer.cam.type, viewer.cam.fixedcamid = mujoco.mjtCamera.mjCAMERA_FIXED, camera
-        index, clock = 0, time.perf_counter()
-        while viewer.is_running():
-            if control["restart"]:
-                index, clock, control["restart"] = 0, time.perf_counter(), False
-            if not control["paused"]:
-                index = int((time.perf_counter() - clock) * FRAME_RATE * speed) % len(frames)
-            else:
-                clock = time.perf_counter() - index / (FRAME_RATE * speed)
-            with viewer.lock():
-                data.qpos[:] = frames[index]
-                mujoco.mj_forward(model, data)
-                viewer.set_texts((mujoco.mjtFontScale.mjFONTSCALE_150, mujoco.mjtGridPos.mjGRID_TOPLEFT,
-                                  "state", labels[index]))
-            viewer.sync()
-            time.sleep(1.0 / FRAME_RATE)
+        player = LivePlayer(viewer, world.model, data, labels, speed)
+        metrics = simulate(spec, duration=duration, world=world, observe=player).metrics
+        status = (f"FELL at {metrics['fall_time_s']:.2f} s: {metrics['fall_reason']}" if metrics["fell"]
+                  else f"done: {metrics['distance_m']:.2f} m in {metrics['duration_s']:.1f} s, no fall")
+        player.hold(status + "  (backspace: run again)")

@@ -73,11 +73,13 @@ def control_steps(biped: Biped, options: RunOptions) -> int:
 
 
 def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunOptions,
-              world=None) -> BatchResult:
+              world=None, observe=None) -> BatchResult:
     """Simulate params.n_sim copies of the biped, each with its own parameters, from the zero pose.
 
     ``world`` (optional, see fsmtool.sim.world) supplies the MuJoCo model with its terrain and balls
-    and applies perturbations at each control step.
+    and applies perturbations at each control step. ``observe(now, phase, sims)`` (optional) is called
+    at every control step before the physics steps, with each simulation's current phase: a live viewer
+    follows the run through it.
     """
     from mujoco import batch as mjbatch
 
@@ -183,6 +185,8 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
         metrics.effort()
         if world is not None:
             world.apply(sims, now, active)
+        if observe is not None:
+            observe(now, clocks.phase, sims)
         if recorder is not None:
             np.greater(foot_sensor, 0, out=contact)
             recorder.add(now, clocks, obs, layout, tau, contact)

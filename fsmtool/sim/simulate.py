@@ -49,11 +49,12 @@ def natural_duration(spec: Machine | Composite) -> float:
 def simulate(spec: Machine | Composite, *, duration: float | None = None, control_dt: float | None = None,
              seed: int = 0, world=None, record: bool = False, biped: Biped | None = None,
              scenario: Scenario | None = None, frame_rate: float | None = None,
-             progress=None) -> SimulationRun:
+             progress=None, observe=None) -> SimulationRun:
     """Run ``spec`` once from the zero pose and measure it.
 
     ``scenario`` (terrain, friction, pushes, balls) builds the world the run happens in; ``frame_rate``
-    [1/s] keeps the state at that rate for a video; ``progress(now, total)`` is called as time advances.
+    [1/s] keeps the state at that rate for a video; ``progress(now, total)`` is called as time advances;
+    ``observe(now, phase, sims)`` at every control step (see run_batch).
     The duration is ``duration``, else the scenario's, else the spec's natural one.
     """
     duration = duration or (scenario.duration if scenario is not None else None) or natural_duration(spec)
@@ -67,7 +68,8 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
     biped = biped or load_bundled(model_name(spec))
     program = compile_program(spec)
     options = RunOptions(duration=duration, control_dt=control_dt, nthread=1, record=record, seed=seed)
-    batch = run_batch(program, BatchParams.repeat(program, 1), biped, options, world=world)
+    batch = run_batch(program, BatchParams.repeat(program, 1), biped, options, world=world,
+                      observe=observe)
     result = batch.sims[0]
     metrics = {
         "machine": spec.name,
