@@ -273,6 +273,8 @@ class _Recorder:
         offset = control.balance_offset(params.cd[rows, phase], params.cv[rows, phase],
                                         com[:, 0], stance_x, com_vel[:, 0])
         target[:, 1:3] += hip_world * offset[:, None]
+        # a stance hip has no target of its own (it takes the torso's torque): NaN, not a fake 0
+        target[:, 1:3][program.hip_stance[phase] > 0] = np.nan
         torque = np.clip(tau, biped.ctrl_low, biped.ctrl_high)
         for key, value in (("time", now), ("phase", phase), ("angle", angle), ("target", target),
                            ("torque", torque), ("com", com), ("com_vel", com_vel),
