@@ -124,4 +124,6 @@ def test_same_machine_twice_gives_the_identical_run():
         assert first[key] == second[key], key
     assert runs[0].timeseries.keys() == runs[1].timeseries.keys() and runs[0].timeseries
     for key, series in runs[0].timeseries.items():
-        assert np.array_equal(series, runs[1].timeseries[key]), key
+        # channels a state does not target (the stance hip) are recorded as NaN
+        nan_ok = np.issubdtype(np.asarray(series).dtype, np.floating)
+        assert np.array_equal(series, runs[1].timeseries[key], equal_nan=nan_ok), key
