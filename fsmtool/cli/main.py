@@ -7,7 +7,7 @@ import importlib
 import sys
 
 from fsmtool import __version__
-from fsmtool.errors import FsmtoolError
+from fsmtool.errors import FsmtoolError, MachineError
 
 # Verb modules are imported lazily by name so that `fsmtool validate` never pays for mujoco or casadi.
 VERBS = {
@@ -50,6 +50,13 @@ def main(argv: list[str] | None = None) -> int:
     module = importlib.import_module(VERBS[args.verb][0])
     try:
         return int(module.run(args) or 0)
+    except MachineError as exc:
+        # every finding, as `fsmtool validate` prints them: the user fixes them all in one go
+        print(f"fsmtool {args.verb}: error: the file is invalid ({len(exc.findings)} findings):",
+              file=sys.stderr)
+        for finding in exc.findings:
+            print(finding.render(), file=sys.stderr)
+        return exc.exit_code
     except FsmtoolError as exc:
         print(f"fsmtool {args.verb}: error: {exc}", file=sys.stderr)
         return exc.exit_code
