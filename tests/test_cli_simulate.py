@@ -64,3 +64,13 @@ def test_json_on_stdout_is_the_metrics_file(tmp_path, capsys):
     assert printed == json.loads((out / "metrics.json").read_text())
     assert printed["machine"] == "stand" and printed["duration_s"] == 1.0
     assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]  # no temporary left over
+
+
+def test_a_file_of_the_wrong_kind_is_named_as_such(capsys):
+    scenario = ROOT / "machines" / "scenarios" / "ball.yaml"
+    assert main(["simulate", str(scenario)]) == 2
+    assert main(["optimize", str(ROOT / "machines" / "walk_run.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert "is a scenario file; a machine or composite file is expected here" in err
+    assert "is a composite file; a machine file is expected here" in err
+    assert "Traceback" not in err

@@ -164,7 +164,7 @@ def test_simulate_cli_writes_the_report_and_keeps_stdout_json(tmp_path):
 
 def test_simulate_cli_rejects_a_machine_as_scenario(tmp_path):
     proc = _cli(tmp_path, "simulate", str(STAND), "--scenario", str(WALK))
-    assert proc.returncode == 2 and "is a machine file, not a scenario" in proc.stderr
+    assert proc.returncode == 2 and "is a machine file; a scenario file is expected here" in proc.stderr
 
 
 def test_no_report_writes_metrics_only(tmp_path):

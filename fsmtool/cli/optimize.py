@@ -35,20 +35,16 @@ def add_parser(parser) -> None:
 def run(args) -> int:
     import numpy as np
 
+    from fsmtool.cli.inputs import read_spec
     from fsmtool.cli.outputs import prepare_dir, write_atomic, write_json
-    from fsmtool.load import dump_machine, load_file
+    from fsmtool.load import dump_machine
     from fsmtool.optimize import GainSpace, Objective, SearchConfig, SearchState, search, start_state
     from fsmtool.optimize.search import simulate_points
     from fsmtool.sim.biped import load_bundled
     from fsmtool.spec import Machine
 
     path = Path(args.file)
-    if not path.is_file():
-        raise UsageError(f"no such file: '{path}'")
-    machine = load_file(path)
-    if not isinstance(machine, Machine):
-        raise UsageError(f"'{path}' is a composite; optimize searches one machine's gains "
-                         "(optimise each machine of the schedule on its own)")
+    machine = read_spec(args.file, (Machine,))  # a composite's machines are optimised one by one
     config = SearchConfig(args.method, args.generations, args.population, args.sigma, args.duration,
                           args.seed)
     space = GainSpace.of(machine, args.gain_range)

@@ -52,15 +52,11 @@ def run(args) -> int:
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
-    from fsmtool.load import load_file
     from fsmtool.sim.simulate import simulate
 
-    path = Path(args.file)
-    if not path.is_file():
-        raise UsageError(f"no such file: '{path}'")
     duration = _positive(args.duration) if args.duration is not None else None
     control_dt = _positive(args.control_dt) if args.control_dt is not None else None
-    spec = load_file(path)
+    spec = _runnable(args.file)
     scenario = _scenario(args.scenario) if args.scenario is not None else None
     out = prepare_dir(args.out or Path("runs") / spec.name)
     report = not args.no_report
@@ -87,19 +83,20 @@ def run(args) -> int:
     return 0
 
 
+def _runnable(text: str):
+    """The Machine or Composite of file ``text`` (what simulate and view run)."""
+    from fsmtool.cli.inputs import read_spec
+    from fsmtool.spec import Composite, Machine
+
+    return read_spec(text, (Machine, Composite))
+
+
 def _scenario(text: str):
     """The Scenario of file ``text``; UsageError when it is missing or another kind of file."""
-    from fsmtool.load import load_file
+    from fsmtool.cli.inputs import read_spec
     from fsmtool.spec.scenario import Scenario
 
-    path = Path(text)
-    if not path.is_file():
-        raise UsageError(f"no such scenario file: '{path}'")
-    spec = load_file(path)
-    if not isinstance(spec, Scenario):
-        raise UsageError(f"'{path}' is a {type(spec).__name__.lower()} file, not a scenario "
-                         "(a scenario starts with `kind: scenario`)")
-    return spec
+    return read_spec(text, (Scenario,), role="scenario file")
 
 
 def summary(metrics: dict, out: Path, report: bool = False) -> str:

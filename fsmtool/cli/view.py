@@ -5,9 +5,8 @@ from __future__ import annotations
 import os
 import sys
 import time
-from pathlib import Path
 
-from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.errors import FsmtoolError
 
 FRAME_RATE = 60  # [1/s] viewer refreshes per second of simulated time
 SPACE, BACKSPACE = 32, 259  # GLFW key codes
@@ -107,25 +106,21 @@ class LivePlayer:
 
 
 def run(args) -> int:
-    from fsmtool.cli.simulate import _positive, _scenario
+    from fsmtool.cli.simulate import _positive, _runnable, _scenario
 
     if not has_display():
         raise FsmtoolError(NO_DISPLAY)
     if os.environ.get("MUJOCO_GL") in ("egl", "osmesa"):
         os.environ.pop("MUJOCO_GL")  # offscreen-only backends: the viewer needs a window (glfw)
-    from fsmtool.load import load_file
     from fsmtool.report.plots import state_labels
     from fsmtool.sim.program import compile_program
     from fsmtool.sim.simulate import model_name, natural_duration
     from fsmtool.sim.world import World
     from fsmtool.spec.scenario import Scenario
 
-    path = Path(args.file)
-    if not path.is_file():
-        raise UsageError(f"no such file: '{path}'")
     speed = _positive(args.speed)
     duration = _positive(args.duration) if args.duration is not None else None
-    spec = load_file(path)
+    spec = _runnable(args.file)
     scenario = _scenario(args.scenario) if args.scenario is not None else Scenario()
     duration = duration or (scenario.duration if args.scenario else None) or natural_duration(spec)
     program = compile_program(spec)
