@@ -74,3 +74,16 @@ def test_a_file_of_the_wrong_kind_is_named_as_such(capsys):
     assert "is a scenario file; a machine or composite file is expected here" in err
     assert "is a composite file; a machine file is expected here" in err
     assert "Traceback" not in err
+
+
+def test_a_reader_that_goes_away_is_not_a_traceback():
+    import subprocess
+    import sys
+
+    files = [str(p) for p in sorted((ROOT / "tests" / "corpus" / "yaml-test-suite").glob("*/*.yaml"))]
+    proc = subprocess.Popen([sys.executable, "-m", "fsmtool", "validate", "--no-feasibility", *files * 5],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # like `| true`: nobody reads
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 141
+    assert "Traceback" not in err
