@@ -204,7 +204,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
             wake = float(clocks.wake.min())
             if not len(ids):
                 break
-        if unstable.any():
+        if count_nonzero(unstable):
             blown = np.flatnonzero(unstable.any(axis=1) & active)
             if len(blown):
                 metrics.diverged(now + dt, blown, [_unstable_message(unstable[i]) for i in blown])
