@@ -118,3 +118,14 @@ def test_cli_search_checkpoints_and_resumes(tmp_path, capsys):
     assert json.loads((out / "checkpoint.json").read_text())["state"]["generation"] == 2
     result = json.loads((out / "result.json").read_text())
     assert result["best"]["cost"] <= result["baseline"]["cost"]
+
+
+@pytest.mark.parametrize(("flag", "value", "message"), [
+    ("--generations", "0", "generations must be at least 1"),
+    ("--gain-range", "0.5", "gain range must be > 1"),
+])
+def test_bad_search_settings_are_usage_errors(tmp_path, capsys, flag, value, message):
+    args = ["optimize", str(ROOT / "machines" / "stand.yaml"), flag, value, "--out", str(tmp_path / "o")]
+    assert main(args) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "o" / "checkpoint.json").exists()

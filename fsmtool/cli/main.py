@@ -53,7 +53,8 @@ def main(argv: list[str] | None = None) -> int:
         return int(module.run(args) or 0)
     except MachineError as exc:
         # every finding, as `fsmtool validate` prints them: the user fixes them all in one go
-        print(f"fsmtool {args.verb}: error: the file is invalid ({len(exc.findings)} findings):",
+        count = len(exc.findings)
+        print(f"fsmtool {args.verb}: error: the file is invalid ({count} finding{'s' * (count != 1)}):",
               file=sys.stderr)
         for finding in exc.findings:
             print(finding.render(), file=sys.stderr)

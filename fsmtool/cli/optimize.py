@@ -45,9 +45,14 @@ def run(args) -> int:
 
     path = Path(args.file)
     machine = read_spec(args.file, (Machine,))  # a composite's machines are optimised one by one
-    config = SearchConfig(args.method, args.generations, args.population, args.sigma, args.duration,
-                          args.seed)
-    space = GainSpace.of(machine, args.gain_range)
+    try:  # bad flag values are usage errors (exit 2), whatever layer finds them
+        config = SearchConfig(args.method, args.generations, args.population, args.sigma, args.duration,
+                              args.seed)
+        space = GainSpace.of(machine, args.gain_range)
+    except UsageError:
+        raise
+    except FsmtoolError as exc:
+        raise UsageError(str(exc)) from None
     out = prepare_dir(args.out or Path("runs") / f"{machine.name}-optimize")
     biped = load_bundled(machine.model)
     checkpoint_path = out / CHECKPOINT
