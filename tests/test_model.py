@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import mujoco  # noqa: E402 - after numpy and pytest on purpose: a hard dependency
+import mujoco
 import numpy as np
 import pytest
 
