@@ -129,3 +129,31 @@ def test_bad_search_settings_are_usage_errors(tmp_path, capsys, flag, value, mes
     assert main(args) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "o" / "checkpoint.json").exists()
+
+
+@pytest.mark.physics
+def test_candidates_are_scored_in_the_scenario_given(tmp_path):
+    from fsmtool.optimize.search import simulate_points
+    from fsmtool.sim.biped import load_bundled
+    from fsmtool.spec.scenario import Push, Scenario
+
+    stand = load_file(ROOT / "machines" / "stand.yaml")
+    space = GainSpace.of(stand)
+    start = np.zeros((2, space.dimension))
+    flat = SearchConfig(duration=1.5, population=2)
+    shoved = SearchConfig(duration=1.5, population=2,
+                          scenario=Scenario(pushes=(Push(at=0.5, force=3000.0, duration=0.2),)))
+    biped = load_bundled(stand.model)
+    assert not any(r.fell for r in simulate_points(space, start, flat, biped))
+    assert all(r.fell for r in simulate_points(space, start, shoved, biped))
+
+
+@pytest.mark.physics
+def test_resume_refuses_another_scenario(tmp_path, capsys):
+    scenario = ROOT / "machines" / "scenarios" / "stand-pushes.yaml"
+    base = ["optimize", str(ROOT / "machines" / "stand.yaml"), "--generations", "1", "--population", "2",
+            "--duration", "1", "--out", str(tmp_path / "o")]
+    assert main(base + ["--scenario", str(scenario)]) == 0
+    assert json.loads((tmp_path / "o" / "checkpoint.json").read_text())["scenario"] == str(scenario)
+    assert main(base + ["--resume"]) == 2
+    assert "is for scenario" in capsys.readouterr().err

@@ -26,6 +26,9 @@ def add_parser(parser) -> None:
     parser.add_argument("--min-speed", type=float, metavar="MPS",
                         help="required mean speed [m/s] (default: 90%% of the machine's own speed; "
                         "a machine that stays put must keep staying put)")
+    parser.add_argument("--scenario", metavar="FILE",
+                        help="scenario every candidate runs in (pushes, balls, terrain), so that the "
+                        "search keeps gains that stay up; default: flat ground")
     parser.add_argument("--seed", type=int, default=0, metavar="N")
     parser.add_argument("--out", metavar="DIR", help="output folder (default runs/<name>-optimize)")
     parser.add_argument("--resume", action="store_true",
@@ -42,12 +45,15 @@ def run(args) -> int:
     from fsmtool.optimize.search import simulate_points
     from fsmtool.sim.biped import load_bundled
     from fsmtool.spec import Machine
+    from fsmtool.spec.scenario import Scenario
 
     path = Path(args.file)
     machine = read_spec(args.file, (Machine,))  # a composite's machines are optimised one by one
+    scenario = read_spec(args.scenario, (Scenario,), role="scenario file") if args.scenario else None
+    scenario_path = str(Path(args.scenario).resolve()) if args.scenario else None
     try:  # bad flag values are usage errors (exit 2), whatever layer finds them
         config = SearchConfig(args.method, args.generations, args.population, args.sigma, args.duration,
-                              args.seed)
+                              args.seed, scenario=scenario)
         space = GainSpace.of(machine, args.gain_range)
     except UsageError:
         raise
@@ -58,7 +64,7 @@ def run(args) -> int:
     checkpoint_path = out / CHECKPOINT
 
     if args.resume:
-        saved = _read_checkpoint(checkpoint_path, machine, config, space)
+        saved = _read_checkpoint(checkpoint_path, machine, config, space, scenario_path)
         state = SearchState.from_dict(saved["state"])
         objective = Objective(config.duration, saved["min_speed"])
         baseline = saved["baseline"]
@@ -77,7 +83,9 @@ def run(args) -> int:
         write_json(checkpoint_path, {
             "machine": machine.name, "file": str(path), "method": config.method,
             "keys": [f"{k}.{p}" for k, p in space.keys], "min_speed": objective.min_speed,
-            "baseline": baseline, "config": config.__dict__, "state": state.to_dict()})
+            "scenario": scenario_path, "baseline": baseline,
+            "config": {k: v for k, v in config.__dict__.items() if k != "scenario"},
+            "state": state.to_dict()})
         write_atomic(out / "best.yaml", _best_header(machine, state) + dump_machine(
             space.machine_at(state.best_x)))
 
@@ -104,7 +112,7 @@ def run(args) -> int:
     return 0
 
 
-def _read_checkpoint(path: Path, machine, config, space) -> dict:
+def _read_checkpoint(path: Path, machine, config, space, scenario: str | None) -> dict:
     if not path.is_file():
         raise UsageError(f"nothing to resume: '{path}' does not exist")
     try:
@@ -114,7 +122,8 @@ def _read_checkpoint(path: Path, machine, config, space) -> dict:
     keys = [f"{k}.{p}" for k, p in space.keys]
     for what, theirs, ours in (("machine", saved.get("machine"), machine.name),
                                ("method", saved.get("method"), config.method),
-                               ("gains", saved.get("keys"), keys)):
+                               ("gains", saved.get("keys"), keys),
+                               ("scenario", saved.get("scenario"), scenario)):
         if theirs != ours:
             raise UsageError(f"checkpoint '{path}' is for {what} {theirs!r}, this run is {ours!r}")
     return saved

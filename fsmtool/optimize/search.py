@@ -34,6 +34,7 @@ class SearchConfig:
     duration: float = 10.0  # [s] each evaluation run
     seed: int = 0
     control_dt: float | None = None  # [s]
+    scenario: object | None = None  # a Scenario every candidate runs in (pushes, terrain); None: flat
 
     def __post_init__(self) -> None:
         if self.method not in METHODS:
@@ -86,7 +87,14 @@ def simulate_points(space: GainSpace, points: np.ndarray, config: SearchConfig, 
 
     programs = [compile_program(space.machine_at(x)) for x in points]
     options = RunOptions(duration=config.duration, control_dt=config.control_dt, seed=config.seed)
-    return run_batch(programs[0], BatchParams.stack(programs), biped, options).sims
+    world = None
+    if config.scenario is not None:
+        from fsmtool.sim.world import World
+
+        # every candidate meets the same pushes, balls and terrain: robustness is part of the score
+        world = World(config.scenario, space.machine.model, config.duration)
+        biped = world.biped
+    return run_batch(programs[0], BatchParams.stack(programs), biped, options, world=world).sims
 
 
 def evaluate(space: GainSpace, points: np.ndarray, objective: Objective, config: SearchConfig,
