@@ -60,6 +60,7 @@ def build_scenario(data: dict, source: SourceMap | None = None) -> Scenario:
     terrain = tuple(Terrain(TerrainKind(t["kind"]), float(t["x"]), height=float(t.get("height", 0.0)),
                             degrees=float(t.get("degrees", 0.0))) for t in data.get("terrain") or [])
     return Scenario(name=data["name"], description=data.get("description", ""),
-                    duration=data.get("duration"), friction=data.get("friction"), pushes=pushes,
+                    duration=data.get("duration"), friction=data.get("friction"),
+                    start_noise=float(data.get("start_noise", 0.0)), pushes=pushes,
                     balls=balls, terrain=terrain, version=data["version"],
                     source=source if source is not None else SourceMap())

@@ -143,6 +143,22 @@ class World:
         self._next_frame = 0.0
         self._next_progress = 0.0
         self.frames, self.frame_times = [], []  # a World may run more than once
+        if self.scenario.start_noise > 0:
+            self._perturb_start(sims, seed)
+
+    def _perturb_start(self, sims, seed: int) -> None:
+        """Random offsets of the torso pitch and leg joints, one draw per simulation, from ``seed``."""
+        rng = np.random.default_rng(seed)
+        biped, sensordata = self.biped, sims.bind("sensordata")
+        sims.forward()
+        rest = biped.ankle_z(sensordata).min(axis=1)  # [m] the lower ankle's height in the rest pose
+        joints = biped.channel_qpos
+        self.qpos[:, joints] += rng.normal(0.0, self.scenario.start_noise, (self.qpos.shape[0], len(joints)))
+        sims.forward()
+        # Stand the perturbed pose on the ground: the lower ankle back at its rest height, so that no
+        # foot starts sunk into the floor (a violent first contact) or hanging in the air.
+        self.qpos[:, biped.root_z] -= biped.ankle_z(sensordata).min(axis=1) - rest
+        sims.forward()  # sensors and contacts of the seated pose, before the first control step
 
     def apply(self, sims, now: float, active: np.ndarray) -> None:
         eps = 1e-9

@@ -83,6 +83,7 @@ class Scenario:
     description: str = ""
     duration: float | None = None  # [s] None: the machine's natural duration (or --duration)
     friction: float | None = None  # [-] sliding friction of every geom; None: the model's own
+    start_noise: float = 0.0  # [rad] std of random start offsets of torso pitch and leg joints (seeded)
     pushes: tuple[Push, ...] = ()
     balls: tuple[Ball, ...] = ()
     terrain: tuple[Terrain, ...] = ()
