@@ -33,7 +33,8 @@ HEAD = "kind: scenario\nversion: 1\nname: s\n"
 def test_every_shipped_scenario_loads(path):
     scenario = load_file(path)
     assert isinstance(scenario, Scenario)
-    assert scenario.pushes or scenario.balls or scenario.terrain
+    # every shipped scenario does something to the biped
+    assert scenario.pushes or scenario.balls or scenario.terrain or scenario.start_noise > 0
 
 
 def test_the_issue_examples_build_the_spec():
