@@ -32,6 +32,3 @@ class ModelError(FsmtoolError):
 class RenderError(FsmtoolError):
     """No offscreen renderer works on this machine."""
 
-
-class SimulationFailure(FsmtoolError):
-    """The physics could not be run at all (not a fall: falls are results)."""

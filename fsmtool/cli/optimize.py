@@ -39,10 +39,11 @@ def run(args) -> int:
     import numpy as np
 
     from fsmtool.cli.inputs import read_spec
-    from fsmtool.cli.outputs import prepare_dir, write_atomic, write_json
+    from fsmtool.cli.outputs import prepare_dir
     from fsmtool.load import dump_machine
     from fsmtool.optimize import GainSpace, Objective, SearchConfig, SearchState, search, start_state
     from fsmtool.optimize.search import simulate_points
+    from fsmtool.report.files import write_atomic, write_json
     from fsmtool.sim.biped import load_bundled
     from fsmtool.spec import Machine
     from fsmtool.spec.scenario import Scenario

@@ -1,13 +1,10 @@
-"""Output folders for the CLI verbs; files in them are written whole or not at all (report.files)."""
+"""Output folders for the CLI verbs (their files are written whole or not at all: report.files)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from fsmtool.errors import UsageError
-from fsmtool.report.files import write_atomic, write_json
-
-__all__ = ["prepare_dir", "write_atomic", "write_json"]
 
 
 def prepare_dir(path: str | Path) -> Path:

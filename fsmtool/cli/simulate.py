@@ -42,8 +42,9 @@ def add_parser(parser) -> None:
 
 
 def run(args) -> int:
-    from fsmtool.cli.outputs import prepare_dir, write_json
+    from fsmtool.cli.outputs import prepare_dir
     from fsmtool.cli.progress import ProgressBar
+    from fsmtool.report.files import write_json
 
     if args.video:
         if args.no_report:

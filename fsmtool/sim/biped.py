@@ -57,12 +57,6 @@ class Biped:
     def velocities(self, qvel: np.ndarray) -> np.ndarray:
         return qvel[:, self.channel_dof]
 
-    def feet_on_ground(self, sensordata: np.ndarray) -> np.ndarray:
-        return sensordata[:, self.foot_contact] > 0
-
-    def nonfoot_on_ground(self, sensordata: np.ndarray) -> np.ndarray:
-        return (sensordata[:, self.nonfoot_contact] > 0).any(axis=1)
-
     def com_position(self, sensordata: np.ndarray) -> np.ndarray:
         return sensordata[:, self.com:self.com + 3]
 

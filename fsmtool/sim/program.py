@@ -65,10 +65,6 @@ class Program:
     def n_phase(self) -> int:
         return len(self.phases)
 
-    def phase_label(self, index: int) -> str:
-        info = self.phases[int(index)]
-        return f"{info.state}/{info.stance}" if info.mirrored or info.stance != "left" else info.state
-
 
 def _channel(kind: str, side: int) -> int:
     return {"hip": 1, "knee": 3, "ankle": 5}[kind] + side

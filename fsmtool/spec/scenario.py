@@ -94,7 +94,3 @@ class Scenario:
         object.__setattr__(self, "pushes", tuple(self.pushes))
         object.__setattr__(self, "balls", tuple(self.balls))
         object.__setattr__(self, "terrain", tuple(sorted(self.terrain, key=lambda t: t.x)))
-
-    @property
-    def is_flat(self) -> bool:
-        return not self.terrain
