@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from fsmtool.check.finding import Severity
 from fsmtool.cli.main import main
+from fsmtool.findings import Severity
 from fsmtool.load import check_file, load_file
 from fsmtool.spec import Composite, Machine, SwitchRule
 

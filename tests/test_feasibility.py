@@ -14,8 +14,8 @@ pytest.importorskip("casadi")
 from feasibility_machines import GAINS, simbicon_walk, stand  # noqa: E402
 
 from fsmtool.check.feasibility import check_machine_feasibility, check_switch  # noqa: E402
-from fsmtool.check.finding import Severity  # noqa: E402
 from fsmtool.cli.main import main  # noqa: E402
+from fsmtool.findings import Severity  # noqa: E402
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent

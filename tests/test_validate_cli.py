@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from fsmtool.check.finding import Location, error, warning
 from fsmtool.cli import validate
 from fsmtool.cli.main import main
+from fsmtool.findings import Location, error, warning
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 GOOD = str(CORPUS / "valid" / "walk_minimal.yaml")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fsmtool.check.finding import Finding, error, locate, warning
+from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 import math
 
-from fsmtool.check.finding import Finding, error, locate
+from fsmtool.findings import Finding, error, locate
 from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
 
 # The torso target is a world-frame pitch with no joint of its own; beyond this the biped is falling.

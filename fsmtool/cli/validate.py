@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 
-from fsmtool.check.finding import Finding, Severity
+from fsmtool.findings import Finding, Severity
 
 
 def add_parser(parser: argparse.ArgumentParser) -> None:

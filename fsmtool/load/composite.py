@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from fsmtool.check.finding import Finding, Severity, error, locate
+from fsmtool.findings import Finding, Severity, error, locate
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from fsmtool.check.finding import Finding, Location, Severity, error
 from fsmtool.errors import MachineError
+from fsmtool.findings import Finding, Location, Severity, error
 from fsmtool.load.composite import check_composite_data
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.scenario import check_scenario_data

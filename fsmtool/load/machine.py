@@ -6,8 +6,8 @@ import copy
 import json
 import math
 
-from fsmtool.check.finding import Finding, Severity
 from fsmtool.errors import MachineError
+from fsmtool.findings import Finding, Severity
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.spec.machine import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Machine, Stance, State

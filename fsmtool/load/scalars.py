@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from fsmtool.check.finding import Finding, Location, error
+from fsmtool.findings import Finding, Location, error
 
 MAX_BYTES = 1_000_000  # a machine file is a few kilobytes
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from fsmtool.check.finding import Finding, error, locate
+from fsmtool.findings import Finding, error, locate
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.spec.scenario import Ball, BallSide, Push, Scenario, Terrain, TerrainKind
 from fsmtool.spec.source import SourceMap

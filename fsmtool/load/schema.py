@@ -9,8 +9,8 @@ import re
 from functools import cache
 from importlib import resources
 
-from fsmtool.check.finding import Finding, Location, error
 from fsmtool.errors import FsmtoolError
+from fsmtool.findings import Finding, Location, error
 from fsmtool.load.scalars import escape_pointer
 from fsmtool.spec.source import SourceMap
 

@@ -9,7 +9,7 @@ from types import MappingProxyType
 import yaml
 from yaml import events
 
-from fsmtool.check.finding import Finding, Location, error
+from fsmtool.findings import Finding, Location, error
 from fsmtool.load.scalars import decode, escape_pointer, resolve_plain
 from fsmtool.spec.source import Position, SourceMap
 

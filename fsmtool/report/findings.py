@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable
 
-from fsmtool.check.finding import Finding, Severity
+from fsmtool.findings import Finding, Severity
 
 JSON_FORMAT_VERSION = 1
 

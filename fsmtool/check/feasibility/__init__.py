@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from fsmtool.check.finding import Finding, Severity, locate
+from fsmtool.findings import Finding, Severity, locate
 from fsmtool.spec.machine import Machine
 
 __all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_switch", "check_switch_poses"]

@@ -7,7 +7,7 @@ import numpy as np
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.limits import Limits
 from fsmtool.check.feasibility.poses import SIDE, Phase, available_time, joint_pose, transition_time
-from fsmtool.check.finding import Finding, error, locate, warning
+from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.machine import Interpolation, Machine, Stance
 
 _SLACK = 1e-3  # relative slack on the duration: IPOPT's tolerance, not a physical margin

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from fsmtool.check.finding import Finding, Severity, locate
+from fsmtool.findings import Finding, Severity, locate
 from fsmtool.spec.machine import Exit
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from fsmtool.check.finding import Finding, error, locate
+from fsmtool.findings import Finding, error, locate
 
 # Joint velocity limits [rad/s] per joint kind. MJCF has no velocity limits (MuJoCo's motors have none);
 # 20 rad/s is about the peak knee speed of human sprinting (20-25 rad/s in the swing) and of fast

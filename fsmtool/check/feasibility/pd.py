@@ -7,7 +7,7 @@ import numpy as np
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.poses import Phase, available_time, joint_pose
 from fsmtool.check.feasibility.static import pose_mode
-from fsmtool.check.finding import Finding, locate, warning
+from fsmtool.findings import Finding, locate, warning
 from fsmtool.spec.machine import Interpolation, Machine
 
 MIN_STEP = 0.05  # [rad] smaller steps are not worth a warning

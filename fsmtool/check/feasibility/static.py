@@ -7,7 +7,7 @@ import numpy as np
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.limits import Limits
 from fsmtool.check.feasibility.poses import SIDE, Phase, joint_pose
-from fsmtool.check.finding import Finding, error, locate
+from fsmtool.findings import Finding, error, locate
 from fsmtool.spec.machine import Exit, Machine, Stance
 
 
