@@ -1,0 +1,85 @@
+"""The one home of every bound on a number a file or the command line can give (schemas use the same).
+
+Every bound is finite so that nothing downstream (feasibility, the interpreter, MuJoCo) meets an inf, a
+nan or a value whose square overflows. tests/test_limits.py checks that schemas/*.json state these very
+numbers. Each bound says why it is where it is; values are SI unless the name says otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+# -- time ------------------------------------------------------------------------------------------------
+# Longest run: an hour of simulated time is far beyond any gait experiment and keeps a run finite
+# (file durations, composite `until`, push times, the CLI's --duration).
+MAX_DURATION = 3600.0  # [s]
+# Shortest state, push or push period: 10 ms is 20 physics steps of the bundled model (0.5 ms) and at
+# least one control step at any control rate up to 100 Hz; shorter times are below what the interpreter
+# can resolve and only make lists of events explode (a push `every: 1e-300`).
+MIN_TIME = 0.01  # [s]
+
+# -- gains and feedback ----------------------------------------------------------------------------------
+# PD gains: 30x the stiffest shipped gain (kp 338 knee, 1000 in tests); beyond that the explicit
+# integration at 0.5 ms is unstable for any limb of the bundled model anyway.
+MAX_KP = 10_000.0  # [N m/rad]
+MAX_KD = 1_000.0  # [N m s/rad]
+# A composite's factor on every kp and kd: from a hundredth to a hundredfold.
+MIN_GAIN_SCALE = 0.01  # [-]
+MAX_GAIN_SCALE = 100.0  # [-]
+# Key-pose angles: a full turn either way. The schema states it in degrees, the file's largest unit;
+# a radians file is held to the same turn (2 pi) by the loader.
+MAX_ANGLE_DEG = 360.0  # [deg]
+MAX_ANGLE = math.radians(MAX_ANGLE_DEG)  # [rad]
+# SIMBICON balance gains cd [rad/m], cv [rad s/m]: SIMBICON's own are 0-2.2; 1000 deg per metre
+# (17.5 rad/m) is eight times that. Stated in degrees like the angles.
+MAX_BALANCE_DEG = 1000.0  # [deg/m], [deg s/m]
+MAX_BALANCE = math.radians(MAX_BALANCE_DEG)  # [rad/m], [rad s/m]
+
+# -- feasibility overrides -------------------------------------------------------------------------------
+MIN_VELOCITY_LIMIT = 0.1  # [rad/s] slower than that no gait moves a joint at all
+MAX_VELOCITY_LIMIT = 1000.0  # [rad/s] 40x a sprinter's knee: effectively "no limit"
+MAX_GROUND_TOLERANCE = 0.5  # [m] a foot half a metre into the ground is through it
+MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot is no support
+
+# -- scenarios -------------------------------------------------------------------------------------------
+# A push: 10 kN is more than ten times the biped's weight (88 kg); more is a launch, not a push.
+MAX_PUSH_FORCE = 10_000.0  # [N]
+MAX_PUSHES = 100  # push entries in a scenario (each may repeat)
+MAX_TERRAIN = 100  # terrain changes in a scenario
+MIN_FRICTION = 0.01  # [-] below wet ice (~0.02)
+MAX_FRICTION = 10.0  # [-] far beyond rubber on concrete (~1)
+MAX_START_NOISE = 0.3  # [rad] 17 degrees of random start offsets: a thrown-together pose
+# Balls
+MIN_BALL_MASS = 0.01  # [kg] a table-tennis ball is 2.7 g; lighter is no perturbation
+MAX_BALL_MASS = 100.0  # [kg] more than the biped
+MIN_BALL_SPEED = 0.1  # [m/s] the throw must reach the biped
+MAX_BALL_SPEED = 50.0  # [m/s] a fast baseball
+MIN_BALL_HEIGHT = 0.05  # [m] above the ground: a ball at the feet
+MAX_BALL_HEIGHT = 3.0  # [m] well above the torso (1.2 m)
+MIN_BALL_RADIUS = 0.01  # [m]
+MAX_BALL_RADIUS = 0.5  # [m]
+MAX_BALLS = 20
+# Terrain
+MIN_TERRAIN_X = -40.0  # [m] behind the start (a biped pushed backwards)
+MAX_TERRAIN_X = 1000.0  # [m] farther than the biped walks in an hour at 0.25 m/s
+MAX_STEP_HEIGHT = 1.0  # [m] a step up or down of the biped's leg length
+MAX_SLOPE_DEG = 30.0  # [deg] steeper than any walkable ramp
+
+# -- names -----------------------------------------------------------------------------------------------
+# A machine's, composite's or scenario's name is a file-name-safe word: it names the output folder
+# runs/<name>, so no separator, no leading dot, no "..", no space or control character, 1-64 characters.
+NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
+_NAME = re.compile(NAME_PATTERN)
+
+
+def is_safe_name(name: object) -> bool:
+    """Whether ``name`` matches NAME_PATTERN (a name that can name a folder and nothing else)."""
+    return isinstance(name, str) and _NAME.fullmatch(name) is not None
+
+
+def finite_within(value: object, low: float, high: float) -> bool:
+    """Whether ``value`` is a real number (not a bool) in [low, high] (nan and inf never are)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    return low <= value <= high
