@@ -69,7 +69,8 @@ MAX_SLOPE_DEG = 30.0  # [deg] steeper than any walkable ramp
 # -- names -----------------------------------------------------------------------------------------------
 # A machine's, composite's or scenario's name is a file-name-safe word: it names the output folder
 # runs/<name>, so no separator, no leading dot, no "..", no space or control character, 1-64 characters.
-NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
+# (?!\n) before $: Python's $ (jsonschema searches with re) also matches before a final newline.
+NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}(?!\n)$"
 _NAME = re.compile(NAME_PATTERN)
 
 
