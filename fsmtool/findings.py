@@ -5,6 +5,47 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
+# How much of a user's value a message quotes: enough to recognise it, never a whole file's worth.
+MAX_QUOTE = 60  # [characters]
+_ESCAPES = {"\n": "\\n", "\r": "\\r", "\t": "\\t", "\\": "\\\\", "'": "\\'"}
+
+
+def _escaped(char: str) -> str:
+    if char in _ESCAPES:
+        return _ESCAPES[char]
+    if char.isprintable():
+        return char
+    code = ord(char)
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 else f"\\U{code:08x}"
+
+
+def printable(text: str) -> str:
+    """``text`` with every control or invisible character escaped (a newline becomes \\n): one line."""
+    return "".join(c if c.isprintable() else _escaped(c) for c in text)
+
+
+def excerpt(text: str, limit: int = MAX_QUOTE) -> tuple[str, bool]:
+    """(``text`` escaped and cut to at most ``limit`` characters, whether it was cut)."""
+    out, size = [], 0
+    for char in text:
+        piece = _escaped(char)
+        if size + len(piece) > limit:
+            return "".join(out), True
+        out.append(piece)
+        size += len(piece)
+    return "".join(out), False
+
+
+def quote(value, limit: int = MAX_QUOTE) -> str:
+    """A user's value as every message quotes it: 'text', characters escaped, at most ``limit`` shown.
+
+    Escaping keeps a finding on one line (a value with a newline cannot forge a `FILE:LINE: error:`
+    line); the limit keeps another file's content out of a message beyond a short excerpt.
+    """
+    text = value if isinstance(value, str) else repr(value)
+    shown, cut = excerpt(text, limit)
+    return f"'{shown}'... ({len(text)} characters)" if cut else f"'{shown}'"
+
 
 class Severity(enum.Enum):
     ERROR = "error"
@@ -21,9 +62,10 @@ class Location:
     json_path: str = ""
 
     def render(self) -> str:
+        file = printable(self.file)
         if self.line is None:
-            return self.file
-        return f"{self.file}:{self.line}:{self.column or 1}"
+            return file
+        return f"{file}:{self.line}:{self.column or 1}"
 
 
 @dataclass(frozen=True)
@@ -36,7 +78,8 @@ class Finding:
     location: Location
 
     def render(self) -> str:
-        return f"{self.location.render()}: {self.severity.value}: {self.message} [{self.rule}]"
+        # printable(): a message that quotes a value without quote() still stays on one line
+        return f"{self.location.render()}: {self.severity.value}: {printable(self.message)} [{self.rule}]"
 
     def to_dict(self) -> dict:
         return {

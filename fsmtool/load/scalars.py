@@ -7,6 +7,9 @@ import re
 from fsmtool.findings import Finding, Location, error
 
 MAX_BYTES = 1_000_000  # a machine file is a few kilobytes
+# Digits of an integer the reader converts: every bound is far below 10**100, and Python refuses to print
+# integers of more than 4300 digits (a message quoting one would crash).
+MAX_INT_DIGITS = 100
 
 # YAML 1.2 core schema, on plain (unquoted) scalars only. Unlike PyYAML's YAML 1.1 resolver, `on`, `no`,
 # `y` stay strings and `1:30` is no sexagesimal number; a name or a duration never silently changes type.
@@ -43,6 +46,11 @@ def resolve_plain(text: str):
     if _NAN.match(text):
         return float("nan")
     return text
+
+
+def is_integer(text: str) -> bool:
+    """Whether a plain scalar reads as an integer (decimal, octal or hex)."""
+    return any(p.match(text) for p in (_INT, _INT_OCT, _INT_HEX))
 
 
 def escape_pointer(key: str) -> str:

@@ -10,8 +10,9 @@ from functools import cache
 from importlib import resources
 
 from fsmtool.errors import FsmtoolError
-from fsmtool.findings import Finding, Location, error
+from fsmtool.findings import Finding, Location, error, excerpt, quote
 from fsmtool.load.scalars import escape_pointer
+from fsmtool.spec.limits import NAME_PATTERN
 from fsmtool.spec.source import SourceMap
 
 _TYPE_NAMES = {
@@ -83,7 +84,7 @@ def _owner(path: list, data) -> tuple[str, list]:
         if isinstance(step, int) and i > 0:
             singular = str(path[i - 1]).removesuffix("s")
             name = node.get("name") if isinstance(node, dict) else None
-            owner = f"{singular} '{name}'" if isinstance(name, str) else f"{path[i - 1]}[{step}]"
+            owner = f"{singular} {quote(name)}" if isinstance(name, str) else f"{path[i - 1]}[{step}]"
             rest = []
         else:
             rest.append(str(step))
@@ -102,7 +103,7 @@ def subject(path, data) -> str:
     owner, rest = _owner(list(path), data)
     if not rest:
         return owner or "the file"
-    name = "'" + ".".join(rest) + "'"
+    name = quote(".".join(rest))
     return f"{name} of {owner}" if owner else name
 
 
@@ -111,37 +112,46 @@ def where(path, data) -> str:
     owner, rest = _owner(list(path), data)
     if not rest:
         return f"in {owner}" if owner else "at the top level"
-    name = "'" + ".".join(rest) + "'"
+    name = quote(".".join(rest))
     return f"in {name} of {owner}" if owner else f"in {name}"
 
 
 def show(value) -> str:
-    """A value as a message quotes it: "string '1:30'", "number -2", "a mapping"."""
+    """A value as a message quotes it: "string '1:30'", "number -2", "a mapping" (escaped, shortened)."""
     if isinstance(value, bool):
         return f"boolean {str(value).lower()}"
     if value is None:
         return "nothing (null)"
     if isinstance(value, str):
-        return f"string '{value}'"
+        return f"string {quote(value)}"
     if isinstance(value, (int, float)):
         return f"number {_num(value)}"
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):
         return "a list"
-    return repr(value)
+    return quote(repr(value))
 
 
 def _num(value) -> str:
     if isinstance(value, float) and (math.isinf(value) or math.isnan(value)):
         return str(value)
+    if isinstance(value, int) and abs(value) >= 10**15:
+        return f"{float(value):g}"  # the YAML reader refuses integers beyond what a float holds
     return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+# What a pattern asks for, in words (a message never shows a regular expression).
+_PATTERN_WORDS = {
+    NAME_PATTERN: "a plain name: 1-64 letters, digits, '_', '.' or '-', starting with a letter or digit, "
+                  "without '..'",
+}
 
 
 def suggest(word: str, choices) -> str:
     """"; did you mean 'duration'?" when ``word`` looks like a misspelt choice, else ""."""
     match = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
-    return f"; did you mean '{match[0]}'?" if match else ""
+    return f"; did you mean {quote(match[0])}?" if match else ""
 
 
 def _translate(err, data, source: SourceMap) -> list[Finding]:
@@ -155,7 +165,7 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         out = []
         for key in extras:
             hint = suggest(key, allowed) or (f"; expected one of: {', '.join(allowed)}" if allowed else "")
-            message = f"unknown key '{key}' {where(path, data)}{hint}"
+            message = f"unknown key {quote(key)} {where(path, data)}{hint}"
             out.append(error(message, "schema.unknown-key", _at(source, f"{pointer}/{escape_pointer(key)}",
                                                                  key=True)))
         return out
@@ -191,5 +201,13 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         unit = "items" if kind == "minItems" else "characters"
         need = "must not be empty" if n == 1 else f"needs at least {n} {unit}"
         return [error(f"{what} {need}", rule, at)]
+    if kind == "pattern":
+        wanted = _PATTERN_WORDS.get(err.validator_value, f"match the pattern {quote(err.validator_value)}")
+        return [error(f"{what} must be {wanted}; got {show(err.instance)}", "schema.pattern", at)]
+    if kind in ("maxItems", "maxLength"):
+        unit = "items" if kind == "maxItems" else "characters"
+        return [error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
+                      "schema.max-items" if kind == "maxItems" else "schema.max-length", at)]
     rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
-    return [error(f"{what}: {err.message}", rule, at)]
+    message, cut = excerpt(err.message, 200)
+    return [error(f"{what}: {message}{'...' if cut else ''}", rule, at)]

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from types import MappingProxyType
 
 import yaml
 from yaml import events
 
-from fsmtool.findings import Finding, Location, error
-from fsmtool.load.scalars import decode, escape_pointer, resolve_plain
+from fsmtool.findings import Finding, Location, error, quote
+from fsmtool.load.reading import read_limited
+from fsmtool.load.scalars import MAX_INT_DIGITS, decode, escape_pointer, is_integer, resolve_plain
 from fsmtool.spec.source import Position, SourceMap
 
 # Limits that keep a hostile file cheap: an alias bomb expands to millions of nodes from a few lines.
@@ -110,7 +110,7 @@ class _Builder:
             return
         if text in top.seen:
             first = top.seen[text]
-            self.fail(f"duplicate key '{text}' (first at line {first.line}, column {first.column})",
+            self.fail(f"duplicate key {quote(text)} (first at line {first.line}, column {first.column})",
                       "yaml.duplicate-key", pos, fatal=False)  # the data stays usable: the last value wins
         else:
             top.seen[text] = pos
@@ -137,7 +137,7 @@ class _Builder:
     def check_tag(self, tag: str | None, pos: Position) -> bool:
         if tag is None or tag == "!" or tag in _ALLOWED_TAGS:
             return True
-        self.fail(f"tag '{_show_tag(tag)}' is not allowed: machine files hold plain data "
+        self.fail(f"tag {quote(_show_tag(tag))} is not allowed: machine files hold plain data "
                   "(mappings, lists, strings, numbers, booleans)", "yaml.tag", pos)
         return False
 
@@ -155,17 +155,24 @@ class _Builder:
         elif ev.style is not None or ev.tag in ("!", _CORE + "str"):
             value = ev.value
         else:
-            value = resolve_plain(ev.value)
+            value = self.plain(ev.value, pos)
             if ev.tag is not None and ev.tag != "!":
                 value = self.tagged(ev.tag, value, ev.value, pos)
         self.remember_anchor(ev.anchor, value, 1, pointer)
         self.place(value, 1, pointer, pos)
 
+    def plain(self, text: str, pos: Position):
+        if len(text) > MAX_INT_DIGITS and is_integer(text):
+            self.fail(f"an integer of {len(text)} digits; fsmtool reads at most {MAX_INT_DIGITS}",
+                      "yaml.too-large", pos)
+            return None
+        return resolve_plain(text)
+
     def tagged(self, tag: str, value, text: str, pos: Position):
         want = {"int": int, "float": (int, float), "bool": bool, "null": type(None)}.get(tag[len(_CORE):])
         if want is None or (isinstance(value, want) and not (want is int and isinstance(value, bool))):
             return float(value) if tag.endswith("float") and isinstance(value, int) else value
-        self.fail(f"'{text}' is not a valid {_show_tag(tag)}", "yaml.tag", pos)
+        self.fail(f"{quote(text)} is not a valid {quote(_show_tag(tag))}", "yaml.tag", pos)
         return None
 
     def start(self, ev, kind: str) -> None:
@@ -200,10 +207,10 @@ class _Builder:
         pos = _pos(ev.start_mark)
         pointer = self.child_pointer(pos)
         if ev.anchor in self.open_anchors:
-            self.fail(f"recursive alias '*{ev.anchor}' (it refers to a node that contains it)",
+            self.fail(f"recursive alias {quote('*' + ev.anchor)} (it refers to a node that contains it)",
                       "yaml.alias", pos, stop=True)
         if ev.anchor not in self.anchors:
-            self.fail(f"undefined alias '*{ev.anchor}'", "yaml.alias", pos, stop=True)
+            self.fail(f"undefined alias {quote('*' + ev.anchor)}", "yaml.alias", pos, stop=True)
         value, size, origin = self.anchors[ev.anchor]
         self.count(size, pos)
         if pointer is None:
@@ -285,10 +292,10 @@ def _order(finding: Finding):
 def read_yaml(path) -> tuple[object, SourceMap, list[Finding]]:
     """Read and safely parse one YAML file: (data, SourceMap, findings); data is None if unusable."""
     file = str(path)
-    try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        finding = error(f"cannot read the file: {exc.strerror or exc}", "io.read", Location(file))
+    raw, problem = read_limited(path)
+    if problem is not None:
+        rule = "yaml.too-large" if problem.reason == "too-large" else "io.read"
+        finding = error(f"the file {problem.message}", rule, Location(file, 1, 1, ""))
         return None, SourceMap(path=file), [finding]
     text, findings = decode(raw, file)
     if text is None:
