@@ -119,13 +119,13 @@ def raw_batch_step(n: int, nthread: int, control_dt=None):
 def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
     """fsmtool's interpreter: n simulations of the walk, each with its own FSM, on nthread threads."""
     from fsmtool.load.machine import load_machine
-    from fsmtool.sim.biped import load_bundled
+    from fsmtool.body import load_body
     from fsmtool.sim.params import BatchParams
     from fsmtool.sim.program import compile_program
     from fsmtool.sim.run import RunOptions, run_batch
 
     machine = load_machine(MACHINE)
-    biped = load_bundled(machine.model)
+    biped = load_body(machine.model).biped
     program = compile_program(machine)
     params = BatchParams.repeat(program, n)
     options = RunOptions(duration=duration, control_dt=control_dt, nthread=nthread)

@@ -7,9 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsmtool.body import load_body
 from fsmtool.errors import FsmtoolError
 from fsmtool.load.machine import load_machine
-from fsmtool.sim.biped import load_bundled
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
 from fsmtool.sim.run import RunOptions, run_batch
@@ -23,7 +23,7 @@ DURATION = 2.0  # [s]: several steps of the walk, touch-down exits included
 @pytest.fixture(scope="module")
 def walk():
     program = compile_program(load_machine(WALK))
-    return program, load_bundled("biped2d")
+    return program, load_body("biped2d").biped
 
 
 def run(program, biped, params, nthread=1, **options):
@@ -104,7 +104,7 @@ def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
     walk = load_machine(WALK)
     spec = Composite("c", (Segment(walk, "walk.yaml", until=1.0, switch=SwitchRule.IMMEDIATE),
                            Segment(walk, "walk.yaml", until=3.0, gain_scale=Ramp(0.0, 1.0))))
-    program, biped = compile_program(spec), load_bundled("biped2d")
+    program, biped = compile_program(spec), load_body("biped2d").biped
     result = run_batch(program, BatchParams.repeat(program, 1), biped,
                        RunOptions(duration=1.2, nthread=1, record=True))
     series = result.timeseries

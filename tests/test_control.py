@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fsmtool.body import load_body
 from fsmtool.sim import control
-from fsmtool.sim.biped import load_bundled
 from fsmtool.sim.feedback import Layout, compile_gains
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
@@ -88,7 +88,7 @@ def test_linear_form_reproduces_the_law():
 
 def test_compiled_gains_give_the_law_with_balance_and_blend():
     """K @ observation row equals simbicon_torques of the blended, balance-corrected targets."""
-    biped = load_bundled("biped2d")
+    biped = load_body("biped2d").biped
     gains = {k: Gains(300 + 10 * i, 30 + i) for i, k in enumerate(("torso", "hip", "knee", "ankle"))}
     targets = dict(torso=-0.1, swing_hip=0.4, swing_knee=-1.1, swing_ankle=0.2, stance_knee=-0.05,
                    stance_ankle=0.2)

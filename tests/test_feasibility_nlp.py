@@ -7,8 +7,8 @@ import pytest
 
 pytest.importorskip("casadi")
 
+from fsmtool.body.played import joint_pose  # noqa: E402
 from fsmtool.check.feasibility.engine import engine_for  # noqa: E402
-from fsmtool.check.feasibility.poses import joint_pose  # noqa: E402
 from fsmtool.spec.machine import Exit, Stance, State  # noqa: E402
 
 VELOCITY = np.full(6, 15.0)  # [rad/s]

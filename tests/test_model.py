@@ -6,12 +6,12 @@ import mujoco
 import numpy as np
 import pytest
 
-from fsmtool.sim.biped import load_bundled
+from fsmtool.body import load_body
 
 
 @pytest.fixture(scope="module")
 def model():
-    return load_bundled("biped2d").model
+    return load_body("biped2d").biped.model
 
 
 def test_masses_lengths_and_motors(model):

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsmtool.body import load_body
 from fsmtool.load import check_file, load_file
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
@@ -53,7 +54,7 @@ def test_without_noise_the_seed_changes_nothing():
 @pytest.mark.physics
 def test_each_simulation_of_a_batch_draws_its_own_start_seated_on_the_ground():
     program = compile_program(load_file(STAND))
-    world = World(Scenario(start_noise=0.03), "biped2d", 0.01)
+    world = World(Scenario(start_noise=0.03), load_body("biped2d"), 0.01)
     result = run_batch(program, BatchParams.repeat(program, 4), world.biped,
                        RunOptions(duration=0.01, seed=5, record=True), world=world)
     start = result.timeseries["angle"][0]  # (sims, channels)

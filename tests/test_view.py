@@ -55,9 +55,9 @@ class FakeClock:
 def player(viewer, clock, speed=1.0):
     import mujoco
 
-    from fsmtool.sim.biped import load_bundled
+    from fsmtool.body import load_body
 
-    model = load_bundled("biped2d").model
+    model = load_body("biped2d").biped.model
     labels = ["lift (stance left)", "reach (stance left)", "lift (stance right)", "reach (stance right)"]
     return LivePlayer(viewer, model, mujoco.MjData(model), labels, speed, clock=clock, sleep=clock.sleep)
 

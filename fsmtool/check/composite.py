@@ -47,7 +47,6 @@ def check_composite(composite: Composite) -> list[Finding]:
 
 def _switch_jump(composite: Composite, index: int) -> list[Finding]:
     """A warning where the pose that ends segment ``index`` and the next one's first pose are far apart."""
-    from fsmtool.sim.biped import CHANNELS
     from fsmtool.sim.program import compile_program
 
     before, after = composite.segments[index], composite.segments[index + 1]
@@ -70,7 +69,7 @@ def _switch_jump(composite: Composite, index: int) -> list[Finding]:
         return []
     jump = _jump(program, phase, first)[channel]
     return [warning(
-        f"switch from '{before.path}' to '{after.path}': {CHANNELS[channel]} target jumps "
+        f"switch from '{before.path}' to '{after.path}': {program.channels[channel]} target jumps "
         f"{jump:.2f} rad (state '{program.phases[phase].state}' -> '{program.phases[first].state}'), "
         f"{size:.2f} rad more than any step of '{after.path}''s own cycle (tolerance "
         f"{POSE_JUMP_TOLERANCE} rad)", "composite.pose-jump",

@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 
 from fsmtool.report.files import atomic
-from fsmtool.sim.biped import CHANNELS
 
 DPI = 100
 MAX_POINTS = 4000  # lines are thinned to about this many points: a plot cannot show more
@@ -70,8 +69,8 @@ def _marks(axes, events) -> None:
         axes.axvline(event["t"], color="crimson", ls="--", lw=0.8)
 
 
-def write_plots(ts: dict, labels: list[str], out: Path, *, ctrl_low, ctrl_high,
-                events=None) -> list[Path]:
+def write_plots(ts: dict, labels: list[str], out: Path, *, channels: tuple[str, ...], torque_low,
+                torque_high, events=None) -> list[Path]:
     """Write every plot of the recorded time series ``ts`` into ``out``; returns the files written."""
     from matplotlib.figure import Figure
 
@@ -83,8 +82,8 @@ def write_plots(ts: dict, labels: list[str], out: Path, *, ctrl_low, ctrl_high,
     written = []
 
     fig = Figure(figsize=(10, 13))
-    axes = fig.subplots(len(CHANNELS), 1, sharex=True)
-    for i, (ax, name) in enumerate(zip(axes, CHANNELS, strict=True)):
+    axes = fig.subplots(len(channels), 1, sharex=True)
+    for i, (ax, name) in enumerate(zip(axes, channels, strict=True)):
         _shade(ax, bands, labels, colours)
         ax.plot(t, ts["angle"][keep, i], color="black", lw=1, label="angle")
         ax.plot(t, ts["target"][keep, i], color="tab:blue", lw=1, ls="--", label="target")
@@ -136,11 +135,11 @@ def write_plots(ts: dict, labels: list[str], out: Path, *, ctrl_low, ctrl_high,
     written.append(_save(fig, out / "contacts.png"))
 
     fig = Figure(figsize=(10, 10))
-    axes = fig.subplots(len(CHANNELS) - 1, 1, sharex=True)
-    for i, (ax, name) in enumerate(zip(axes, CHANNELS[1:], strict=True)):
+    axes = fig.subplots(len(channels) - 1, 1, sharex=True)
+    for i, (ax, name) in enumerate(zip(axes, channels[1:], strict=True)):
         _shade(ax, bands, labels, colours)
         ax.plot(t, ts["torque"][keep, i], color="black", lw=1)
-        for limit in (ctrl_low[i], ctrl_high[i]):
+        for limit in (torque_low[i], torque_high[i]):
             ax.axhline(limit, color="crimson", lw=1, ls=":")
         ax.set_ylabel(f"{name}\n[N m]")
     axes[0].set_title("joint torque against the actuator limit (dotted)", fontsize="medium")

@@ -14,7 +14,6 @@ from fsmtool.report.files import atomic
 WIDTH, HEIGHT = 480, 360  # [px] of the MP4
 FPS = 30  # [1/s]
 GIF_EVERY = 3  # every third frame (10 fps) at half size keeps the GIF small
-CAMERA = "follow"  # the bundled model's trackcom camera
 HEADLESS_BACKENDS = ("egl", "osmesa")
 KNOWN_BACKENDS = ("egl", "osmesa", "glfw")
 
@@ -102,7 +101,7 @@ def _label(image: np.ndarray, text: str) -> np.ndarray:
     return np.asarray(picture)
 
 
-def render_frames(model, states: np.ndarray, labels: list[str], *, width: int = WIDTH,
+def render_frames(model, states: np.ndarray, labels: list[str], *, camera: str, width: int = WIDTH,
                   height: int = HEIGHT):
     """Yield one labelled RGB frame (height, width, 3) per row of ``states`` (qpos of ``model``)."""
     import mujoco
@@ -113,14 +112,14 @@ def render_frames(model, states: np.ndarray, labels: list[str], *, width: int = 
         for qpos, text in zip(states, labels, strict=True):
             data.qpos[:] = qpos
             mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=CAMERA)
+            renderer.update_scene(data, camera=camera)
             yield _label(renderer.render(), text)
     finally:
         renderer.close()
 
 
 def write_video(model, states: np.ndarray, labels: list[str], mp4: Path, gif: Path | None = None,
-                *, fps: int = FPS, progress=None) -> int:
+                *, camera: str, fps: int = FPS, progress=None) -> int:
     """Render ``states`` to ``mp4`` (and a 10 fps half-size ``gif``), each written whole or not at all.
 
     ``progress(done, total)`` is called after every frame. Returns the number of MP4 frames.
@@ -133,7 +132,7 @@ def write_video(model, states: np.ndarray, labels: list[str], mp4: Path, gif: Pa
         with imageio.get_writer(mp4_tmp, format="FFMPEG", fps=fps, codec="libx264", quality=7,
                                 macro_block_size=8, pixelformat="yuv420p", ffmpeg_log_level="error",
                                 output_params=["-preset", "veryfast"]) as writer:
-            for i, frame in enumerate(render_frames(model, states, labels)):
+            for i, frame in enumerate(render_frames(model, states, labels, camera=camera)):
                 writer.append_data(frame)
                 count += 1
                 if progress is not None:

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.body.biped import Biped
 from fsmtool.sim import control
-from fsmtool.sim.biped import Biped
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program
 
@@ -35,6 +35,28 @@ def columns(indices: np.ndarray, offset: int = 0):
     if np.array_equal(indices, np.arange(start, start + len(indices))):
         return slice(offset + start, offset + start + len(indices))
     return offset + indices
+
+
+def live_columns(array: np.ndarray, indices: np.ndarray):
+    """A function returning ``array[:, indices]`` as it is now: a kept view when the indices are one run,
+    else a fresh gather (a model whose sensors or actuators are not in channel order)."""
+    cols = columns(indices)
+    if isinstance(cols, slice):
+        view = array[:, cols]
+        return lambda: view
+    return lambda: array[:, cols]
+
+
+def column_writer(array: np.ndarray, indices: np.ndarray):
+    """A function writing (n, k) values into ``array[:, indices]``, through a view when it can."""
+    cols = columns(indices)
+    if isinstance(cols, slice):
+        view = array[:, cols]
+        return lambda values: np.copyto(view, values)
+
+    def write(values):
+        array[:, cols] = values
+    return write
 
 
 @dataclass(frozen=True)
@@ -91,7 +113,7 @@ class Layout:
 
 
 def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: Layout) -> np.ndarray:
-    """(n, P, 6, width) matrices K with torques = K[sim, phase] @ observation row, before limits."""
+    """(n, P, 6, width) matrices K with controls = K[sim, phase] @ observation row, before limits."""
     n, p = params.n_sim, program.n_phase
     m = n * p
     flat = lambda a: a.reshape(m, *a.shape[2:])  # noqa: E731  (sim, phase) -> one axis
@@ -101,8 +123,10 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
         flat(params.kp), flat(params.kd), hip_world, per_phase(program.hip_stance),
         per_phase(program.stance_share))
     gains = np.zeros((m, 6, layout.width))
-    gains[:, :, biped.channel_qpos] = -stiffness
-    gains[:, :, layout.qvel + biped.channel_dof] = -damping
+    # Angles in the convention are sign * (qpos - offset): the law reads the model's qpos through them.
+    sign = biped.channel_sign
+    gains[:, :, biped.channel_qpos] = -stiffness * sign
+    gains[:, :, layout.qvel + biped.channel_dof] = -damping * sign
     # The balance offset cd (com_x - stance ankle x) + cv com_vx moves the world-frame hip targets.
     hip_gain = np.einsum("mjc,mc->mj", targets[:, :, 1:3], hip_world)
     cd, cv = flat(params.cd)[:, None], flat(params.cv)[:, None]
@@ -114,6 +138,10 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
     start = flat(params.target)
     gains[:, :, layout.one] = np.einsum("mjc,mc->mj", targets, start)
     gains[:, :, layout.blend] = np.einsum("mjc,mc->mj", targets, flat(params.target_next) - start)
+    if biped.channel_offset.any():
+        gains[:, :, layout.one] += stiffness @ (sign * biped.channel_offset)
+    # Convention torques [N m] to the actuators' control values (gear, gain and axis sign).
+    gains *= biped.ctrl_per_torque[None, :, None]
     out = aligned_zeros((n, p, 6, layout.width))
     out[...] = gains.reshape(n, p, 6, layout.width)
     return out

@@ -12,13 +12,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsmtool.sim.biped import NONFOOT_CONTACT_SENSORS, Biped
-from fsmtool.sim.feedback import Layout, columns
+from fsmtool.body.bind import hip_lever_bound
+from fsmtool.body.biped import Biped
+from fsmtool.sim.feedback import Layout, live_columns
 from fsmtool.sim.program import Program
 
 # A fall: the hips closer than this to the lower ankle, the torso pitched past this, or any body but a
-# foot on the ground. Standing, the hips are 0.90 m above the ankles; a deep crouch keeps them > 0.6 m.
-FALL_HIP_HEIGHT = 0.45  # [m] hip above the lower ankle
+# foot on the ground. Standing, biped2d's hips are 0.90 m above the ankles; a deep crouch keeps them > 0.6 m.
+FALL_HIP_SHARE = 0.5  # [-] of the standing hip-to-ankle height (biped2d: 0.45 of 0.90 m)
 FALL_TORSO_PITCH = 1.0  # [rad] |torso pitch| (57 degrees)
 # A foot strike counts when a foot lands after this long in the air: heel-toe chatter is not a step.
 STRIKE_MIN_AIRTIME = 0.05  # [s]
@@ -47,6 +48,11 @@ class SimResult:
         return dict(self.__dict__)
 
 
+def fall_hip_height(biped: Biped) -> float:
+    """[m] the hips closer than this to the lower ankle are a fall (rounded: a model's figure, not noise)."""
+    return round(FALL_HIP_SHARE * biped.leg_length, 6)
+
+
 def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     """(width, 8) matrix R and bounds b: a simulation whose row x has x @ R <= b everywhere stands.
 
@@ -59,10 +65,13 @@ def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     ankle_z = layout.sensor + biped.ankle_pos + 2
     rules[ankle_z, 0] = 1.0
     rules[biped.root_z, 0] = -2.0
-    bounds[0] = 2.0 * (biped.hip_height - FALL_HIP_HEIGHT)
-    pitch = biped.channel_qpos[0]
-    rules[pitch, 1], rules[pitch, 2] = 1.0, -1.0
-    bounds[1:3] = FALL_TORSO_PITCH
+    # the hips' lowest height over the pitch axis while the pitch rule holds (0 where they sit on it)
+    lowest = biped.hip_height - biped.root_z0 + hip_lever_bound(biped, FALL_TORSO_PITCH)
+    bounds[0] = 2.0 * (lowest - fall_hip_height(biped))
+    pitch, sign, offset = biped.channel_qpos[0], biped.channel_sign[0], biped.channel_offset[0]
+    rules[pitch, 1], rules[pitch, 2] = sign, -sign  # the convention's pitch is sign * (qpos - offset)
+    bounds[1] = FALL_TORSO_PITCH + sign * offset
+    bounds[2] = FALL_TORSO_PITCH - sign * offset
     for k, column in enumerate(biped.nonfoot_contact):
         rules[layout.sensor + column, 3 + k] = 1.0
     return rules, bounds
@@ -75,12 +84,12 @@ class MetricsAccumulator:
         self.program, self.biped, self.n, self.dt, self.k, self.layout = program, biped, n, dt, k, layout
         n_seg = len(program.seg_end)
         self.rules, self.bounds = fall_rules(biped, layout)
+        self.fall_hip = fall_hip_height(biped)
         self.fall_time = np.full(n, np.nan)
         self.fall_reason: list[str | None] = [None] * n
         self.flight = np.zeros((n, n_seg), int)  # control steps with both feet off, per segment
         self.samples = np.zeros((n, n_seg), int)  # control steps per segment
         self.strikes = np.zeros(n, int)
-        self.leg_speed = columns(np.sort(biped.channel_dof[1:]), layout.qvel)
         self.abs_velocity = np.zeros((n, len(biped.channel_dof) - 1))  # [rad] integral of |qdot| / dt
         self.stopped_at = np.full(n, -1)  # control step at which a simulation stopped; -1: running
         self.stopped_com = np.full(n, np.nan)  # [m] centre of mass x when it stopped
@@ -169,14 +178,14 @@ class MetricsAccumulator:
 
     def track_effort(self, obs: np.ndarray) -> None:
         """Remember the observation rows the effort integral reads each step (``effort``)."""
-        self._leg_speed_view = obs[:, self.leg_speed]
+        self._leg_speed = live_columns(obs, np.sort(self.biped.channel_dof[1:]) + self.layout.qvel)
 
     def effort(self) -> None:
         """Add this control step's |joint velocity| to the effort integral.
 
         One array operation per step: |v| goes into a ring of EFFORT_RING slots, summed when it is full.
         """
-        np.abs(self._leg_speed_view, self._slots[self._slot])
+        np.abs(self._leg_speed(), self._slots[self._slot])
         self._slot += 1
         if self._slot == EFFORT_RING:
             self._flush()
@@ -209,16 +218,16 @@ class MetricsAccumulator:
         for i in rows:
             x = obs[i]
             ankle_z = x[layout.sensor + biped.ankle_pos + 2]
-            hip_height = x[biped.root_z] + biped.hip_height - ankle_z.min()
-            pitch = x[biped.channel_qpos[0]]
+            hip_height = biped.hip_z(x) - ankle_z.min()
+            pitch = biped.torso_pitch(x)
             nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
             if not np.isfinite(x[:layout.sensor]).all():
                 reason = "diverged: non-finite state"
             elif nonfoot.any():
-                body = NONFOOT_CONTACT_SENSORS[int(np.argmax(nonfoot))].removeprefix("contact_")
+                body = biped.nonfoot_names[int(np.argmax(nonfoot))]
                 reason = f"{body} touched the ground"
-            elif hip_height < FALL_HIP_HEIGHT:
-                reason = f"hips {hip_height:.2f} m above the lower ankle (< {FALL_HIP_HEIGHT} m)"
+            elif hip_height < self.fall_hip:
+                reason = f"hips {hip_height:.2f} m above the lower ankle (< {self.fall_hip} m)"
             elif abs(pitch) > FALL_TORSO_PITCH:
                 reason = f"torso pitched {pitch:.2f} rad (|pitch| > {FALL_TORSO_PITCH} rad)"
             else:

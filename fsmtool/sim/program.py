@@ -10,14 +10,17 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from fsmtool.sim.biped import CHANNELS
+from fsmtool.body.channels import HIPS, N_CHANNEL, channel_labels
+from fsmtool.body.played import expand, legs_of, role_channels
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
 
 EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
 SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
 SWITCH_CODES = {SwitchRule.CYCLE_END: SWITCH_CYCLE_END, SwitchRule.IMMEDIATE: SWITCH_IMMEDIATE}
-N_CHANNEL = len(CHANNELS)
+# The roles a phase assigns, in the order their rows are filled: single support, then double support.
+ROLES_PLAYED = {False: ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle"),
+                True: ("stance_knee", "stance_ankle")}
 # Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
 PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "duration")
 
@@ -60,14 +63,11 @@ class Program:
     seg_duration_ramp: np.ndarray  # (S, 2) [s] from, to; NaN where the segment has no ramp
     seg_gain_ramp: np.ndarray  # (S, 2) [-] from, to; 1, 1 without a ramp
     seg_labels: tuple[str, ...]
+    channels: tuple[str, ...] = channel_labels()  # the name of each column of target, kp, kd
 
     @property
     def n_phase(self) -> int:
         return len(self.phases)
-
-
-def _channel(kind: str, side: int) -> int:
-    return {"hip": 1, "knee": 3, "ankle": 5}[kind] + side
 
 
 def _phase_rows(machine: Machine, state: State, stance: Stance):
@@ -78,45 +78,19 @@ def _phase_rows(machine: Machine, state: State, stance: Stance):
     defined = np.zeros(N_CHANNEL, bool)
     hip_world = np.zeros(2)
     hip_stance = np.zeros(2)
-
-    def assign(role: str, channel: int) -> None:
+    for role in ("torso", *ROLES_PLAYED[stance is Stance.BOTH]):
         gains = machine.gains_for(state, role)
-        target[channel] = state.targets.get(role, 0.0)
-        kp[channel], kd[channel] = gains.kp, gains.kd
-        defined[channel] = True
-
-    assign("torso", 0)
-    if stance is Stance.BOTH:
-        for side in (0, 1):
-            assign("stance_knee", _channel("knee", side))
-            assign("stance_ankle", _channel("ankle", side))
+        for ch in role_channels(role, stance):
+            target[ch] = state.targets.get(role, 0.0)
+            kp[ch], kd[ch] = gains.kp, gains.kd
+            defined[ch] = True
+    st, sw = legs_of(stance)
+    if sw < 0:  # double support: both hips share the torso torque
         hip_stance[:] = 1.0
-        return target, kp, kd, defined, hip_world, hip_stance, 0.5, 0, -1
-    st = 0 if stance is Stance.LEFT else 1
-    sw = 1 - st
-    assign("swing_hip", _channel("hip", sw))
-    assign("swing_knee", _channel("knee", sw))
-    assign("swing_ankle", _channel("ankle", sw))
-    assign("stance_knee", _channel("knee", st))
-    assign("stance_ankle", _channel("ankle", st))
+        return target, kp, kd, defined, hip_world, hip_stance, 0.5, st, sw
     hip_world[sw] = 1.0
     hip_stance[st] = 1.0
     return target, kp, kd, defined, hip_world, hip_stance, 1.0, st, sw
-
-
-def _expand(machine: Machine) -> tuple[list[tuple[int, bool]], list[int], int]:
-    """Phases as (state index, mirrored), each phase's successor, and the initial phase."""
-    n = len(machine.states)
-    mirrors = (False, True) if machine.symmetric else (False,)
-    phases = [(i, m) for m in mirrors for i in range(n)]
-    position = {p: k for k, p in enumerate(phases)}
-    successors = []
-    for i, m in phases:
-        j = machine.successor_index(i)
-        # Going back to an earlier (or the same) state starts the other, mirrored half of the cycle.
-        mirrored = (not m) if (machine.symmetric and j <= i) else m
-        successors.append(position[(j, mirrored)])
-    return phases, successors, position[(machine.state_index(machine.initial_state), False)]
 
 
 def _played_machine(segment: Segment) -> Machine:
@@ -140,7 +114,7 @@ def compile_program(spec: Machine | Composite) -> Program:
     seg_first = []
     for s, seg in enumerate(segments):
         machine = _played_machine(seg)
-        phases, successors, initial = _expand(machine)
+        phases, successors, initial = expand(machine)
         offset = len(infos)
         seg_first.append(offset + initial)
         for (i, mirrored), succ in zip(phases, successors, strict=True):
@@ -163,7 +137,7 @@ def compile_program(spec: Machine | Composite) -> Program:
     # A linear blend heads, channel by channel, for the successor's target where the successor
     # targets that channel in the same frame; elsewhere the key pose is held.
     same = arrays["defined"] & arrays["defined"][succ]
-    same[:, 1:3] &= arrays["hip_world"] == arrays["hip_world"][succ]
+    same[:, HIPS] &= arrays["hip_world"] == arrays["hip_world"][succ]
     blend = same & arrays["linear"][:, None]
     target_next = np.where(blend, target[succ], target)
     return Program(

@@ -6,8 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsmtool.errors import ModelError
-from fsmtool.sim.biped import Biped, load_bundled
+from fsmtool.body import Biped, body_of
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program, compile_program
 from fsmtool.sim.run import RunOptions, run_batch
@@ -27,16 +26,6 @@ class SimulationRun:
     biped: Biped
     timeseries: dict[str, np.ndarray] = field(default_factory=dict)
     world: object | None = None  # the fsmtool.sim.world.World it ran in (frames for a video), if any
-
-
-def model_name(spec: Machine | Composite) -> str:
-    """The one model a spec runs on; a composite's machines must agree on it."""
-    if isinstance(spec, Machine):
-        return spec.model
-    names = {s.machine.model for s in spec.segments}
-    if len(names) != 1:
-        raise ModelError(f"composite {spec.name!r} mixes models {sorted(names)}; one run has one model")
-    return names.pop()
 
 
 def natural_duration(spec: Machine | Composite) -> float:
@@ -61,11 +50,11 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
     if world is None and (scenario is not None or frame_rate or progress is not None):
         from fsmtool.sim.world import World
 
-        world = World(scenario or Scenario(), model_name(spec), duration, frame_rate=frame_rate,
+        world = World(scenario or Scenario(), body_of(spec), duration, frame_rate=frame_rate,
                       progress=progress)
     if world is not None and biped is None:
         biped = getattr(world, "biped", None)
-    biped = biped or load_bundled(model_name(spec))
+    biped = biped or body_of(spec).biped
     program = compile_program(spec)
     options = RunOptions(duration=duration, control_dt=control_dt, nthread=1, record=record, seed=seed)
     batch = run_batch(program, BatchParams.repeat(program, 1), biped, options, world=world,

@@ -17,7 +17,6 @@ THICKNESS = 2.0  # [m] of every terrain box: deeper than any step
 # terrain changes at x >= -40 m, so the ground is level at z = 0 there
 PARK_X = -45.0
 THROW_DISTANCE = 1.5  # [m] a ball starts this far from where it meets the torso
-GRAVITY = 9.81  # [m/s^2] the bundled model's
 CHECK_AFTER = 2.0  # [s] a perturbation is survived when the biped is still up this long after it
 # Balls touch the biped (contype 2, conaffinity 1) and the ground (contype 1, conaffinity 2): 3 & 3.
 BALL_CONTYPE = BALL_CONAFFINITY = 3
@@ -62,15 +61,25 @@ def ground_height(pieces: list[Piece], x: float) -> float:
     return pieces[0].z0 if x < pieces[0].x0 else pieces[-1].z1
 
 
-def build_model(scenario: Scenario, mjcf_path: str):
-    """The compiled MjModel: the biped, its ground (floor or terrain boxes) and one free body per ball."""
+def _floor(spec):
+    """The model's ground: the first plane of the world body, or None."""
     import mujoco
 
-    spec = mujoco.MjSpec.from_file(str(mjcf_path))
+    planes = [g for g in spec.worldbody.geoms if g.type == mujoco.mjtGeom.mjGEOM_PLANE]
+    return planes[0] if planes else None
+
+
+def build_model(scenario: Scenario, body):
+    """The compiled MjModel: the biped (a fsmtool.body.Body), its ground (floor or terrain boxes) and one
+    free body per ball. Terrain takes the floor's contact settings, so it touches what the floor touches."""
+    import mujoco
+
+    spec = body.spec()
     world = spec.worldbody
     if scenario.terrain:
-        floor = spec.geom("floor")
+        floor = _floor(spec)
         material = floor.material if floor is not None else ""
+        contype, conaffinity = (floor.contype, floor.conaffinity) if floor is not None else (1, 2)
         if floor is not None:
             spec.delete(floor)
         # in the world body, so that the contact sensors (body2="world") count the terrain as ground
@@ -82,18 +91,18 @@ def build_model(scenario: Scenario, mjcf_path: str):
             world.add_geom(name=f"terrain_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
                            size=[length / 2, 2.0, THICKNESS / 2], pos=mid - normal * THICKNESS / 2,
                            quat=[math.cos(-a / 2), 0.0, math.sin(-a / 2), 0.0],
-                           contype=1, conaffinity=2, material=material, rgba=[1, 1, 1, 1])
+                           contype=contype, conaffinity=conaffinity, material=material, rgba=[1, 1, 1, 1])
     for i, ball in enumerate(scenario.balls):
-        body = world.add_body(name=f"ball_{i}", pos=[PARK_X - 3 * i, 0.0, ball.radius])
-        body.add_freejoint(name=f"ball_{i}")
-        body.add_geom(name=f"ball_{i}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[ball.radius, 0, 0],
+        ball_body = world.add_body(name=f"ball_{i}", pos=[PARK_X - 3 * i, 0.0, ball.radius])
+        ball_body.add_freejoint(name=f"ball_{i}")
+        ball_body.add_geom(name=f"ball_{i}", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[ball.radius, 0, 0],
                       mass=ball.mass, contype=BALL_CONTYPE, conaffinity=BALL_CONAFFINITY,
                       rgba=[0.85, 0.2, 0.15, 1])
     if scenario.friction is not None:
         # MuJoCo takes the larger friction of two touching geoms: set every geom's
         for geom in spec.geoms:
             geom.friction = [scenario.friction, *list(geom.friction)[1:]]
-    return spec.compile()
+    return body.compile(spec)
 
 
 class World:
@@ -105,14 +114,13 @@ class World:
     that rate for rendering; ``progress(now, total)`` is called as simulated time advances.
     """
 
-    def __init__(self, scenario: Scenario, model_name: str, duration: float, *,
+    def __init__(self, scenario: Scenario, body, duration: float, *,
                  frame_rate: float | None = None, progress=None) -> None:
-        from fsmtool.sim.biped import bind_biped, bundled_model_path
-
         self.scenario, self.duration = scenario, duration
         self.pieces = ground_profile(scenario)
-        self.model = build_model(scenario, bundled_model_path(model_name))
-        self.biped = bind_biped(self.model, model_name)
+        self.model = build_model(scenario, body)
+        self.biped = body.bind(self.model)
+        self.camera = body.camera
         self.frame_rate, self.progress = frame_rate, progress
         self._pushes = self._push_table()
         self._throws = sorted(((b.at - THROW_DISTANCE / b.speed, i) for i, b in enumerate(scenario.balls)))
@@ -196,13 +204,14 @@ class World:
         qa, da = int(joint.qposadr[0]), int(joint.dofadr[0])
         flight = THROW_DISTANCE / ball.speed  # [s]
         direction = -1.0 if ball.side is BallSide.FRONT else 1.0  # a ball from the front flies to -x
-        root_x, root_vx = self.biped.root_x, int(self.model.joint("root_x").dofadr[0])
+        root_x, root_vx = self.biped.root_x, self.biped.root_x_dof
         for sim in np.flatnonzero(active):
             meet_x = self.qpos[sim, root_x] + self.qvel[sim, root_vx] * flight
             z = ground_height(self.pieces, meet_x) + ball.height
             self.qpos[sim, qa:qa + 7] = [meet_x - direction * THROW_DISTANCE, 0.0, z, 1, 0, 0, 0]
             # thrown slightly upwards so that gravity brings it back to `height` at the meeting point
-            self.qvel[sim, da:da + 6] = [direction * ball.speed, 0.0, GRAVITY * flight / 2, 0, 0, 0]
+            gravity = -float(self.model.opt.gravity[2])  # [m/s^2]
+            self.qvel[sim, da:da + 6] = [direction * ball.speed, 0.0, gravity * flight / 2, 0, 0, 0]
         self._record(active, {"kind": "ball", "index": index + 1, "t": round(ball.at, 6),
                               "mass_kg": ball.mass, "speed_mps": ball.speed, "height_m": ball.height,
                               "from": ball.side.value})

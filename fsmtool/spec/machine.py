@@ -7,6 +7,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
+from fsmtool.spec.model import ModelRef, Physics
 from fsmtool.spec.source import SourceMap
 
 # What a state's key pose can target. The stance hip has no target of its own: SIMBICON gives it the
@@ -89,7 +90,8 @@ class Machine:
     name: str
     states: tuple[State, ...]
     gains: Mapping[str, Gains]
-    model: str = "biped2d"
+    model: ModelRef = "biped2d"  # a bundled name, or a ModelBinding of any planar MJCF biped
+    physics: Physics = Physics()  # overrides of the model's timestep and integrator
     description: str = ""
     version: int = 1
     symmetric: bool = False

@@ -15,11 +15,12 @@ __all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_sw
 
 def check_machine_feasibility(machine: Machine) -> list[Finding]:
     """Every feasibility finding of one machine: static pose checks, transition NLPs, the PD view."""
+    from fsmtool.body.played import Phase
+    from fsmtool.body.played import transitions as phases
     from fsmtool.check.feasibility.checks import check_transition
     from fsmtool.check.feasibility.engine import engine_for
     from fsmtool.check.feasibility.limits import limits_for
     from fsmtool.check.feasibility.pd import check_pd
-    from fsmtool.check.feasibility.poses import Phase, phases
     from fsmtool.check.feasibility.static import check_pose
     from fsmtool.errors import ModelError
 
@@ -57,10 +58,10 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     """
     from dataclasses import replace
 
+    from fsmtool.body.played import Phase, all_phases
     from fsmtool.check.feasibility.checks import check_transition
     from fsmtool.check.feasibility.engine import engine_for
     from fsmtool.check.feasibility.limits import limits_for
-    from fsmtool.check.feasibility.poses import Phase, all_phases
     from fsmtool.errors import ModelError
 
     limits, findings = limits_for(after)

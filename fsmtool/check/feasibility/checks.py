@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsmtool.body.played import SIDE_LETTER as SIDE
+from fsmtool.body.played import Phase, available_time, joint_pose, transition_time
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.limits import Limits
-from fsmtool.check.feasibility.poses import SIDE, Phase, available_time, joint_pose, transition_time
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.machine import Interpolation, Machine, Stance
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsmtool.body.played import Phase, available_time, joint_pose
 from fsmtool.check.feasibility.dynamics import BOTH
-from fsmtool.check.feasibility.poses import Phase, available_time, joint_pose
 from fsmtool.check.feasibility.static import pose_mode
 from fsmtool.findings import Finding, locate, warning
 from fsmtool.spec.machine import Interpolation, Machine

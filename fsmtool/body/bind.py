@@ -1,0 +1,197 @@
+"""Binding a model: find its MJCF, check the names, add missing sensors, compile, resolve indices.
+
+``load_body(model, physics)`` is the one way anything above this layer gets a model: the interpreter,
+the scenario world, the viewer, the video and feasibility all start from the Body it returns.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from fsmtool.body import assemble
+from fsmtool.body.biped import Biped
+from fsmtool.body.channels import LEG_KINDS
+from fsmtool.body.check import axis_sign, binding_problems, leg_actuators, world_axis
+from fsmtool.body.locate import model_file
+from fsmtool.errors import ModelError
+from fsmtool.spec.model import JointRef, LegRef, ModelBinding, ModelRef, Physics, model_label
+
+
+KEEP_PHYSICS = Physics()  # the model's own timestep and integrator
+
+
+def bundled_binding(name: str) -> ModelBinding:
+    """A bundled model's binding: bundled models name their joints and feet like fsmtool's channels."""
+    legs = tuple(LegRef(*(JointRef(f"{kind}_{side}") for kind in LEG_KINDS), foot=f"foot_{side}")
+                 for side in ("l", "r"))
+    root = (JointRef("root_x"), JointRef("root_z"), JointRef("root_pitch"))
+    return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name)
+
+
+def binding_of(model: ModelRef) -> ModelBinding:
+    return bundled_binding(model) if isinstance(model, str) else model
+
+
+class Body:
+    """A bound model: its MJCF, the spec fsmtool simulates (with added sensors), and the Biped on it."""
+
+    def __init__(self, model: ModelRef, physics: Physics = KEEP_PHYSICS) -> None:
+        self.ref, self.physics = model, physics
+        self.path = model_file(model)
+        self.binding = binding_of(model)
+        self.label = model_label(model)
+        first = self._base_spec()
+        compiled = assemble.compile_spec(first, str(self.path))
+        problems = binding_problems(compiled, self.binding)
+        if problems:
+            raise ModelError(f"model {self.label!r}: {problems[0][1]}")
+        self.needs = _needs(compiled, self.binding)
+        self._found = assemble.find_sensors(compiled, self.needs)
+        self.model = self.compile(self.spec())
+        self.biped = self.bind(self.model)
+
+    def _base_spec(self):
+        spec = assemble.load_spec(str(self.path))
+        assemble.apply_physics(spec, self.physics)
+        return spec
+
+    def spec(self):
+        """A fresh MjSpec of the model with fsmtool's sensors and camera: the world adds terrain and balls
+        to it."""
+        spec = self._base_spec()
+        if any(v is None for v in self._found.values()):
+            compiled = assemble.compile_spec(spec, str(self.path))
+            assemble.add_missing(spec, compiled, self.needs, self._found)
+        self.camera = assemble.ensure_view(spec, self.needs.root)
+        return spec
+
+    def compile(self, spec):
+        return assemble.compile_spec(spec, str(self.path))
+
+    def bind(self, model) -> Biped:
+        """The Biped of ``model``, compiled from ``spec()`` (plus, possibly, a world's additions)."""
+        return bind_biped(model, self.binding, self.needs, self.label)
+
+
+def _needs(model, binding: ModelBinding) -> assemble.Needs:
+    """The bodies fsmtool reads sensors of: root, feet (default: the ankle joints' bodies), the others."""
+    import mujoco
+
+    joint = lambda ref: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, ref.joint)  # noqa: E731
+    body_name = lambda b: model.body(int(b)).name  # noqa: E731
+    root = int(model.jnt_bodyid[joint(binding.root[2])])
+    feet = tuple(leg.foot or body_name(model.jnt_bodyid[joint(leg.ankle)]) for leg in binding.legs)
+    subtree = [b for b in range(1, model.nbody) if _descends(model, b, root)]
+    unnamed = [b for b in subtree if not body_name(b)]
+    if unnamed:
+        raise ModelError(f"body #{unnamed[0]} of the biped has no name; fsmtool names every body it watches")
+    others = tuple(body_name(b) for b in subtree if body_name(b) not in feet)
+    ankles = tuple(leg.ankle.joint for leg in binding.legs)
+    return assemble.Needs(root=body_name(root), feet=feet, ankles=ankles, others=others)
+
+
+def _descends(model, body: int, ancestor: int) -> bool:
+    while body > 0:
+        if body == ancestor:
+            return True
+        body = int(model.body_parentid[body])
+    return False
+
+
+def _sensor_adr(model, name: str) -> int:
+    import mujoco
+
+    return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
+
+
+def _sensor(model, key: str, found: dict) -> int:
+    """sensordata address of what ``key`` names: the model's own sensor, else the one fsmtool added."""
+    sid = found.get(key)
+    if sid is not None:
+        return int(model.sensor_adr[sid])
+    kind, _, name = key.partition(":")
+    return _sensor_adr(model, f"{assemble.PREFIX}{'contact_' + name if kind == 'contact' else kind}"
+                       if kind != "ankle" else f"{assemble.PREFIX}ankle_{name}")
+
+
+def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) -> Biped:
+    """Resolve every index fsmtool needs on compiled ``model`` (checked by binding_problems before)."""
+    import mujoco
+
+    found = assemble.find_sensors(model, needs)
+    joint = lambda ref: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, ref.joint)  # noqa: E731
+    refs = [binding.root[2], *(leg.joints()[k] for k in range(3) for leg in binding.legs)]
+    ids = [joint(r) for r in refs]
+    signs = np.array([r.sign if r.sign is not None else axis_sign(world_axis(model, j))
+                      for r, j in zip(refs, ids, strict=True)], float)
+    actuators = np.array([leg_actuators(model, j)[0] for j in ids[1:]])
+    per_torque = signs[1:] / (model.actuator_gear[actuators, 0] * model.actuator_gainprm[actuators, 0])
+    low, high = _ctrl_range(model, actuators)
+    t_a, t_b = low / per_torque, high / per_torque
+    x_joint, z_joint, pitch = (joint(r) for r in binding.root)
+    feet = tuple(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f) for f in needs.feet)
+    height, lever, leg = _hip_geometry(model, pitch, ids[1:3], ids[5:7], signs[0], refs[0].offset)
+    return Biped(
+        model=model, name=label,
+        channel_qpos=np.array([model.jnt_qposadr[j] for j in ids]),
+        channel_dof=np.array([model.jnt_dofadr[j] for j in ids]),
+        channel_sign=signs, channel_offset=np.array([r.offset for r in refs], float),
+        leg_ctrl=actuators, ctrl_low=low, ctrl_high=high, ctrl_per_torque=per_torque,
+        torque_low=np.minimum(t_a, t_b), torque_high=np.maximum(t_a, t_b),
+        root_x=int(model.jnt_qposadr[x_joint]), root_x_dof=int(model.jnt_dofadr[x_joint]),
+        root_z=int(model.jnt_qposadr[z_joint]), root_z0=float(model.qpos0[model.jnt_qposadr[z_joint]]),
+        foot_contact=np.array([_sensor(model, f"contact:{f}", found) for f in needs.feet]),
+        nonfoot_contact=np.array([_sensor(model, f"contact:{b}", found) for b in needs.others], int),
+        nonfoot_names=needs.others,
+        com=_sensor(model, "com", found), com_vel=_sensor(model, "com_vel", found),
+        ankle_pos=np.array([_sensor(model, f"ankle:{a}", found) for a in needs.ankles]),
+        timestep=float(model.opt.timestep), hip_height=height, hip_lever=lever, leg_length=leg,
+        foot_bodies=feet, root_body=int(model.jnt_bodyid[pitch]),
+    )
+
+
+def _ctrl_range(model, actuators: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """[ctrl units] each actuator's control range, narrowed by its force range where that is limited."""
+    low = np.where(model.actuator_ctrllimited[actuators], model.actuator_ctrlrange[actuators, 0], -np.inf)
+    high = np.where(model.actuator_ctrllimited[actuators], model.actuator_ctrlrange[actuators, 1], np.inf)
+    gain = model.actuator_gainprm[actuators, 0]
+    limited = model.actuator_forcelimited[actuators].astype(bool)
+    force = model.actuator_forcerange[actuators] / gain[:, None]
+    f_low, f_high = np.minimum(force[:, 0], force[:, 1]), np.maximum(force[:, 0], force[:, 1])
+    return np.where(limited, np.maximum(low, f_low), low), np.where(limited, np.minimum(high, f_high), high)
+
+
+def _hip_geometry(model, pitch: int, hips: list[int], ankles: list[int], sign: float,
+                  offset: float) -> tuple[float, tuple[float, float], float]:
+    """[m] the pitch axis' height at qpos0, the (forward, up) lever from it to the hips' midpoint, and the
+    hips' height over the ankles' midpoint."""
+    import mujoco
+
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    axis = data.xanchor[pitch]
+    hip = (data.xanchor[hips[0]] + data.xanchor[hips[1]]) / 2
+    # the lever is taken with the torso upright: undo qpos0's pitch, in the convention
+    theta = float(sign * (model.qpos0[model.jnt_qposadr[pitch]] - offset))
+    dx, dz = float(hip[0] - axis[0]), float(hip[2] - axis[2])
+    c, s = np.cos(theta), np.sin(theta)
+    lever = (dx * c + dz * s, -dx * s + dz * c) if theta else (dx, dz)
+    leg = float(hip[2] - (data.xanchor[ankles[0]][2] + data.xanchor[ankles[1]][2]) / 2)
+    return float(axis[2]), lever, leg
+
+
+@lru_cache(maxsize=16)
+def load_body(model: ModelRef, physics: Physics = KEEP_PHYSICS) -> Body:
+    """The Body of a model reference, compiled once per process."""
+    return Body(model, physics)
+
+
+def hip_lever_bound(biped: Biped, span: float) -> float:
+    """[m] the lowest height of the hips over the pitch axis while |pitch| <= ``span`` [rad]."""
+    forward, up = biped.hip_lever
+    if forward == 0.0 and up == 0.0:
+        return 0.0
+    theta = np.linspace(-span, span, 2001)
+    return float(np.min(forward * np.sin(theta) + up * np.cos(theta))) - 1e-6

@@ -1,0 +1,80 @@
+"""The biped adapter: a compiled model with every name resolved to indices, and named accessors on arrays.
+
+Angles are read in fsmtool's convention (q = sign * (q_model - offset)); torques are produced in N m in
+that convention and turned into the model's control values (ctrl = torque * ctrl_per_torque).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Biped:
+    """A compiled biped model with every name resolved to an index into qpos, qvel, ctrl or sensordata."""
+
+    model: object  # mujoco.MjModel
+    name: str
+    channel_qpos: np.ndarray  # (7,) qpos index of each channel (torso: root pitch)
+    channel_dof: np.ndarray  # (7,) qvel index of each channel
+    channel_sign: np.ndarray  # (7,) +1 or -1: convention angle = sign * (qpos - offset)
+    channel_offset: np.ndarray  # (7,) [rad] the model's angle in the convention's zero pose
+    leg_ctrl: np.ndarray  # (6,) actuator index driving each leg channel
+    ctrl_low: np.ndarray  # (6,) [ctrl units] the actuators' control range
+    ctrl_high: np.ndarray  # (6,)
+    ctrl_per_torque: np.ndarray  # (6,) [1/(N m)] control value per convention torque (sign / (gear gain))
+    torque_low: np.ndarray  # (6,) [N m] convention torque limits of the leg channels
+    torque_high: np.ndarray  # (6,) [N m]
+    root_x: int  # qpos index of the forward slide
+    root_x_dof: int  # qvel index of the forward slide
+    root_z: int  # qpos index of the vertical slide
+    root_z0: float  # [m] its qpos0
+    foot_contact: np.ndarray  # (2,) sensordata index: number of foot-ground contacts, left, right
+    nonfoot_contact: np.ndarray  # (k,) sensordata index of the other bodies' ground contacts
+    nonfoot_names: tuple[str, ...]  # (k,) those bodies' names
+    com: int  # sensordata index of the centre of mass (x, y, z)
+    com_vel: int  # sensordata index of the centre-of-mass velocity
+    ankle_pos: np.ndarray  # (2,) sensordata index of each ankle position (x, y, z)
+    timestep: float  # [s]
+    hip_height: float  # [m] height of the pitch axis at qpos0 (the hips' height when they sit on it)
+    leg_length: float  # [m] hips' midpoint above the ankles' at qpos0
+    hip_lever: tuple[float, float]  # [m] (forward, up) from the pitch axis to the hips, torso upright
+    foot_bodies: tuple[int, int]  # body ids of the feet
+    root_body: int  # body id the root joints move
+
+    # Named accessors on batched arrays (n_sim, ...): the rest of the interpreter uses only these.
+    def angles(self, qpos: np.ndarray) -> np.ndarray:
+        """(n, 7) [rad] channel angles in fsmtool's convention."""
+        return self.channel_sign * (qpos[:, self.channel_qpos] - self.channel_offset)
+
+    def velocities(self, qvel: np.ndarray) -> np.ndarray:
+        return self.channel_sign * qvel[:, self.channel_dof]
+
+    def torso_pitch(self, qpos_row: np.ndarray) -> float:
+        """[rad] one simulation's torso pitch (< 0 leans forward)."""
+        return float(self.channel_sign[0] * (qpos_row[self.channel_qpos[0]] - self.channel_offset[0]))
+
+    def hip_z(self, qpos_row: np.ndarray) -> float:
+        """[m] one simulation's hip height above z = 0."""
+        pitch = self.torso_pitch(qpos_row)
+        forward, up = self.hip_lever
+        return float(qpos_row[self.root_z] - self.root_z0 + self.hip_height
+                     + forward * np.sin(pitch) + up * np.cos(pitch))
+
+    def torques(self, ctrl: np.ndarray) -> np.ndarray:
+        """(n, 6) [N m] convention torques of control values, after the actuators' clamp."""
+        return np.clip(ctrl, self.ctrl_low, self.ctrl_high) / self.ctrl_per_torque
+
+    def com_position(self, sensordata: np.ndarray) -> np.ndarray:
+        return sensordata[:, self.com:self.com + 3]
+
+    def com_velocity(self, sensordata: np.ndarray) -> np.ndarray:
+        return sensordata[:, self.com_vel:self.com_vel + 3]
+
+    def ankle_x(self, sensordata: np.ndarray) -> np.ndarray:
+        return sensordata[:, self.ankle_pos]
+
+    def ankle_z(self, sensordata: np.ndarray) -> np.ndarray:
+        return sensordata[:, self.ankle_pos + 2]

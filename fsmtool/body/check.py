@@ -1,0 +1,143 @@
+"""Checks of a binding against its compiled model: names, joint kinds, axes, signs and actuators.
+
+Each problem is (JSON path in the machine file, message); the semantic checks turn them into located
+findings and the binder raises the first as a ModelError, so both say the same thing.
+"""
+
+from __future__ import annotations
+
+import difflib
+
+import numpy as np
+
+from fsmtool.spec.model import LEG_PARTS, ROOT_PARTS, SIDE_NAMES, JointRef, ModelBinding
+
+_SLIDE, _HINGE = 2, 3  # mjtJoint values
+CONVENTION_AXIS = np.array([0.0, -1.0, 0.0])  # fsmtool's hinges turn about -y: see docs/conventions.md
+ROOT_AXES = {"forward": np.array([1.0, 0.0, 0.0]), "up": np.array([0.0, 0.0, 1.0])}
+
+
+def names_of(model, objtype, count: int) -> list[str]:
+    import mujoco
+
+    return [n for n in (mujoco.mj_id2name(model, objtype, i) for i in range(count)) if n]
+
+
+def closest(word: str, names: list[str]) -> str:
+    """'did you mean ...' text naming the closest names, then every name."""
+    near = difflib.get_close_matches(word, names, n=3, cutoff=0.4)
+    hint = f"did you mean {', '.join(repr(n) for n in near)}? " if near else ""
+    return f"{hint}available: {', '.join(names)}"
+
+
+def joint_pointers(binding: ModelBinding) -> list[tuple[str, JointRef, str]]:
+    """(JSON path, joint reference, part) of every joint of a binding: the root's three, then the legs'."""
+    out = [(f"/model/root/{part}", ref, part) for part, ref in zip(ROOT_PARTS, binding.root, strict=True)]
+    for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
+        out += [(f"/model/legs/{side}/{part}", ref, part)
+                for part, ref in zip(LEG_PARTS, leg.joints(), strict=True)]
+    return out
+
+
+def world_axis(model, joint: int) -> np.ndarray:
+    """A joint's axis in the world frame at qpos0."""
+    import mujoco
+
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    return np.array(data.xaxis[joint])
+
+
+def axis_sign(axis: np.ndarray) -> float | None:
+    """+1 for a hinge about -y (fsmtool's convention), -1 about +y, None for any other axis."""
+    if np.allclose(axis, CONVENTION_AXIS, atol=1e-6):
+        return 1.0
+    if np.allclose(axis, -CONVENTION_AXIS, atol=1e-6):
+        return -1.0
+    return None
+
+
+def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
+    kind = int(model.jnt_type[joint])
+    axis = world_axis(model, joint)
+    if part in ROOT_AXES:
+        if kind != _SLIDE:
+            return f"root {part} joint {ref.joint!r} must be a slide; it is a {_kind(kind)}"
+        if not np.allclose(axis, ROOT_AXES[part], atol=1e-6):
+            return (f"root {part} joint {ref.joint!r} slides along {axis.round(6).tolist()}; fsmtool needs "
+                    f"{ROOT_AXES[part].tolist()} (forward is +x, up is +z)")
+        return None
+    if kind != _HINGE:
+        return f"{part} joint {ref.joint!r} must be a hinge; it is a {_kind(kind)}"
+    sign = axis_sign(axis)
+    if sign is None:
+        return (f"{part} joint {ref.joint!r} turns about {axis.round(6).tolist()}; a planar biped's hinges "
+                "turn about the y axis")
+    if ref.sign is not None and ref.sign != sign:
+        return (f"{part} joint {ref.joint!r} turns about {axis.round(6).tolist()}, so its sign is {sign:+g}, "
+                f"not {ref.sign:+g} (fsmtool's angles turn about -y: a forward thigh swing is positive)")
+    return None
+
+
+def _kind(kind: int) -> str:
+    names = {0: "free joint", 1: "ball joint", _SLIDE: "slide", _HINGE: "hinge"}
+    return names.get(kind, f"joint type {kind}")
+
+
+def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
+    """Every problem of ``binding`` on compiled ``model``, as (JSON path, message)."""
+    import mujoco
+
+    obj = mujoco.mjtObj
+    joints = names_of(model, obj.mjOBJ_JOINT, model.njnt)
+    out: list[tuple[str, str]] = []
+    seen: dict[str, str] = {}
+    for pointer, ref, part in joint_pointers(binding):
+        where = pointer + "/joint"  # a joint given as a plain name is located at the name itself
+        jid = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, ref.joint)
+        if jid < 0:
+            out.append((where, f"joint {ref.joint!r} not in model; {closest(ref.joint, joints)}"))
+            continue
+        if ref.joint in seen:
+            out.append((where, f"joint {ref.joint!r} is bound twice ({seen[ref.joint]} and {pointer})"))
+            continue
+        seen[ref.joint] = pointer
+        problem = _joint_problem(model, jid, part, ref)
+        if problem is None and part in LEG_PARTS:
+            problem = actuator_problem(model, jid, ref.joint)
+        if problem is not None:
+            out.append((where, problem))
+    bodies = names_of(model, obj.mjOBJ_BODY, model.nbody)
+    for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
+        if leg.foot is not None and mujoco.mj_name2id(model, obj.mjOBJ_BODY, leg.foot) < 0:
+            message = f"body {leg.foot!r} not in model; {closest(leg.foot, bodies)}"
+            out.append((f"/model/legs/{side}/foot", message))
+    return out
+
+
+def leg_actuators(model, joint: int) -> list[int]:
+    import mujoco
+
+    return [a for a in range(model.nu) if int(model.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT)
+            and int(model.actuator_trnid[a, 0]) == joint]
+
+
+def actuator_problem(model, joint: int, name: str) -> str | None:
+    """None when exactly one torque motor drives ``joint``; else what is wrong."""
+    import mujoco
+
+    found = leg_actuators(model, joint)
+    if len(found) != 1:
+        return (f"joint {name!r} has {len(found)} actuators; fsmtool drives each leg joint with exactly one "
+                "motor")
+    a = found[0]
+    label = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_ACTUATOR, a) or f"#{a}"
+    direct = int(model.actuator_gaintype[a]) == int(mujoco.mjtGain.mjGAIN_FIXED) and \
+        int(model.actuator_biastype[a]) == int(mujoco.mjtBias.mjBIAS_NONE) and \
+        int(model.actuator_dyntype[a]) == int(mujoco.mjtDyn.mjDYN_NONE)
+    if not direct:
+        return (f"actuator {label!r} of joint {name!r} is not a torque motor (a position or velocity servo, "
+                "or one with dynamics); fsmtool computes torques itself: use <motor>")
+    if model.actuator_gear[a, 0] * model.actuator_gainprm[a, 0] == 0:
+        return f"actuator {label!r} of joint {name!r} has zero gain or gear"
+    return None

@@ -1,0 +1,71 @@
+"""Which body a machine drives: a bundled model by name, or an MJCF with its joints bound to roles."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+SIDE_NAMES = ("left", "right")  # the format's leg names, in channel order (left first)
+LEG_PARTS = ("hip", "knee", "ankle")
+ROOT_PARTS = ("forward", "up", "pitch")  # forward slide, vertical slide, pitch hinge
+INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
+
+
+@dataclass(frozen=True)
+class JointRef:
+    """A model joint taking SIMBICON-convention angles: q_model = offset + sign * q_convention."""
+
+    joint: str
+    sign: float | None = None  # +1 or -1 (-1 where the hinge axis points the other way); None: from the axis
+    offset: float = 0.0  # [rad] (or [m] for a slide) the model's angle in fsmtool's zero pose
+
+
+@dataclass(frozen=True)
+class LegRef:
+    """One leg of a bound model: its hinges and its foot body (None: the ankle joint's body)."""
+
+    hip: JointRef
+    knee: JointRef
+    ankle: JointRef
+    foot: str | None = None
+
+    def joints(self) -> tuple[JointRef, JointRef, JointRef]:
+        return (self.hip, self.knee, self.ankle)
+
+
+@dataclass(frozen=True)
+class ModelBinding:
+    """An MJCF file and the names that bind it to fsmtool's planar biped.
+
+    ``mjcf`` is a path relative to ``base`` (the machine file's folder), or inside the installed Python
+    package ``package`` when that is set. The root's three joints move the pelvis forward, up and in pitch.
+    """
+
+    mjcf: str
+    root: tuple[JointRef, JointRef, JointRef]  # forward slide, vertical slide, pitch hinge
+    legs: tuple[LegRef, LegRef]  # left, right
+    package: str | None = None
+    base: str = "."  # folder the mjcf path is relative to (no package)
+    name: str | None = None  # a label for reports; default: the MJCF file's stem
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        stem = self.mjcf.replace("\\", "/").rsplit("/", 1)[-1]
+        return stem.rsplit(".", 1)[0] or self.mjcf
+
+
+@dataclass(frozen=True)
+class Physics:
+    """Overrides of the model's own simulation settings; None keeps the model's."""
+
+    timestep: float | None = None  # [s]
+    integrator: str | None = None  # one of INTEGRATORS
+
+
+ModelRef = str | ModelBinding  # a bundled model's name, or a binding
+
+
+def model_label(model: ModelRef) -> str:
+    """A model's name for messages and reports."""
+    return model if isinstance(model, str) else model.label
