@@ -14,10 +14,10 @@ from functools import cache
 
 import numpy as np
 
+from fsmtool.body.biped import Biped
 from fsmtool.errors import FsmtoolError
 from fsmtool.sim import control, fsm
-from fsmtool.sim.biped import Biped
-from fsmtool.sim.feedback import Layout, aligned_zeros, columns, compile_gains, has_blends
+from fsmtool.sim.feedback import Layout, aligned_zeros, column_writer, compile_gains, has_blends, live_columns
 from fsmtool.sim.metrics import MetricsAccumulator, SimResult
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program
@@ -107,8 +107,8 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     obs_column = obs[:, :, None]
     blend = obs[:, layout.blend] if has_blends(params) else None
     contact = np.zeros((n, 2), bool)
-    foot_sensor = sensordata[:, columns(biped.foot_contact)]
-    np.greater(foot_sensor, 0, out=contact)
+    feet = live_columns(sensordata, biped.foot_contact)
+    np.greater(feet(), 0, out=contact)
 
     clocks = fsm.Clocks.start(program, params.duration)
     ramps = fsm.has_ramps(program)
@@ -126,7 +126,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     tau, screens = product[:, :6, 0], product[:, 6:, 0]
     quiet = np.zeros(bounds.shape, bool)
     wake = float(clocks.wake.min())  # [s] no exit or switch is due before
-    ctrl_legs = ctrl[:, columns(biped.leg_ctrl)]
+    write_ctrl = column_writer(ctrl, biped.leg_ctrl)
     # MuJoCo clamps the controls of ctrllimited actuators to their range, exactly as np.clip would.
     clip = not bool(model.actuator_ctrllimited[biped.leg_ctrl].all())
 
@@ -161,7 +161,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
         less_equal(screens, bounds, quiet)
         fell = None
         if now >= wake or count_nonzero(quiet) != n_flags:
-            np.greater(foot_sensor, 0, out=contact)
+            np.greater(feet(), 0, out=contact)
             landed = metrics.landings(contact)
             moved = bool((contact != metrics.prev_feet).any())
             touched = fsm.touch_downs(clocks, landed, step) if moved else None
@@ -184,14 +184,14 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
             tau *= fsm.gain_scale(program, clocks, progress)[:, None]
         if clip:
             np.clip(tau, biped.ctrl_low, biped.ctrl_high, out=tau)
-        copyto(ctrl_legs, tau)
+        write_ctrl(tau)
         metrics.effort()
         if world is not None:
             world.apply(sims, now, active)
         if observe is not None:
             observe(now, clocks.phase, sims)
         if recorder is not None:
-            np.greater(foot_sensor, 0, out=contact)
+            np.greater(feet(), 0, out=contact)
             recorder.add(now, clocks, obs, layout, tau, contact)
         done = step + 1
         if fell is not None and len(fell):
@@ -267,7 +267,7 @@ class _Recorder:
         com, com_vel = biped.com_position(sensors), biped.com_velocity(sensors)
         hip_world = program.hip_world[phase]
         # angles in the frame of their targets: the swing hip as a world-frame thigh angle
-        angle = obs[:, biped.channel_qpos]
+        angle = biped.angles(obs)
         angle[:, 1:3] += hip_world * angle[:, :1]
         blend = np.minimum(fsm.time_in_phase(clocks, now) / clocks.duration, 1.0)[:, None]
         start_pose = params.target[rows, phase]
@@ -278,7 +278,7 @@ class _Recorder:
         target[:, 1:3] += hip_world * offset[:, None]
         # a stance hip has no target of its own (it takes the torso's torque): NaN, not a fake 0
         target[:, 1:3][program.hip_stance[phase] > 0] = np.nan
-        torque = np.clip(tau, biped.ctrl_low, biped.ctrl_high)
+        torque = biped.torques(tau)
         for key, value in (("time", now), ("phase", phase), ("angle", angle), ("target", target),
                            ("torque", torque), ("com", com), ("com_vel", com_vel),
                            ("contact", contact)):
