@@ -31,6 +31,14 @@ def test_an_invalid_machine_lists_every_finding_and_writes_nothing(tmp_path, cap
     (["--duration", "-1"], "expected a positive number of seconds, got '-1'"),
     (["--duration", "abc"], "expected a number of seconds, got 'abc'"),
     (["--control-dt", "0.0007"], "not a positive multiple of the physics timestep"),
+    # issue 9, defects 8 and 12: run length and every number bounded, named with the value
+    (["--duration", "1e9"], "--duration: expected from 0.01 to 3600 s, got '1e9'"),
+    (["--duration", "1e308"], "--duration: expected from 0.01 to 3600 s, got '1e308'"),
+    (["--duration", "inf"], "--duration: expected a positive number of seconds, got 'inf'"),
+    (["--duration", "nan"], "--duration: expected a positive number of seconds, got 'nan'"),
+    (["--control-dt", "1e308"], "--control-dt: expected from 0 to 0.01 s, got '1e308'"),
+    (["--seed", "-1"], "--seed: expected an integer from 0 to 4294967295, got -1"),
+    (["--seed", "99999999999999999999"], "--seed: expected an integer from 0 to 4294967295"),
 ])
 def test_bad_values_are_one_line_errors(tmp_path, capsys, extra, message):
     assert main(["simulate", str(STAND), "--out", str(tmp_path / "run"), *extra]) in (1, 2)
@@ -63,7 +71,8 @@ def test_json_on_stdout_is_the_metrics_file(tmp_path, capsys):
     printed = json.loads(capsys.readouterr().out)
     assert printed == json.loads((out / "metrics.json").read_text())
     assert printed["machine"] == "stand" and printed["duration_s"] == 1.0
-    assert sorted(p.name for p in out.iterdir()) == ["metrics.json"]  # no temporary left over
+    # no temporary left over: the run's one file and the manifest naming it
+    assert sorted(p.name for p in out.iterdir()) == ["fsmtool-run.json", "metrics.json"]
 
 
 def test_a_file_of_the_wrong_kind_is_named_as_such(capsys):

@@ -121,20 +121,31 @@ def test_cli_search_checkpoints_and_resumes(tmp_path, capsys):
 
 
 @pytest.mark.parametrize(("flag", "value", "message"), [
-    ("--generations", "0", "generations must be at least 1"),
-    ("--gain-range", "0.5", "gain range must be > 1"),
+    ("--generations", "0", "--generations: expected an integer from 1 to 1000, got 0"),
+    ("--generations", "100000", "--generations: expected an integer from 1 to 1000, got 100000"),
+    ("--population", "0", "--population: expected an integer from 1 to 256, got 0"),
+    ("--gain-range", "0.5", "--gain-range: expected a number above 1 and at most 100, got 0.5"),
+    ("--gain-range", "nan", "--gain-range: expected a number above 1 and at most 100, got nan"),
+    ("--sigma", "inf", "--sigma: expected a number above 0 and at most 5, got inf"),
+    ("--sigma", "0", "--sigma: expected a number above 0 and at most 5, got 0"),
+    ("--min-speed", "nan", "--min-speed: expected a number from 0 to 10 m/s, got nan"),
+    ("--seed", "-1", "--seed: expected an integer from 0 to 4294967295, got -1"),
+    ("--duration", "inf", "--duration: expected a positive number of seconds, got 'inf'"),
+    ("--duration", "1e9", "--duration: expected from 0.01 to 3600 s, got '1e9'"),
 ])
 def test_bad_search_settings_are_usage_errors(tmp_path, capsys, flag, value, message):
+    """Issue 9, defects 8 and 12: each bad option is one line naming it and its value, before any run."""
     args = ["optimize", str(ROOT / "machines" / "stand.yaml"), flag, value, "--out", str(tmp_path / "o")]
     assert main(args) == 2
-    assert message in capsys.readouterr().err
-    assert not (tmp_path / "o" / "checkpoint.json").exists()
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not (tmp_path / "o").exists()
 
 
 @pytest.mark.physics
 def test_candidates_are_scored_in_the_scenario_given(tmp_path):
+    from fsmtool.body import load_body
     from fsmtool.optimize.search import simulate_points
-    from fsmtool.sim.biped import load_bundled
     from fsmtool.spec.scenario import Push, Scenario
 
     stand = load_file(ROOT / "machines" / "stand.yaml")
@@ -143,7 +154,7 @@ def test_candidates_are_scored_in_the_scenario_given(tmp_path):
     flat = SearchConfig(duration=1.5, population=2)
     shoved = SearchConfig(duration=1.5, population=2,
                           scenario=Scenario(pushes=(Push(at=0.5, force=3000.0, duration=0.2),)))
-    biped = load_bundled(stand.model)
+    biped = load_body(stand.model).biped
     assert not any(r.fell for r in simulate_points(space, start, flat, biped))
     assert all(r.fell for r in simulate_points(space, start, shoved, biped))
 
@@ -154,6 +165,7 @@ def test_resume_refuses_another_scenario(tmp_path, capsys):
     base = ["optimize", str(ROOT / "machines" / "stand.yaml"), "--generations", "1", "--population", "2",
             "--duration", "1", "--out", str(tmp_path / "o")]
     assert main(base + ["--scenario", str(scenario)]) == 0
-    assert json.loads((tmp_path / "o" / "checkpoint.json").read_text())["scenario"] == str(scenario)
+    saved = json.loads((tmp_path / "o" / "checkpoint.json").read_text())
+    assert saved["settings"]["scenario"]["path"] == str(scenario)
     assert main(base + ["--resume"]) == 2
-    assert "is for scenario" in capsys.readouterr().err
+    assert f"--scenario {scenario} (this run: not given)" in capsys.readouterr().err

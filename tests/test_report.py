@@ -48,7 +48,11 @@ def report(tmp_path_factory):
 def test_every_report_file_is_written(report):
     out, _, written = report
     expected = {"metrics.json", "timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif"}
-    assert {p.name for p in written} == expected
+    assert {p.name for p in written} == expected | {"fsmtool-run.json"}
+    assert set(json.loads((out / "fsmtool-run.json").read_text())["files"]) == expected
+    from fsmtool.report.bundle import REPORT_FILES
+
+    assert set(REPORT_FILES) == expected  # the names by which a folder is known as fsmtool's to replace
     for name in expected - {"metrics.json"}:
         assert (out / name).stat().st_size > 1000, name
 
@@ -159,7 +163,7 @@ def test_simulate_cli_writes_the_report_and_keeps_stdout_json(tmp_path):
         "up_2s_later": None}
     assert "simulating [" in proc.stderr and "2.5/2.5 s" in proc.stderr
     assert {p.name for p in (tmp_path / "o").iterdir()} == {"metrics.json", "timeseries.npz",
-                                                            "report.html", *PLOTS}
+                                                            "report.html", *PLOTS, "fsmtool-run.json"}
 
 
 def test_simulate_cli_rejects_a_machine_as_scenario(tmp_path):
@@ -170,7 +174,7 @@ def test_simulate_cli_rejects_a_machine_as_scenario(tmp_path):
 def test_no_report_writes_metrics_only(tmp_path):
     proc = _cli(tmp_path, "simulate", str(STAND), "--duration", "0.2", "--out", "o", "--no-report")
     assert proc.returncode == 0, proc.stderr
-    assert [p.name for p in (tmp_path / "o").iterdir()] == ["metrics.json"]
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["fsmtool-run.json", "metrics.json"]
 
 
 def test_the_progress_bar_draws_only_when_asked_or_on_a_terminal():

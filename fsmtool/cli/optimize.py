@@ -7,8 +7,9 @@ import sys
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.optimize.checkpoint import CHECKPOINT
 
-CHECKPOINT = "checkpoint.json"
+OUTPUTS = (CHECKPOINT, "best.yaml", "result.json")  # what an optimize folder holds (and its manifest)
 
 
 def add_parser(parser) -> None:
@@ -18,7 +19,7 @@ def add_parser(parser) -> None:
     parser.add_argument("--generations", type=int, default=20, metavar="N", help="default 20")
     parser.add_argument("--population", type=int, default=16, metavar="N",
                         help="candidates per generation, simulated as one batch (default 16)")
-    parser.add_argument("--duration", type=float, default=10.0, metavar="S",
+    parser.add_argument("--duration", default="10", metavar="S",
                         help="simulated time of each evaluation [s] (default 10)")
     parser.add_argument("--sigma", type=float, default=0.3, help="initial step in log-gain units")
     parser.add_argument("--gain-range", type=float, default=4.0, metavar="F",
@@ -32,26 +33,21 @@ def add_parser(parser) -> None:
     parser.add_argument("--seed", type=int, default=0, metavar="N")
     parser.add_argument("--out", metavar="DIR", help="output folder (default runs/<name>-optimize)")
     parser.add_argument("--resume", action="store_true",
-                        help=f"continue from DIR/{CHECKPOINT} (same machine and method)")
+                        help=f"continue from DIR/{CHECKPOINT}: the same machine and options (only "
+                        "--generations may change)")
 
 
 def run(args) -> int:
-    import numpy as np
-
     from fsmtool.cli.inputs import read_spec
-    from fsmtool.cli.outputs import prepare_dir
-    from fsmtool.load import dump_machine
-    from fsmtool.optimize import GainSpace, Objective, SearchConfig, SearchState, search, start_state
-    from fsmtool.optimize.search import simulate_points
-    from fsmtool.report.files import write_atomic, write_json
-    from fsmtool.sim.biped import load_bundled
+    from fsmtool.cli.outputs import claim_in_place, default_out, manifest
+    from fsmtool.optimize import GainSpace, SearchConfig
+    from fsmtool.optimize.checkpoint import spec_digest
     from fsmtool.spec import Machine
     from fsmtool.spec.scenario import Scenario
 
-    path = Path(args.file)
+    _check_options(args)
     machine = read_spec(args.file, (Machine,))  # a composite's machines are optimised one by one
     scenario = read_spec(args.scenario, (Scenario,), role="scenario file") if args.scenario else None
-    scenario_path = str(Path(args.scenario).resolve()) if args.scenario else None
     try:  # bad flag values are usage errors (exit 2), whatever layer finds them
         config = SearchConfig(args.method, args.generations, args.population, args.sigma, args.duration,
                               args.seed, scenario=scenario)
@@ -60,74 +56,121 @@ def run(args) -> int:
         raise
     except FsmtoolError as exc:
         raise UsageError(str(exc)) from None
-    out = prepare_dir(args.out or Path("runs") / f"{machine.name}-optimize")
-    biped = load_bundled(machine.model)
-    checkpoint_path = out / CHECKPOINT
-
+    out = Path(args.out) if args.out else default_out(machine.name, "-optimize")
+    search = {"machine": machine.name, "machine_sha256": spec_digest(machine),
+              "keys": [f"{k}.{p}" for k, p in space.keys], "settings": _settings(args, scenario)}
     if args.resume:
-        saved = _read_checkpoint(checkpoint_path, machine, config, space, scenario_path)
-        state = SearchState.from_dict(saved["state"])
-        objective = Objective(config.duration, saved["min_speed"])
-        baseline = saved["baseline"]
+        start = _resume(out / CHECKPOINT, search, config, space)
+    elif (out / CHECKPOINT).exists():
+        raise UsageError(f"'{out / CHECKPOINT}' exists: pass --resume to continue that search, or "
+                         "choose another --out")
     else:
-        if checkpoint_path.exists():
-            raise UsageError(f"'{checkpoint_path}' exists: pass --resume to continue that search, or "
-                             "choose another --out")
+        start = None
+    # The folder is the search's: result.json (written at the end) and stale temporaries go, the
+    # checkpoint and best.yaml of a resumed search stay; before any simulation, so a bad folder is found.
+    claim_in_place(out, OUTPUTS, keep=(CHECKPOINT, "best.yaml") if args.resume else (),
+                   record=manifest("optimize", machine.name, [], complete=False))
+    return _search(args, machine, space, config, out, search, start)
+
+
+def _check_options(args) -> None:
+    """Every number on the command line within its bounds (limits.py), named with its value."""
+    from fsmtool.cli.options import integer, number, seconds, seed
+    from fsmtool.spec import limits
+
+    integer(args.generations, "--generations", 1, limits.MAX_GENERATIONS)
+    integer(args.population, "--population", 1, limits.MAX_POPULATION)
+    args.duration = seconds(args.duration, "--duration")
+    number(args.sigma, "--sigma", 0.0, limits.MAX_SIGMA, above_low=True)
+    number(args.gain_range, "--gain-range", 1.0, limits.MAX_GAIN_RANGE, above_low=True)
+    number(args.min_speed, "--min-speed", 0.0, limits.MAX_SPEED, unit="m/s")
+    seed(args.seed)
+
+
+def _settings(args, scenario) -> dict:
+    """The options that decide what a cost means and which candidates are drawn: a resume repeats them."""
+    from fsmtool.optimize.checkpoint import spec_digest
+
+    where = None
+    if scenario is not None:
+        where = {"path": str(Path(args.scenario).resolve()), "sha256": spec_digest(scenario)}
+    return {"method": args.method, "population": args.population, "duration": args.duration,
+            "sigma": args.sigma, "gain_range": args.gain_range, "min_speed": args.min_speed,
+            "seed": args.seed, "scenario": where}
+
+
+def _resume(path: Path, search: dict, config, space):
+    """(state, objective, baseline) of checkpoint ``path``, refused unless it is this very search."""
+    from fsmtool.optimize import Objective
+    from fsmtool.optimize.checkpoint import mismatches, read_checkpoint, state_of
+    from fsmtool.optimize.search import restore
+
+    saved = read_checkpoint(path)
+    differ = mismatches(saved, **search)
+    if differ:
+        raise UsageError(f"checkpoint '{path}' is of another search: it was made with "
+                         f"{'; '.join(differ)}. Resume with the same machine and options (only "
+                         "--generations may change), or start a new search in another --out")
+    state = state_of(saved, path)
+    try:
+        restore(space, config, state)  # a state that does not replay is refused before the folder is touched
+    except FsmtoolError as exc:
+        raise FsmtoolError(f"checkpoint '{path}': {exc}") from None
+    return state, Objective(config.duration, saved["min_speed"]), saved["baseline"]
+
+
+def _search(args, machine, space, config, out: Path, search: dict, start) -> int:
+    import numpy as np
+
+    from fsmtool.body import body_of
+    from fsmtool.cli.outputs import MANIFEST, manifest, write_errors
+    from fsmtool.load import dump_machine
+    from fsmtool.optimize import Objective, start_state
+    from fsmtool.optimize import search as run_search
+    from fsmtool.optimize.checkpoint import checkpoint_data
+    from fsmtool.optimize.search import simulate_points
+    from fsmtool.report.files import write_atomic, write_json
+
+    biped = body_of(machine).biped
+    if start is None:
         [base_run] = simulate_points(space, np.zeros((1, space.dimension)), config, biped)
         objective = (Objective(config.duration, args.min_speed) if args.min_speed is not None
                      else Objective.for_baseline(config.duration, base_run))
         base_score = objective.score(base_run)
-        baseline = base_score.__dict__
-        state = start_state(space, base_score, config)
+        state, baseline = start_state(space, base_score, config), base_score.__dict__
+    else:
+        state, objective, baseline = start
 
     def save(state) -> None:
-        write_json(checkpoint_path, {
-            "machine": machine.name, "file": str(path), "method": config.method,
-            "keys": [f"{k}.{p}" for k, p in space.keys], "min_speed": objective.min_speed,
-            "scenario": scenario_path, "baseline": baseline,
-            "config": {k: v for k, v in config.__dict__.items() if k != "scenario"},
-            "state": state.to_dict()})
+        write_json(out / CHECKPOINT, checkpoint_data(file=str(args.file), min_speed=objective.min_speed,
+                                                     baseline=baseline, state=state, **search))
         write_atomic(out / "best.yaml", _best_header(machine, state) + dump_machine(
             space.machine_at(state.best_x)))
 
-    save(state)
     print(f"baseline cost {baseline['cost']:.2f} (effort {baseline['effort_rate']:.2f} rad/s, "
           f"speed {baseline['mean_speed_mps']:.2f} m/s, fell {baseline['fell']})", file=sys.stderr)
-    try:
-        for generation in search(space, objective, config, biped, state):
-            save(generation.state)
-            mark = "*" if generation.improved else " "
-            print(f"{mark} generation {generation.index:3d}/{config.generations}  best "
-                  f"{generation.state.best_cost:9.2f}  this {generation.costs.min():9.2f}  "
-                  f"sigma {generation.state.sigma:.3f}", file=sys.stderr)
-            state = generation.state
-    except KeyboardInterrupt:
-        print(f"interrupted: progress is saved in {checkpoint_path}; continue with --resume",
-              file=sys.stderr)
-        return 130
-    result = {"baseline": baseline, "best": state.best_score, "best_gains": space.describe(state.best_x),
-              "evaluations": state.evaluations, "generations": state.generation}
-    write_json(out / "result.json", result)
+    with write_errors(out):
+        save(state)
+        try:
+            for generation in run_search(space, objective, config, biped, state):
+                save(generation.state)
+                mark = "*" if generation.improved else " "
+                print(f"{mark} generation {generation.index:3d}/{config.generations}  best "
+                      f"{generation.state.best_cost:9.2f}  this {generation.costs.min():9.2f}  "
+                      f"sigma {generation.state.sigma:.3f}", file=sys.stderr)
+                state = generation.state
+        except KeyboardInterrupt:
+            print(f"interrupted: progress is saved in {out / CHECKPOINT}; continue with --resume",
+                  file=sys.stderr)
+            return 130
+        result = {"baseline": baseline, "best": state.best_score, "best_gains": space.describe(state.best_x),
+                  "evaluations": state.evaluations, "generations": state.generation}
+        write_json(out / "result.json", result)
+        write_json(out / MANIFEST, manifest("optimize", machine.name, OUTPUTS,
+                                                      generations=state.generation))
     print(json.dumps(result, indent=2))
     print(f"best machine: {out / 'best.yaml'}", file=sys.stderr)
     return 0
-
-
-def _read_checkpoint(path: Path, machine, config, space, scenario: str | None) -> dict:
-    if not path.is_file():
-        raise UsageError(f"nothing to resume: '{path}' does not exist")
-    try:
-        saved = json.loads(path.read_text())
-    except (OSError, ValueError) as exc:
-        raise FsmtoolError(f"cannot read checkpoint '{path}': {exc}") from None
-    keys = [f"{k}.{p}" for k, p in space.keys]
-    for what, theirs, ours in (("machine", saved.get("machine"), machine.name),
-                               ("method", saved.get("method"), config.method),
-                               ("gains", saved.get("keys"), keys),
-                               ("scenario", saved.get("scenario"), scenario)):
-        if theirs != ours:
-            raise UsageError(f"checkpoint '{path}' is for {what} {theirs!r}, this run is {ours!r}")
-    return saved
 
 
 def _best_header(machine, state) -> str:

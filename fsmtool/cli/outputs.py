@@ -1,17 +1,182 @@
-"""Output folders for the CLI verbs (their files are written whole or not at all: report.files)."""
+"""Output folders the CLI verbs own: what is in one is all of one run, and nothing else is ever deleted.
+
+simulate builds its files in a fresh hidden sibling of the folder and swaps it in at the end (RunFolder),
+so a killed or failed run leaves the folder as it was. optimize keeps its checkpoint in place, resumable
+(claim_in_place). Either replaces a folder only when it holds nothing but files fsmtool writes: a folder
+with anything else in it is refused, never wiped. MANIFEST names the run a folder holds.
+"""
 
 from __future__ import annotations
 
+import os
+import re
+import secrets
+import shutil
+import stat
+from contextlib import contextmanager
 from pathlib import Path
 
-from fsmtool.errors import UsageError
+from fsmtool import __version__
+from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.report.files import temporary_name, write_json
+
+RUNS = Path("runs")  # where a run goes without --out: runs/<name>
+MANIFEST = "fsmtool-run.json"
+_STAGING = ".fsmtool-"  # hidden siblings: .<folder>.fsmtool-<pid>-<random> (new), ...-old-... (replaced)
 
 
-def prepare_dir(path: str | Path) -> Path:
-    """Create the output folder; UsageError if it cannot be (a file stands there, no permission)."""
-    out = Path(path)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"cannot create output folder '{out}': {exc.strerror or exc}") from None
+def default_out(name: str, suffix: str = "") -> Path:
+    """runs/<name><suffix> for a spec's name, made a single safe folder name that stays inside runs/."""
+    safe = re.sub(r"\.{2,}", "_", re.sub(r"[^A-Za-z0-9_.-]+", "_", name)).lstrip("._-")[:64] or "unnamed"
+    out = RUNS / f"{safe}{suffix}"
+    # belt and braces: the name is one plain component, and runs/<name> must not be a link out of runs/
+    if Path(os.path.realpath(out)).parent != Path(os.path.realpath(RUNS)):
+        raise UsageError(f"the default output folder '{out}' leads out of '{RUNS}/'; choose one with --out")
     return out
+
+
+@contextmanager
+def write_errors(what: Path):
+    """Any OSError while writing the outputs is one clear error (exit 1) naming the folder."""
+    try:
+        yield
+    except OSError as exc:
+        raise FsmtoolError(f"cannot write output folder '{what}': {exc.strerror or exc}") from None
+
+
+def _real(path: str | Path) -> Path:
+    out = Path(os.path.realpath(path))  # a symlinked folder: its target is the run folder
+    if out.parent == out:
+        raise UsageError(f"'{path}' cannot be an output folder: fsmtool replaces its output folder")
+    cwd = Path.cwd().resolve()
+    if cwd == out or out in cwd.parents:
+        raise UsageError(f"'{path}' holds the current folder: fsmtool replaces its output folder; "
+                         "name a folder inside it")
+    return out
+
+
+def _ours(name: str, outputs: tuple[str, ...]) -> bool:
+    return name == MANIFEST or name in outputs or name in {temporary_name(o) for o in (*outputs, MANIFEST)}
+
+
+def check_replaceable(out: Path, outputs: tuple[str, ...], shown: str | Path) -> None:
+    """UsageError unless ``out`` is absent, empty, or holds only regular files named in ``outputs``."""
+    try:
+        info = os.lstat(out)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise UsageError(f"cannot use output folder '{shown}': {exc.strerror or exc}") from None
+    if not stat.S_ISDIR(info.st_mode):
+        raise UsageError(f"cannot create output folder '{shown}': a file is in the way")
+    try:
+        entries = list(os.scandir(out))
+    except OSError as exc:
+        raise UsageError(f"cannot use output folder '{shown}': {exc.strerror or exc}") from None
+    foreign = sorted(e.name for e in entries
+                     if not (_ours(e.name, outputs) and e.is_file(follow_symlinks=False)))
+    if foreign:
+        listed = ", ".join(f"'{n}'" for n in foreign[:3]) + (" ..." if len(foreign) > 3 else "")
+        raise UsageError(f"output folder '{shown}' holds files fsmtool did not write ({listed}); it is "
+                         "not replaced: choose another --out, or empty it")
+
+
+def manifest(verb: str, name: str, files, *, complete: bool = True, **extra) -> dict:
+    return {"fsmtool": __version__, "verb": verb, "name": name, "complete": complete,
+            "files": sorted(files), **extra}
+
+
+class RunFolder:
+    """A run's files built in a fresh hidden sibling of ``out`` and swapped in whole by ``commit``.
+
+    Made before the run, so an unwritable place is found before any simulation; ``discard`` (always
+    call it, in a ``finally``) removes what an unfinished run built.
+    """
+
+    def __init__(self, out: str | Path, outputs: tuple[str, ...]) -> None:
+        self.shown, self.outputs = Path(out), outputs
+        self.out = _real(out)
+        check_replaceable(self.out, outputs, self.shown)
+        try:
+            self.out.parent.mkdir(parents=True, exist_ok=True)
+            _remove_stale(self.out)
+            self.staging = _sibling(self.out, "")
+        except OSError as exc:
+            raise UsageError(f"cannot create output folder '{self.shown}': {exc.strerror or exc}") from None
+        if self.out.exists() and not os.access(self.out, os.W_OK | os.X_OK):
+            self.discard()
+            raise UsageError(f"cannot replace output folder '{self.shown}': no permission to write in it")
+
+    def commit(self, record: dict) -> None:
+        """Write the manifest and put the built folder in place of ``out`` (raises OSError)."""
+        write_json(self.staging / MANIFEST, record)
+        check_replaceable(self.out, self.outputs, self.shown)  # still ours: nothing appeared meanwhile
+        old = None
+        if self.out.exists() and any(self.out.iterdir()):
+            old = _sibling(self.out, "old-")
+            os.replace(self.out, old / "run")
+        os.replace(self.staging, self.out)  # an empty folder is replaced in one step
+        self.staging = None
+        if old is not None:
+            _remove_known(old / "run", self.outputs)
+            os.rmdir(old)
+
+    def discard(self) -> None:
+        if self.staging is not None:
+            shutil.rmtree(self.staging, ignore_errors=True)
+            self.staging = None
+
+
+def _sibling(out: Path, kind: str) -> Path:
+    """A new hidden folder beside ``out`` (mode as the umask says, like any folder of the user's)."""
+    path = out.with_name(f".{out.name}{_STAGING}{kind}{os.getpid()}-{secrets.token_hex(4)}")
+    os.mkdir(path)
+    return path
+
+
+def _remove_known(folder: Path, outputs: tuple[str, ...]) -> None:
+    """Remove a replaced run's files (names fsmtool writes) and then the folder; anything else stays."""
+    for entry in os.scandir(folder):
+        if _ours(entry.name, outputs) and entry.is_file(follow_symlinks=False):
+            os.unlink(entry.path)
+    os.rmdir(folder)
+
+
+def _remove_stale(out: Path) -> None:
+    """Hidden siblings left by runs into ``out`` that were killed (their process is gone)."""
+    pattern = re.compile(re.escape(f".{out.name}{_STAGING}") + r"(?:old-)?(\d+)-[^/]*")
+    for entry in os.scandir(out.parent):
+        match = pattern.fullmatch(entry.name)
+        if match and entry.is_dir(follow_symlinks=False) and not _alive(int(match.group(1))):
+            shutil.rmtree(entry.path, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OverflowError):
+        return True
+    return True
+
+
+def claim_in_place(out: str | Path, outputs: tuple[str, ...], keep: tuple[str, ...], record: dict) -> Path:
+    """``out`` made this verb's folder in place (optimize: its checkpoint stays resumable).
+
+    The folder must be absent, empty or hold only ``outputs``; the outputs not in ``keep`` and any
+    hidden temporary a killed run left are removed, and the manifest marks the folder incomplete until
+    the verb rewrites it. Before any simulation, so an unwritable folder is found first.
+    """
+    real = _real(out)
+    check_replaceable(real, outputs, out)
+    try:
+        real.mkdir(parents=True, exist_ok=True)
+        for entry in os.scandir(real):
+            if entry.name not in keep and entry.name != MANIFEST and entry.is_file(follow_symlinks=False):
+                os.unlink(entry.path)
+        write_json(real / MANIFEST, record)
+    except OSError as exc:
+        raise UsageError(f"cannot write in output folder '{out}': {exc.strerror or exc}") from None
+    return Path(out)
+

@@ -3,22 +3,11 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 from fsmtool.errors import UsageError
 
 VIDEO_FPS = 30  # [1/s] frames kept for --video
-
-
-def _positive(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise UsageError(f"expected a number of seconds, got {text!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise UsageError(f"expected a positive number of seconds, got {text!r}")
-    return value
 
 
 def add_parser(parser) -> None:
@@ -42,10 +31,13 @@ def add_parser(parser) -> None:
 
 
 def run(args) -> int:
-    from fsmtool.cli.outputs import prepare_dir
-    from fsmtool.cli.progress import ProgressBar
-    from fsmtool.report.files import write_json
+    from fsmtool.cli.options import seconds, seed
+    from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
+    from fsmtool.spec.limits import MAX_CONTROL_DT
 
+    duration = seconds(args.duration, "--duration")
+    control_dt = seconds(args.control_dt, "--control-dt", low=0.0, high=MAX_CONTROL_DT)
+    seed(args.seed)
     if args.video:
         if args.no_report:
             raise UsageError("--video makes a report; it cannot go with --no-report")
@@ -53,35 +45,56 @@ def run(args) -> int:
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
-    from fsmtool.sim.simulate import simulate
-
-    duration = _positive(args.duration) if args.duration is not None else None
-    control_dt = _positive(args.control_dt) if args.control_dt is not None else None
     spec = _runnable(args.file)
     scenario = _scenario(args.scenario) if args.scenario is not None else None
-    out = prepare_dir(args.out or Path("runs") / spec.name)
-    report = not args.no_report
+    from fsmtool.report.bundle import REPORT_FILES
+
+    out = Path(args.out) if args.out else default_out(spec.name)
+    folder = RunFolder(out, REPORT_FILES)  # before the run: an unusable folder is found first
+    try:
+        result = _simulate(args, spec, scenario, duration, control_dt)
+        with write_errors(out):
+            written = _write(args, result, folder.staging)
+            folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
+    finally:
+        folder.discard()
+    if args.json:
+        print(json.dumps(result.metrics, indent=2))
+    else:
+        print(summary(result.metrics, out, not args.no_report))
+    return 0
+
+
+def _simulate(args, spec, scenario, duration, control_dt):
+    from fsmtool.cli.progress import ProgressBar
+    from fsmtool.sim.simulate import simulate
+
     bar = ProgressBar("simulating", always=args.progress)
     try:
         result = simulate(spec, duration=duration, control_dt=control_dt, seed=args.seed, scenario=scenario,
-                          record=report, frame_rate=VIDEO_FPS if args.video else None, progress=bar)
+                          record=not args.no_report, frame_rate=VIDEO_FPS if args.video else None,
+                          progress=bar)
         bar(result.metrics["duration_s"], result.metrics["duration_s"])
     finally:
         bar.close()
-    write_json(out / "metrics.json", result.metrics)
-    if report:
+    return result
+
+
+def _write(args, result, staging: Path) -> list[str]:
+    """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
+    from fsmtool.cli.progress import ProgressBar
+    from fsmtool.report.files import write_json
+
+    written = [write_json(staging / "metrics.json", result.metrics)]
+    if not args.no_report:
         from fsmtool.report.bundle import write_report
 
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
-            write_report(result, out, video=args.video, progress=frames)
+            written += write_report(result, staging, video=args.video, progress=frames)
         finally:
             frames.close()
-    if args.json:
-        print(json.dumps(result.metrics, indent=2))
-    else:
-        print(summary(result.metrics, out, report))
-    return 0
+    return [p.name for p in written]
 
 
 def _runnable(text: str):

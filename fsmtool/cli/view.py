@@ -6,7 +6,7 @@ import os
 import sys
 import time
 
-from fsmtool.errors import FsmtoolError
+from fsmtool.errors import FsmtoolError, UsageError
 
 FRAME_RATE = 60  # [1/s] viewer refreshes per second of simulated time
 SPACE, BACKSPACE = 32, 259  # GLFW key codes
@@ -106,8 +106,16 @@ class LivePlayer:
 
 
 def run(args) -> int:
-    from fsmtool.cli.simulate import _positive, _runnable, _scenario
+    from fsmtool.cli.options import number, seconds
+    from fsmtool.cli.simulate import _runnable, _scenario
+    from fsmtool.spec.limits import MAX_PLAYBACK_SPEED
 
+    try:
+        speed = float(args.speed)
+    except ValueError:
+        raise UsageError(f"--speed: expected a number, got {args.speed!r}") from None
+    speed = number(speed, "--speed", 0.0, MAX_PLAYBACK_SPEED, above_low=True)
+    duration = seconds(args.duration, "--duration")
     if not has_display():
         raise FsmtoolError(NO_DISPLAY)
     if os.environ.get("MUJOCO_GL") in ("egl", "osmesa"):
@@ -118,8 +126,6 @@ def run(args) -> int:
     from fsmtool.sim.world import World
     from fsmtool.spec.scenario import Scenario
 
-    speed = _positive(args.speed)
-    duration = _positive(args.duration) if args.duration is not None else None
     spec = _runnable(args.file)
     scenario = _scenario(args.scenario) if args.scenario is not None else Scenario()
     duration = duration or (scenario.duration if args.scenario else None) or natural_duration(spec)

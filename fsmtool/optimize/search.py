@@ -2,14 +2,13 @@
 
 `local` is the course project's method (random local search from the best known configuration, kept
 if it does better), with a step size that adapts to success; `cma` is CMA-ES (the `cma` package).
-Every generation is yielded with a resumable SearchState, so the caller can checkpoint it: no work is
-lost to an interruption.
+Every generation is yielded with a resumable SearchState of plain numbers, so the caller can checkpoint
+it as JSON: no work is lost to an interruption, and no code is ever loaded from a checkpoint.
 """
 
 from __future__ import annotations
 
-import base64
-import pickle
+import math
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
@@ -18,6 +17,7 @@ import numpy as np
 from fsmtool.errors import FsmtoolError
 from fsmtool.optimize.objective import Objective, Score
 from fsmtool.optimize.space import GainSpace
+from fsmtool.spec.limits import MAX_DURATION, MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, MAX_SIGMA
 
 METHODS = ("local", "cma")
 SUCCESS_GROWTH, FAILURE_SHRINK, MIN_SIGMA = 1.25, 0.85, 0.02  # local search step-size rule
@@ -39,16 +39,25 @@ class SearchConfig:
     def __post_init__(self) -> None:
         if self.method not in METHODS:
             raise FsmtoolError(f"unknown method {self.method!r}; available: {', '.join(METHODS)}")
-        for name in ("generations", "population"):
-            if getattr(self, name) < 1:
-                raise FsmtoolError(f"{name} must be at least 1, got {getattr(self, name)}")
-        if not self.sigma > 0 or not self.duration > 0:
-            raise FsmtoolError(f"sigma and duration must be > 0, got {self.sigma} and {self.duration}")
+        for name, high in (("generations", MAX_GENERATIONS), ("population", MAX_POPULATION),
+                           ("seed", MAX_SEED)):
+            value, low = getattr(self, name), 0 if name == "seed" else 1
+            if not isinstance(value, int) or not low <= value <= high:
+                raise FsmtoolError(f"{name} must be an integer from {low} to {high}, got {value!r}")
+        for name, high in (("sigma", MAX_SIGMA), ("duration", MAX_DURATION)):
+            value = getattr(self, name)
+            if not isinstance(value, int | float) or not (math.isfinite(value) and 0 < value <= high):
+                raise FsmtoolError(f"{name} must be a number > 0 and <= {high:g}, got {value!r}")
 
 
 @dataclass
 class SearchState:
-    """Everything needed to resume: the best point so far, the step, the random state, the history."""
+    """Everything needed to resume, as plain numbers: the best point, the step, the random state, history.
+
+    ``rng`` is the local search's numpy PCG64 state (plain integers). ``cma`` holds the costs told to
+    CMA-ES each generation and the mean they led to: resuming builds a new optimiser from the seed and
+    replays them (CMA-ES's sampling is deterministic given its seed), then checks it reached that mean.
+    """
 
     generation: int = 0
     evaluations: int = 0
@@ -57,7 +66,7 @@ class SearchState:
     best_score: dict = field(default_factory=dict)
     sigma: float = 0.3
     rng: dict = field(default_factory=dict)
-    cma: str = ""  # base64 pickle of the CMA-ES object
+    cma: dict = field(default_factory=dict)  # {"costs": [[cost per candidate] per generation], "mean": [...]}
     history: list[dict] = field(default_factory=list)
 
     def to_dict(self) -> dict:
@@ -65,6 +74,7 @@ class SearchState:
 
     @classmethod
     def from_dict(cls, raw: dict) -> SearchState:
+        """The state of a checkpoint's ``state`` (already checked against schemas/checkpoint.schema.json)."""
         return cls(**raw)
 
 
@@ -89,10 +99,11 @@ def simulate_points(space: GainSpace, points: np.ndarray, config: SearchConfig, 
     options = RunOptions(duration=config.duration, control_dt=config.control_dt, seed=config.seed)
     world = None
     if config.scenario is not None:
+        from fsmtool.body import body_of
         from fsmtool.sim.world import World
 
         # every candidate meets the same pushes, balls and terrain: robustness is part of the score
-        world = World(config.scenario, space.machine.model, config.duration)
+        world = World(config.scenario, body_of(space.machine), config.duration)
         biped = world.biped
     return run_batch(programs[0], BatchParams.stack(programs), biped, options, world=world).sims
 
@@ -116,13 +127,7 @@ def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
     ``evaluator(space, points, objective, config, biped) -> list[Score]`` is the simulation by default.
     """
     state = state or SearchState(best_x=[0.0] * space.dimension, sigma=config.sigma)
-    if len(state.best_x) != space.dimension:
-        raise FsmtoolError(f"the search state has {len(state.best_x)} gains, the machine "
-                           f"{space.dimension}; it belongs to another machine")
-    rng = np.random.default_rng(config.seed)
-    if state.rng:
-        rng.bit_generator.state = state.rng
-    es = _cma(space, config, state) if config.method == "cma" else None
+    rng, es = restore(space, config, state)
     while state.generation < config.generations:
         best = np.array(state.best_x)
         if es is not None:
@@ -139,27 +144,57 @@ def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
             state.best_cost = float(costs[winner])
             state.best_score = scores[winner].__dict__
         if es is not None:
-            es.tell(list(points), list(costs))
+            es.tell(list(points), [float(c) for c in costs])
             state.sigma = float(es.sigma)
-            state.cma = base64.b64encode(es.pickle_dumps()).decode()
+            told = state.cma.get("costs", [])
+            state.cma = {"costs": [*told, [float(c) for c in costs]], "mean": [float(v) for v in es.mean]}
         else:
             grow = SUCCESS_GROWTH if improved else FAILURE_SHRINK
-            state.sigma = max(MIN_SIGMA, state.sigma * grow)
+            state.sigma = min(MAX_SIGMA, max(MIN_SIGMA, state.sigma * grow))
+            state.rng = rng.bit_generator.state
         state.generation += 1
         state.evaluations += len(points)
-        state.rng = rng.bit_generator.state
         state.history.append({"generation": state.generation, "evaluations": state.evaluations,
                               "best_cost": state.best_cost, "generation_best": float(costs[winner]),
                               "generation_median": float(np.median(costs)), "sigma": state.sigma})
         yield Generation(state.generation, costs, improved, state, Score(**state.best_score))
 
 
+def restore(space: GainSpace, config: SearchConfig, state: SearchState):
+    """(rng, CMA-ES or None) as ``state`` left them; FsmtoolError naming the part that does not fit."""
+    if len(state.best_x) != space.dimension:
+        raise FsmtoolError(f"the search state has {len(state.best_x)} gains, the machine "
+                           f"{space.dimension}; it belongs to another machine")
+    rng = np.random.default_rng(config.seed)
+    if state.rng:
+        try:
+            rng.bit_generator.state = state.rng
+        except (TypeError, ValueError, KeyError) as exc:
+            raise FsmtoolError(f"search state 'rng' is not a numpy PCG64 state: {exc}") from None
+    return rng, _cma(space, config, state) if config.method == "cma" else None
+
+
 def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
+    """A CMA-ES optimiser in the state ``state`` left it: built from the seed, its generations replayed."""
     import cma
 
-    if state.cma:
-        # The checkpoint is this tool's own file, written by the run being resumed.
-        return pickle.loads(base64.b64decode(state.cma))
-    options = {"popsize": config.population, "seed": config.seed + 1, "verbose": -9,
-               "bounds": [-space.bound, space.bound]}
-    return cma.CMAEvolutionStrategy(np.zeros(space.dimension), config.sigma, options)
+    # Its own random generator (not numpy's global one, which anything may draw from): the same seed
+    # gives the same samples in this process and in a resumed one.
+    normal = np.random.default_rng(config.seed + 1).standard_normal
+    options = {"popsize": config.population, "seed": float("nan"), "verbose": -9,
+               "bounds": [-space.bound, space.bound], "randn": lambda lam, n: normal((lam, n))}
+    es = cma.CMAEvolutionStrategy(np.zeros(space.dimension), config.sigma, options)
+    told = state.cma.get("costs", [])
+    if len(told) != state.generation:
+        raise FsmtoolError(f"search state 'cma.costs' has {len(told)} generations, its 'generation' "
+                           f"is {state.generation}")
+    for index, costs in enumerate(told):
+        points = es.ask()
+        if len(costs) != len(points):
+            raise FsmtoolError(f"search state 'cma.costs[{index}]' has {len(costs)} costs, the "
+                               f"population is {len(points)}")
+        es.tell(points, [float(c) for c in costs])
+    if told and ([float(v) for v in es.mean] != state.cma.get("mean") or float(es.sigma) != state.sigma):
+        raise FsmtoolError("search state 'cma' does not replay to its saved mean and step size: "
+                           f"it was edited, or written by another version of cma (this is {cma.__version__})")
+    return es

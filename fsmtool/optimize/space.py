@@ -8,6 +8,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fsmtool.errors import FsmtoolError
+from fsmtool.spec.limits import MAX_GAIN_RANGE, finite_within
 from fsmtool.spec.machine import Gains, Machine
 
 # Gains move multiplicatively (x = log(k / k0)): a kp of 30 and one of 1000 are searched alike.
@@ -25,8 +26,9 @@ class GainSpace:
 
     @classmethod
     def of(cls, machine: Machine, gain_range: float = DEFAULT_RANGE) -> GainSpace:
-        if gain_range <= 1.0:
-            raise FsmtoolError(f"gain range must be > 1 (a factor), got {gain_range}")
+        if not finite_within(gain_range, 1.0, MAX_GAIN_RANGE) or gain_range == 1.0:
+            raise FsmtoolError(f"gain range must be > 1 (a factor) and <= {MAX_GAIN_RANGE:g}, "
+                               f"got {gain_range}")
         keys = tuple((key, part) for key in machine.gains for part in ("kp", "kd"))
         start = np.array([getattr(machine.gains[key], part) for key, part in keys], float)
         zero = [f"{key}.{part}" for (key, part), value in zip(keys, start, strict=True) if value <= 0]

@@ -8,6 +8,11 @@ from fsmtool.report.html import write_html
 from fsmtool.report.plots import state_labels, write_plots
 from fsmtool.report.timeseries import write_timeseries
 
+# Every file a run of `fsmtool simulate` may write (metrics.json is the caller's): the names by which an
+# output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py).
+PLOTS = ("joints.png", "com.png", "torso.png", "contacts.png", "torques.png")
+REPORT_FILES = ("metrics.json", "timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif")
+
 
 def write_report(run, out: Path, *, video: bool = False, progress=None) -> list[Path]:
     """Write timeseries.npz, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.

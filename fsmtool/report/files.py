@@ -9,6 +9,12 @@ from contextlib import contextmanager
 from pathlib import Path
 
 
+def temporary_name(name: str) -> str:
+    """The hidden name ``atomic`` writes file ``name`` under before renaming it (".metrics.tmp.json")."""
+    path = Path(name)
+    return f".{path.stem}.tmp{path.suffix}"
+
+
 @contextmanager
 def atomic(path: Path) -> Iterator[Path]:
     """Yield a temporary path (same folder and suffix) to write; on success it replaces ``path``.
@@ -16,7 +22,7 @@ def atomic(path: Path) -> Iterator[Path]:
     A crash, an interruption or an error while writing leaves the old file (or none), never half of one.
     """
     path = Path(path)
-    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    tmp = path.with_name(temporary_name(path.name))
     try:
         yield tmp
         os.replace(tmp, path)
