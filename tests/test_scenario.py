@@ -54,7 +54,7 @@ terrain: [{kind: slope, x: 1.0, degrees: 5}, {kind: step, x: 2.0, height: 0.05}]
 @pytest.mark.parametrize("body, rule, message, line", [
     ("pushes: [{at: 1, force: 10, duraton: 0.1}]", "schema.unknown-key", "did you mean 'duration'", 4),
     ("pushes: [{at: 1, force: 10, body: head}]", "schema.enum", "one of: torso", 4),
-    ("balls: [{at: 1, speed: -3}]", "schema.minimum", "must be > 0", 4),
+    ("balls: [{at: 1, speed: -3}]", "schema.minimum", "must be >= 0.1", 4),
     ("terrain: [{kind: step, x: 1, degrees: 5}]", "scenario.terrain", "belongs to a slope", 4),
     ("terrain:\n  - {kind: slope, x: 1}", "scenario.terrain", "needs 'degrees'", 5),
     ("terrain:\n  - {kind: step, x: 3, height: 0.1}\n  - {kind: step, x: 2, height: 0.1}",
@@ -76,7 +76,7 @@ def test_validate_cli_knows_scenarios(tmp_path, capsys):
     bad.write_text(HEAD + "friction: 0\n")
     assert main(["validate", "--no-feasibility", str(SCENARIOS / "ball.yaml")]) == 0
     assert main(["validate", "--no-feasibility", str(bad)]) == 1
-    assert "bad.yaml:4:11: error: 'friction' must be > 0" in capsys.readouterr().out
+    assert "bad.yaml:4:11: error: 'friction' must be >= 0.01" in capsys.readouterr().out
 
 
 def test_load_file_raises_with_every_finding(tmp_path):

@@ -7,9 +7,11 @@ import json
 import math
 
 from fsmtool.errors import MachineError
-from fsmtool.findings import Finding, Severity
-from fsmtool.load.schema import sort_findings, validate_against_schema
+from fsmtool.findings import Finding, Severity, error, locate
+from fsmtool.load.model import build_model_ref, build_physics, dump_lines
+from fsmtool.load.schema import sort_findings, subject, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.spec.limits import MAX_ANGLE, MAX_ANGLE_DEG, MAX_BALANCE, MAX_BALANCE_DEG, finite_within
 from fsmtool.spec.machine import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Machine, Stance, State
 from fsmtool.spec.source import SourceMap
 
@@ -33,6 +35,7 @@ def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Fi
     from fsmtool.check.semantics import check_machine
 
     findings = validate_against_schema(data, SCHEMA, source)
+    findings = sort_findings(findings + _radian_bounds(data, source))
     repaired = _repair(data, findings)
     if repaired is None:
         return None, findings
@@ -42,6 +45,34 @@ def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Fi
     semantic = [f for f in check_machine(machine)
                 if f.location.json_path not in patched and f.location.json_path not in typos]
     return (None if patched else machine), sort_findings(findings + semantic)
+
+
+# Numbers whose schema bound is in degrees (the larger unit): (key, leaves, bound in radians, in degrees).
+_ANGULAR = (("targets", ROLES, MAX_ANGLE, MAX_ANGLE_DEG, "rad", "a full turn"),
+            ("balance", ("cd", "cv"), MAX_BALANCE, MAX_BALANCE_DEG, "rad per m or m/s", "the feedback bound"))
+
+
+def _radian_bounds(data, source: SourceMap) -> list[Finding]:
+    """A radians file's key-pose angles and balance gains held to the schema's bounds in radians."""
+    if not isinstance(data, dict) or data.get("units", "radians") != "radians":
+        return []
+    states = data.get("states") if isinstance(data.get("states"), list) else []
+    blocks = [([], data)] + [(["states", i], s) for i, s in enumerate(states) if isinstance(s, dict)]
+    findings = []
+    for path, block in blocks:
+        for key, leaves, bound, bound_deg, unit, what in _ANGULAR:
+            values = block.get(key)
+            for leaf in leaves if isinstance(values, dict) else ():
+                value = values.get(leaf)
+                if not finite_within(value, -bound_deg, bound_deg) or finite_within(value, -bound, bound):
+                    continue  # not a number in the schema's range (the schema says so), or within
+                rule, op = ("schema.maximum", "<=") if value > 0 else ("schema.minimum", ">=")
+                pointer = "/" + "/".join(str(p) for p in [*path, key, leaf])
+                findings.append(error(
+                    f"{subject([*path, key, leaf], data)} must be {op} {math.copysign(bound, value):.4g} "
+                    f"{unit} ({what}, {bound_deg:g} in degrees); got {value:g} (this file is in radians: "
+                    "for degrees say units: degrees)", rule, locate(source, pointer)))
+    return findings
 
 
 # Number leaves a schema error may be about without stopping the semantic checks, and their placeholders.
@@ -104,7 +135,8 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
         name=data["name"],
         states=states,
         gains=_gains(data.get("gains")),
-        model=data.get("model", "biped2d"),
+        model=build_model_ref(data.get("model"), source, scale),
+        physics=build_physics(data.get("physics")),
         description=data.get("description", ""),
         version=data["version"],
         symmetric=data.get("symmetric", False),
@@ -178,7 +210,7 @@ def dump_machine(machine: Machine) -> str:
         "version: " + _scalar(machine.version),
         "name: " + _scalar(machine.name),
         "description: " + _scalar(machine.description),
-        "model: " + _scalar(machine.model),
+        *dump_lines(machine.model, machine.physics),
         "units: radians",
         "symmetric: " + _scalar(machine.symmetric),
         "interpolation: " + machine.interpolation.value,

@@ -47,10 +47,26 @@ def _validator(name: str):
 
 def validate_against_schema(data, schema_name: str, source_map: SourceMap) -> list[Finding]:
     """Every way ``data`` breaks schema ``schema_name``, as findings located through ``source_map``."""
-    findings: list[Finding] = []
+    findings = [error(f"{subject(path, data)} is nan (not a number); give a finite number",
+                      "schema.not-finite", _at(source_map, pointer_of(path))) for path in _nans(data)]
     for err in _validator(schema_name).iter_errors(data):
         findings.extend(_translate(err, data, source_map))
     return sort_findings(_unique(findings))
+
+
+def _nans(data) -> list[list]:
+    """The path of every nan in ``data``: the one number no schema bound refuses (every comparison with
+    nan is false)."""
+    out, stack = [], [([], data)]
+    while stack:
+        path, node = stack.pop()
+        if isinstance(node, float) and math.isnan(node):
+            out.append(path)
+        elif isinstance(node, dict):
+            stack.extend(([*path, k], v) for k, v in node.items())
+        elif isinstance(node, list):
+            stack.extend(([*path, i], v) for i, v in enumerate(node))
+    return out
 
 
 def sort_findings(findings: list[Finding]) -> list[Finding]:

@@ -42,10 +42,17 @@ MAX_VELOCITY_LIMIT = 1000.0  # [rad/s] 40x a sprinter's knee: effectively "no li
 MAX_GROUND_TOLERANCE = 0.5  # [m] a foot half a metre into the ground is through it
 MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot is no support
 
+# -- a machine's own model binding and physics (the `model:` mapping, `physics:`) ----------------------
+MIN_TIMESTEP = 0.0001  # [s] 0.1 ms: finer buys nothing for a biped and costs 5x the bundled model's time
+MAX_TIMESTEP = 0.01  # [s] 10 ms: coarser and contacts and PD servos go unstable
+MAX_JOINT_OFFSET = 6.3  # [rad] a joint's zero-pose offset: just over a full turn (2 pi)
+
 # -- scenarios -------------------------------------------------------------------------------------------
 # A push: 10 kN is more than ten times the biped's weight (88 kg); more is a launch, not a push.
 MAX_PUSH_FORCE = 10_000.0  # [N]
 MAX_PUSHES = 100  # push entries in a scenario (each may repeat)
+# Occurrences of one push at most: an hour of repeats at the shortest period; Push.times never lists more.
+MAX_PUSH_REPEATS = round(MAX_DURATION / MIN_TIME)
 MAX_TERRAIN = 100  # terrain changes in a scenario
 MIN_FRICTION = 0.01  # [-] below wet ice (~0.02)
 MAX_FRICTION = 10.0  # [-] far beyond rubber on concrete (~1)
@@ -66,19 +73,7 @@ MAX_TERRAIN_X = 1000.0  # [m] farther than the biped walks in an hour at 0.25 m/
 MAX_STEP_HEIGHT = 1.0  # [m] a step up or down of the biped's leg length
 MAX_SLOPE_DEG = 30.0  # [deg] steeper than any walkable ramp
 
-# -- command-line options (fsmtool/cli/options.py checks them, naming the option) -----------------------
-# A control period of at most 10 ms (100 Hz) keeps every state and push (>= MIN_TIME) at least one
-# control step long.
-MAX_CONTROL_DT = MIN_TIME  # [s]
-MAX_SEED = 2**32 - 1  # seeds are non-negative (numpy refuses -1); 32 bits are plenty and print short
-MAX_PLAYBACK_SPEED = 100.0  # [-] `view --speed`: beyond that the viewer shows one frame per second of walk
-# A gain search: a checkpoint keeps every generation's costs (CMA-ES replays them on resume), so these
-# also bound a checkpoint's size (fsmtool/optimize/checkpoint.py MAX_CHECKPOINT_BYTES holds the worst).
-MAX_GENERATIONS = 1000  # hours of search at any population: more is a new search from best.yaml
-MAX_POPULATION = 256  # [candidates per generation] 16 batches of the default 16
-MAX_SIGMA = 5.0  # [-] log-gain units: a step of exp(5), a factor of 150, is beyond any gain range
-MAX_GAIN_RANGE = 100.0  # [-] each gain within [k0/100, 100 k0]: wider spans kp 3 to 30 000 from kp 300
-MAX_SPEED = 10.0  # [m/s] `--min-speed`: faster than Usain Bolt's average
+MAX_SEGMENTS = 100  # segments of a composite's schedule
 
 # -- names -----------------------------------------------------------------------------------------------
 # A machine's, composite's or scenario's name is a file-name-safe word: it names the output folder
@@ -86,6 +81,7 @@ MAX_SPEED = 10.0  # [m/s] `--min-speed`: faster than Usain Bolt's average
 # (?!\n) before $: Python's $ (jsonschema searches with re) also matches before a final newline.
 NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}(?!\n)$"
 _NAME = re.compile(NAME_PATTERN)
+MAX_NAME_LENGTH = 64  # [characters] of a state's name (and `next`, `initial`): messages quote it
 
 
 def is_safe_name(name: object) -> bool:

@@ -6,6 +6,8 @@ import enum
 import math
 from dataclasses import dataclass
 
+from fsmtool.errors import FsmtoolError
+from fsmtool.spec.limits import MAX_DURATION, MAX_PUSH_REPEATS, MIN_TIME
 from fsmtool.spec.source import SourceMap
 
 
@@ -36,16 +38,22 @@ class Push:
     alternate: bool = False  # flip the force's sign on every repeat
 
     def times(self, end: float) -> list[tuple[float, float]]:
-        """(start [s], force [N]) of every occurrence that starts before ``end``."""
-        last = end if self.until is None else min(end, self.until)
+        """(start [s], force [N]) of every occurrence that starts before ``end`` (and MAX_DURATION).
+
+        The count is worked out before anything is listed: a period below MIN_TIME (the schema's bound)
+        is refused, so no push can ask for an endless or enormous list.
+        """
+        last = min(end, MAX_DURATION) if self.until is None else min(end, self.until, MAX_DURATION)
         if self.every is None:
             return [(self.at, self.force)] if self.at < end else []
-        out, k = [], 0
-        while (start := self.at + k * self.every) < last - 1e-12:
-            sign = -1.0 if self.alternate and k % 2 else 1.0
-            out.append((start, sign * self.force))
-            k += 1
-        return out
+        if not (MIN_TIME <= self.every <= MAX_DURATION) or not math.isfinite(self.at):
+            raise FsmtoolError(f"a push every {self.every!r} s at {self.at!r} s: the period must be "
+                               f"{MIN_TIME}-{MAX_DURATION:g} s and the start finite")
+        count = max(0, math.ceil((last - 1e-12 - self.at) / self.every))
+        if count > MAX_PUSH_REPEATS:  # only a start long before 0 (the schema wants >= 0) gets here
+            raise FsmtoolError(f"a push repeats {count} times; at most {MAX_PUSH_REPEATS}")
+        return [(self.at + k * self.every, -self.force if self.alternate and k % 2 else self.force)
+                for k in range(count)]
 
 
 @dataclass(frozen=True)
