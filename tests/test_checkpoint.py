@@ -1,0 +1,238 @@
+"""optimize's checkpoint (issue 9, defects 1 and 11): plain JSON of a schema, bounded, never code; a
+resume is the same search or is refused, naming each setting that differs."""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import pickle
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fsmtool.cli.main import main
+from fsmtool.optimize.checkpoint import MAX_CHECKPOINT_BYTES, read_checkpoint
+from fsmtool.spec import limits as L
+
+ROOT = Path(__file__).resolve().parents[1]
+STAND = str(ROOT / "machines" / "stand.yaml")
+SEARCH = ["--method", "cma", "--population", "2", "--duration", "0.2"]
+
+
+def optimize(out: Path, generations: int, *extra: str) -> int:
+    return main(["optimize", STAND, *SEARCH, "--generations", str(generations), "--out", str(out), *extra])
+
+
+@pytest.fixture(scope="module")
+def searched(tmp_path_factory) -> Path:
+    """A real search of one generation (CMA-ES, two candidates of 0.2 s)."""
+    out = tmp_path_factory.mktemp("searched") / "o"
+    assert optimize(out, 1) == 0
+    return out
+
+
+@pytest.fixture
+def folder(searched, tmp_path) -> Path:
+    copy = tmp_path / "o"
+    shutil.copytree(searched, copy)
+    return copy
+
+
+def edit(folder: Path, change) -> bytes:
+    """Apply ``change`` to the checkpoint's data (or write what it returns as text); the new bytes."""
+    path = folder / "checkpoint.json"
+    data = json.loads(path.read_text())
+    text = change(data)
+    path.write_text(text if isinstance(text, str) else json.dumps(data))
+    return path.read_bytes()
+
+
+@pytest.mark.physics
+def test_a_checkpoint_is_plain_json_of_its_schema(searched):
+    import jsonschema
+
+    from fsmtool.load.schema import load_schema
+
+    data = json.loads((searched / "checkpoint.json").read_text())
+    jsonschema.Draft202012Validator(load_schema("checkpoint")).validate(data)
+    assert read_checkpoint(searched / "checkpoint.json") == data
+    # CMA-ES is resumable from plain numbers: the costs told (one list per generation) and the mean
+    assert [len(c) for c in data["state"]["cma"]["costs"]] == [2]
+    assert all(isinstance(v, float) for v in data["state"]["cma"]["mean"])
+
+
+def test_no_module_of_fsmtool_loads_pickles_or_code():
+    pattern = re.compile(r"\bimport (pickle|marshal|shelve|dill)\b|\bpickle\.loads?\b|\beval\(|\bexec\(")
+    offenders = [str(p) for p in (ROOT / "fsmtool").rglob("*.py") if pattern.search(p.read_text())]
+    assert offenders == []
+
+
+class _Payload:
+    """Unpickling this writes a file: the proof that code ran."""
+
+    def __init__(self, marker: str):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.write_text, (Path(self.marker), "pwned"))
+
+
+@pytest.mark.physics
+def test_a_pickle_in_the_checkpoint_is_refused_and_never_run(folder, tmp_path, capsys):
+    marker = tmp_path / "pwned"
+    crafted = base64.b64encode(pickle.dumps(_Payload(str(marker)))).decode()
+    edit(folder, lambda d: d["state"].__setitem__("cma", crafted))
+    assert optimize(folder, 2, "--resume") == 1
+    err = capsys.readouterr().err
+    assert "'state.cma': expected a mapping" in err and "Traceback" not in err
+    assert not marker.exists()
+
+
+def _set(path: str, value):
+    def change(data):
+        *parents, last = path.split(".")
+        node = data
+        for key in parents:
+            node = node[int(key)] if key.isdigit() else node[key]
+        node[int(last) if last.isdigit() else last] = value
+    return change
+
+
+def _delete(path: str):
+    def change(data):
+        parent, last = path.rsplit(".", 1)
+        del data[parent][last]
+    return change
+
+
+def _shift_mean(data):
+    data["state"]["cma"]["mean"][0] += 1e-9
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda d: "[]", "the file: expected a mapping"),
+    (lambda d: "", "is not JSON"),
+    (lambda d: '{"kind": NaN}', "NaN is not a number a checkpoint holds"),
+    (lambda d: "[" * 100_000, "is not JSON"),
+    (_delete("state.sigma"), "missing required key 'sigma' in 'state'"),
+    (_set("state.best_cost", "0.5"), "'state.best_cost': expected a number, got string '0.5'"),
+    (_set("settings.duration", "0.2"), "'settings.duration': expected a number"),
+    (_set("state.generation", -1), "'state.generation' must be >= 0; got -1"),
+    (_set("state.generation", 5), "'state.history' has 1 generations, 'state.generation' is 5"),
+    (_set("state.cma.costs", "garbage"), "'state.cma.costs': expected a list, got string 'garbage'"),
+    (_set("state.cma.costs.0", [1.0]), "'cma.costs[0]' has 1 costs, the population is 2"),
+    (_set("state.cma.costs.0", [1.0, "x"]), "expected a number, got string 'x'"),
+    (_shift_mean, "'cma' does not replay to its saved mean and step size"),
+    (_set("state.best_x", [0.0]), "'state.best_x' has 1 gains"),
+    (_set("state.extra", 1), "unknown key 'extra' in 'state'"),
+    (_set("kind", "machine"), "must be checkpoint"),
+])
+def test_a_checkpoint_of_the_wrong_shape_is_one_clear_error(folder, capsys, change, message):
+    written = edit(folder, change)
+    result = (folder / "result.json").read_bytes()
+    assert optimize(folder, 2, "--resume") == 1
+    err = capsys.readouterr().err
+    assert message in err, err
+    assert "Traceback" not in err
+    # refused before the folder is touched
+    assert (folder / "checkpoint.json").read_bytes() == written
+    assert (folder / "result.json").read_bytes() == result
+
+
+def test_an_oversized_or_special_checkpoint_is_refused_unread(tmp_path):
+    from fsmtool.errors import FsmtoolError, UsageError
+
+    big = tmp_path / "big.json"
+    with open(big, "wb") as handle:
+        handle.truncate(MAX_CHECKPOINT_BYTES + 1)  # sparse: no disk used
+    with pytest.raises(FsmtoolError, match="larger than"):
+        read_checkpoint(big)
+    os.mkfifo(tmp_path / "fifo.json")  # no writer: a read would block for ever
+    with pytest.raises(FsmtoolError, match="not a regular file"):
+        read_checkpoint(tmp_path / "fifo.json")
+    os.symlink("loop.json", tmp_path / "loop.json")
+    with pytest.raises(FsmtoolError, match="cannot read checkpoint"):
+        read_checkpoint(tmp_path / "loop.json")
+    with pytest.raises(UsageError, match="nothing to resume"):
+        read_checkpoint(tmp_path / "absent.json")
+
+
+def test_the_largest_search_fits_the_size_limit():
+    """MAX_GENERATIONS x MAX_POPULATION costs of the longest float text, as the CLI indents them."""
+    cost = 1.2345678901234567e+100
+    generation = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_GENERATIONS * L.MAX_POPULATION,
+                  "best_cost": cost, "generation_best": cost, "generation_median": cost, "sigma": cost}
+    state = {"cma": {"costs": [[cost] * L.MAX_POPULATION] * L.MAX_GENERATIONS, "mean": [cost] * 200},
+             "history": [generation] * L.MAX_GENERATIONS, "best_x": [cost] * 200}
+    assert len(json.dumps(state, indent=2)) < 0.6 * MAX_CHECKPOINT_BYTES
+
+
+def test_the_schema_bounds_the_settings_by_the_limits_module():
+    from fsmtool.load.schema import load_schema
+
+    settings = load_schema("checkpoint")["properties"]["settings"]["properties"]
+    assert settings["population"]["maximum"] == L.MAX_POPULATION
+    assert settings["duration"]["maximum"] == L.MAX_DURATION
+    assert settings["sigma"]["maximum"] == L.MAX_SIGMA
+    assert settings["gain_range"]["maximum"] == L.MAX_GAIN_RANGE
+    assert settings["min_speed"]["maximum"] == L.MAX_SPEED
+    assert settings["seed"]["maximum"] == L.MAX_SEED
+    state = load_schema("checkpoint")["properties"]["state"]["properties"]
+    assert state["generation"]["maximum"] == L.MAX_GENERATIONS
+
+
+SCENARIO = str(ROOT / "machines" / "scenarios" / "stand-pushes.yaml")
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize(("extra", "phrases"), [
+    (["--duration", "0.3"], ["--duration 0.2 (this run: 0.3)"]),
+    (["--population", "3"], ["--population 2 (this run: 3)"]),
+    (["--seed", "1"], ["--seed 0 (this run: 1)"]),
+    (["--gain-range", "3"], ["--gain-range 4 (this run: 3)"]),
+    (["--sigma", "0.2"], ["--sigma 0.3 (this run: 0.2)"]),
+    (["--min-speed", "0.5"], ["--min-speed not given (this run: 0.5)"]),
+    (["--method", "local"], ["--method cma (this run: local)"]),
+    (["--scenario", SCENARIO], [f"--scenario not given (this run: {SCENARIO})"]),
+    (["--seed", "7", "--sigma", "0.1"], ["--sigma 0.3 (this run: 0.1)", "--seed 0 (this run: 7)"]),
+])
+def test_a_resume_with_other_settings_is_refused_naming_each(folder, capsys, extra, phrases):
+    before = (folder / "checkpoint.json").read_bytes()
+    assert optimize(folder, 2, "--resume", *extra) == 2
+    err = capsys.readouterr().err
+    for phrase in phrases:
+        assert phrase in err, err
+    assert "only --generations may change" in err
+    assert (folder / "checkpoint.json").read_bytes() == before
+
+
+@pytest.mark.physics
+def test_a_resume_of_a_changed_machine_is_refused(folder, tmp_path, capsys):
+    changed = tmp_path / "stand.yaml"
+    changed.write_text(_retuned(Path(STAND).read_text()))
+    args = ["optimize", str(changed), *SEARCH, "--generations", "2", "--out", str(folder), "--resume"]
+    assert main(args) == 2
+    assert "machine 'stand' as it was then (it has changed since)" in capsys.readouterr().err
+
+
+def _retuned(text: str) -> str:
+    """The machine with its first kp one higher: another cost landscape, same name and gains."""
+    match = re.search(r"kp: *([0-9.]+)", text)
+    assert match, "stand.yaml has a kp"
+    return text[:match.start(1)] + str(float(match.group(1)) + 1) + text[match.end(1):]
+
+
+@pytest.mark.physics
+def test_a_resumed_search_repeats_an_uninterrupted_one_byte_for_byte(folder, tmp_path):
+    straight = tmp_path / "straight"
+    assert optimize(straight, 2) == 0
+    np.random.seed(12345)  # whatever else draws from numpy's global generator does not matter
+    np.random.standard_normal(17)
+    assert optimize(folder, 2, "--resume") == 0
+    for name in ("checkpoint.json", "best.yaml", "result.json"):
+        assert (folder / name).read_bytes() == (straight / name).read_bytes(), name
