@@ -224,21 +224,25 @@ def test_machine_file_overrides_the_velocity_limit(tmp_path, capsys, monkeypatch
 
 
 def test_model_the_checks_cannot_use_is_a_finding(tmp_path):
-    (finding,) = check_machine_feasibility(_flick(1.0, model=str(tmp_path / "missing.xml")))
+    from tests_binding import biped2d_at
+
+    (finding,) = check_machine_feasibility(_flick(1.0, model=biped2d_at(tmp_path / "missing.xml")))
     assert finding.rule == "feasibility.model" and "not found" in finding.message
     assert finding.location.json_path == "/model"
 
 
 def test_pose_beyond_the_motors_even_at_rest(tmp_path):
     """With weak knee motors (60 N m, an MJCF the checks read), a crouch cannot even be held."""
-    from fsmtool.check.feasibility.engine import model_file
+    from tests_binding import biped2d_at
+
+    from fsmtool.body.locate import model_file
 
     xml = model_file("biped2d").read_text(encoding="utf-8")
     weak = xml.replace('joint="knee_l" ctrlrange="-500 500"', 'joint="knee_l" ctrlrange="-60 60"')
     weak = weak.replace('joint="knee_r" ctrlrange="-500 500"', 'joint="knee_r" ctrlrange="-60 60"')
     assert weak.count('ctrlrange="-60 60"') == 2
     (tmp_path / "weak.xml").write_text(weak, encoding="utf-8")
-    crouch = replace(stand(stance_knee=-0.8, stance_ankle=0.4), model=str(tmp_path / "weak.xml"))
+    crouch = replace(stand(stance_knee=-0.8, stance_ankle=0.4), model=biped2d_at(tmp_path / "weak.xml"))
     findings = check_machine_feasibility(crouch)
     assert _rules(findings) == ["feasibility.torque-limit"]
     pattern = r"state 'stand': holding its key pose needs \d+ N m at each knee \(torque limit 60 N m\)$"

@@ -9,7 +9,9 @@ mujoco = pytest.importorskip("mujoco")
 pytest.importorskip("casadi")
 
 from fsmtool.check.feasibility.dynamics import BOTH  # noqa: E402
-from fsmtool.check.feasibility.engine import engine_for, model_file  # noqa: E402
+from fsmtool.body.locate import model_file  # noqa: E402
+from fsmtool.check.feasibility.engine import engine_for  # noqa: E402
+from tests_binding import biped2d_at  # noqa: E402
 from fsmtool.errors import ModelError  # noqa: E402
 
 RNG_SEED = 7
@@ -102,10 +104,10 @@ def test_non_planar_model_is_refused(tmp_path):
     source = model_file("biped2d").read_text(encoding="utf-8")
     xml.write_text(source.replace('name="knee_l" type="hinge" axis="0 -1 0"',
                                   'name="knee_l" type="hinge" axis="1 0 0"'), encoding="utf-8")
-    with pytest.raises(ModelError, match="knee_l.*not the pitch axis"):
-        engine_for(str(xml))
+    with pytest.raises(ModelError, match="knee_l.*turns about .*y axis"):
+        engine_for(biped2d_at(xml))
 
 
 def test_missing_model_is_a_model_error(tmp_path):
     with pytest.raises(ModelError, match="not found"):
-        engine_for(str(tmp_path / "nope.xml"))
+        engine_for(biped2d_at(tmp_path / "nope.xml"))

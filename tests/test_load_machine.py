@@ -189,16 +189,18 @@ def test_schema_describes_every_property_and_closes_every_object():
 
 
 def test_models_helpers():
+    from fsmtool.body.limits import channel_limits
+    from fsmtool.body.locate import bundled_names, bundled_path
     from fsmtool.errors import ModelError
-    from fsmtool.models import joint_limits, list_models, model_path
+    from fsmtool.spec.model import Physics
 
-    assert "biped2d" in list_models()
-    assert model_path("biped2d").is_file()
-    limits = joint_limits("biped2d")
-    assert limits["knee_l"] == (-2.6, 0.0) and limits["hip_r"] == (-1.2, 2.2)
+    assert "biped2d" in bundled_names()
+    assert bundled_path("biped2d").is_file()
+    limits = channel_limits("biped2d", Physics())
+    assert limits["knee_l"] == ("knee_l", -2.6, 0.0) and limits["hip_r"] == ("hip_r", -1.2, 2.2)
     assert "root_x" not in limits
     with pytest.raises(ModelError, match="available: biped2d"):
-        model_path("biped3d")
+        bundled_path("biped3d")
 
 
 def test_format_reference_documents_every_key():

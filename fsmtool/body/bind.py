@@ -18,7 +18,6 @@ from fsmtool.body.locate import model_file
 from fsmtool.errors import ModelError
 from fsmtool.spec.model import JointRef, LegRef, ModelBinding, ModelRef, Physics, model_label
 
-
 KEEP_PHYSICS = Physics()  # the model's own timestep and integrator
 
 
@@ -195,3 +194,4 @@ def hip_lever_bound(biped: Biped, span: float) -> float:
         return 0.0
     theta = np.linspace(-span, span, 2001)
     return float(np.min(forward * np.sin(theta) + up * np.cos(theta))) - 1e-6
+

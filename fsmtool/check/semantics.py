@@ -5,6 +5,7 @@ from __future__ import annotations
 import difflib
 import math
 
+from fsmtool.body.played import sides_played
 from fsmtool.findings import Finding, error, locate
 from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
 
@@ -195,17 +196,18 @@ def _joint_of(role: str, stance_side: str, swing_side: str) -> str:
 
 def _check_limits(machine: Machine) -> list[Finding]:
     """Every target within its joint's range (swing hip: relative to the torso); the torso in TORSO_RANGE."""
-    from fsmtool.models import joint_limits, list_models
+    from fsmtool.body.problems import model_problems
+    from fsmtool.body.limits import channel_limits
 
-    available = list_models()
-    if machine.model not in available:
-        return [error(f"model '{machine.model}' is not bundled; available: {', '.join(available)}",
-                      "semantics.model", _at(machine, "/model"))]
-    limits = joint_limits(machine.model)
+    problems = model_problems(machine.model, machine.physics)
+    if problems:
+        return [error(message, "semantics.model", _at(machine, pointer)) for pointer, message in problems]
+    limits = channel_limits(machine.model, machine.physics)
     out: list[Finding] = []
     for i, state in enumerate(machine.states):
         torso = state.targets.get("torso", 0.0)
-        sides = [("l", "r"), ("r", "l")] if state.stance is Stance.BOTH or machine.symmetric else \
+        played = sides_played(machine, state)
+        sides = [("l", "r"), ("r", "l")] if len(played) > 1 or state.stance is Stance.BOTH else \
             [_SIDE[state.stance]]
         for role, value in state.targets.items():
             pointer = f"/states/{i}/targets/{role}"
@@ -228,17 +230,17 @@ def _limit_finding(machine, limits, state_name, role, value, torso, sides, point
     for stance_side, swing_side in sides:
         joint = _joint_of(role, stance_side, swing_side)
         if joint not in limits:
-            return error(f"joint '{joint}' (role {role}) not in model '{machine.model}'; available: "
-                         f"{', '.join(limits)}", "semantics.model", _at(machine, pointer))
-        lo, hi = limits[joint]
+            continue  # an unlimited joint (MuJoCo's limited="false")
+        name, lo, hi = limits[joint]
+        label = f"'{joint}'" if name == joint else f"'{name}' ({joint})"  # a bound model's joint, its channel
         angle = value - torso if role == "swing_hip" else value  # swing hip: world frame -> joint angle
         if lo <= angle <= hi:
             continue
         if role == "swing_hip":
             what = (f"swing_hip target {_rad(value)} with torso target {_rad(torso)} in state '{state_name}' "
-                    f"puts joint '{joint}' at {_rad(angle)}, outside its range")
+                    f"puts joint {label} at {_rad(angle)}, outside its range")
         else:
             what = (f"{role} target {_rad(value)} in state '{state_name}' is outside the range of joint "
-                    f"'{joint}'")
+                    f"{label}")
         return error(f"{what} [{lo:g}, {hi:g}] rad", "semantics.joint-limit", _at(machine, pointer))
     return None

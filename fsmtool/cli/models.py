@@ -10,7 +10,8 @@ def add_parser(parser) -> None:
 
 
 def run(args) -> int:
-    from fsmtool.models import list_models, model_path
+    from fsmtool.body.locate import bundled_names as list_models
+    from fsmtool.body.locate import bundled_path as model_path
 
     rows = [{"name": name, "path": str(model_path(name))} for name in list_models()]
     if args.json:

@@ -28,7 +28,7 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
     if findings or not machine.states:
         return findings
     try:
-        engine = engine_for(machine.model)
+        engine = engine_for(machine.model, machine.physics)
     except ModelError as exc:
         return [Finding(Severity.ERROR, str(exc), "feasibility.model", locate(machine.source, "/model"))]
     pairs = phases(machine)
@@ -68,7 +68,7 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     if findings:
         return findings
     try:
-        engine = engine_for(after.model)
+        engine = engine_for(after.model, after.physics)
     except ModelError:
         return []  # reported by the machine's own check
     j = after.state_index(after.initial_state)

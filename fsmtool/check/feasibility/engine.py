@@ -1,46 +1,25 @@
-"""One cached casadi engine per model file: the symbolic model, its planted reductions and their NLPs."""
+"""One cached casadi engine per bound model: the symbolic model, its planted reductions and their NLPs."""
 
 from __future__ import annotations
 
 import functools
-import importlib.resources
-from pathlib import Path
 
 import numpy as np
 
+from fsmtool.body.bind import KEEP_PHYSICS, load_body
+from fsmtool.body.locate import model_file
 from fsmtool.check.feasibility.dynamics import BOTH, Planted, build_planted
 from fsmtool.check.feasibility.kinematics import SymbolicModel, build_symbolic
 from fsmtool.errors import ModelError
-
-
-def model_file(model: str) -> Path:
-    """The MJCF of a bundled model name, or the model itself when it is a path to an .xml file."""
-    if model.endswith(".xml"):
-        path = Path(model)
-    else:
-        try:
-            from fsmtool.models import model_path  # written by the models engineer
-        except ImportError:
-            path = Path(str(importlib.resources.files("fsmtool") / "models" / f"{model}.xml"))
-        else:
-            path = Path(model_path(model))
-    if not path.is_file():
-        raise ModelError(f"model {model!r} not found: no file {path}")
-    return path
+from fsmtool.spec.model import ModelRef, Physics
 
 
 class Engine:
     """The symbolic model of one MJCF; reductions and NLPs are built on first use and kept."""
 
-    def __init__(self, path: Path):
-        import mujoco
-
-        self.path = path
-        try:
-            mj = mujoco.MjModel.from_xml_path(str(path))
-        except ValueError as exc:  # MuJoCo reports a bad MJCF as ValueError
-            raise ModelError(f"model {str(path)!r} does not compile: {exc}") from None
-        self.sym: SymbolicModel = build_symbolic(mj)
+    def __init__(self, body):
+        self.path = body.path
+        self.sym: SymbolicModel = build_symbolic(body.model, body.biped)
         self._planted: dict[str, Planted] = {}
         self._nlp: dict = {}
         self._symmetric: bool | None = None
@@ -104,11 +83,10 @@ class Engine:
 
 
 @functools.lru_cache(maxsize=8)
-def _engine(path: str, mtime: float) -> Engine:
-    return Engine(Path(path))
+def _engine(model: ModelRef, physics: Physics, mtime: float) -> Engine:
+    return Engine(load_body(model, physics))
 
 
-def engine_for(model: str) -> Engine:
-    """The cached engine of a model (rebuilt when its file changes)."""
-    path = model_file(model)
-    return _engine(str(path.resolve()), path.stat().st_mtime)
+def engine_for(model: ModelRef, physics: Physics = KEEP_PHYSICS) -> Engine:
+    """The cached engine of a model as bound (rebuilt when its MJCF file changes)."""
+    return _engine(model, physics, model_file(model).stat().st_mtime)

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from fsmtool.body.played import Phase, available_time, joint_pose
+from fsmtool.body.channels import channel_labels
+from fsmtool.body.played import Phase, available_time, joint_pose, role_channels
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.static import pose_mode
 from fsmtool.findings import Finding, locate, warning
@@ -52,12 +53,11 @@ def check_pd(engine, machine: Machine, src: Phase, dst: Phase) -> list[Finding]:
     zero = np.zeros_like(r)
     rest = np.array(planted.inverse(r, zero, zero)).ravel()
     names = planted.names
-    if mode == BOTH:
-        roles = {"torso": "hip_l"}
-    else:
-        stance, swing = mode, ("r" if mode == "l" else "l")
-        roles = {"torso": f"hip_{stance}", "swing_hip": f"hip_{swing}", "swing_knee": f"knee_{swing}",
-                 "swing_ankle": f"ankle_{swing}"}
+    # the torso's servo is realised by the stance hip (the left one stands for both in double support)
+    labels = channel_labels()
+    swing_roles = () if mode == BOTH else ("swing_hip", "swing_knee", "swing_ankle")
+    roles = {"torso": labels[role_channels("stance_hip", dst.stance)[0]],
+             **{role: labels[role_channels(role, dst.stance)[0]] for role in swing_roles}}
     rows = []
     for role, joint in roles.items():
         k = names.index(joint)

@@ -1,0 +1,90 @@
+"""The `model` and `physics` keys of a machine file: YAML data -> ModelBinding / Physics, and back."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from fsmtool.spec.model import (
+    LEG_PARTS,
+    ROOT_PARTS,
+    SIDE_NAMES,
+    JointRef,
+    LegRef,
+    ModelBinding,
+    ModelRef,
+    Physics,
+)
+from fsmtool.spec.source import SourceMap
+
+DEFAULT_MODEL = "biped2d"
+
+
+def _joint(raw, scale: float, slide: bool) -> JointRef:
+    if isinstance(raw, str):
+        return JointRef(raw)
+    sign = raw.get("sign")
+    # a hinge's offset is an angle (in the file's units); a slide's is a length
+    offset = float(raw.get("offset", 0.0)) * (1.0 if slide else scale)
+    return JointRef(raw["joint"], None if sign is None else float(sign), offset)
+
+
+def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
+    """A bundled name as is; a mapping as a ModelBinding whose paths are relative to the machine file."""
+    if raw is None:
+        return DEFAULT_MODEL
+    if isinstance(raw, str):
+        return raw
+    root = tuple(_joint(raw["root"][part], scale, part != "pitch") for part in ROOT_PARTS)
+    legs = tuple(LegRef(*(_joint(raw["legs"][side][part], scale, False) for part in LEG_PARTS),
+                        foot=raw["legs"][side].get("foot")) for side in SIDE_NAMES)
+    base = str(Path(source.path).parent) if source is not None and source.path else "."
+    return ModelBinding(mjcf=raw["mjcf"], root=root, legs=legs, package=raw.get("package"), base=base,
+                        name=raw.get("name"))
+
+
+def build_physics(raw) -> Physics:
+    raw = raw or {}
+    timestep = raw.get("timestep")
+    return Physics(timestep=None if timestep is None else float(timestep), integrator=raw.get("integrator"))
+
+
+def _joint_data(ref: JointRef):
+    if ref.sign is None and ref.offset == 0.0:
+        return ref.joint
+    out: dict = {"joint": ref.joint}
+    if ref.sign is not None:
+        out["sign"] = int(ref.sign)
+    if ref.offset:
+        out["offset"] = ref.offset
+    return out
+
+
+def model_data(model: ModelRef):
+    """The `model` value of a machine file (radians) for a model reference."""
+    if isinstance(model, str):
+        return model
+    out: dict = {}
+    if model.name:
+        out["name"] = model.name
+    out["mjcf"] = model.mjcf
+    if model.package:
+        out["package"] = model.package
+    out["root"] = {part: _joint_data(ref) for part, ref in zip(ROOT_PARTS, model.root, strict=True)}
+    out["legs"] = {}
+    for side, leg in zip(SIDE_NAMES, model.legs, strict=True):
+        entry = {part: _joint_data(ref) for part, ref in zip(LEG_PARTS, leg.joints(), strict=True)}
+        if leg.foot:
+            entry["foot"] = leg.foot
+        out["legs"][side] = entry
+    return out
+
+
+def dump_lines(model: ModelRef, physics: Physics) -> list[str]:
+    """YAML lines (flow style, JSON-compatible) of the `model` and, when set, `physics` keys."""
+    lines = ["model: " + json.dumps(model_data(model))]
+    settings = {k: v for k, v in (("timestep", physics.timestep), ("integrator", physics.integrator))
+                if v is not None}
+    if settings:
+        lines.append("physics: " + json.dumps(settings))
+    return lines
