@@ -84,14 +84,16 @@ def _run(args: list[str], cwd: Path, home: Path, timeout: float) -> tuple[int | 
                PYTHONPATH=str(ROOT), PYTHONDONTWRITEBYTECODE="1", MUJOCO_GL="egl")
     proc = subprocess.Popen([sys.executable, "-m", "fsmtool", *map(str, args)], cwd=cwd, env=env,
                             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, errors="replace", start_new_session=True)
+                            start_new_session=True)
     try:
         out, err = proc.communicate(timeout=timeout)
+        rc = proc.returncode
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         out, err = proc.communicate()
-        return None, out, err
-    return proc.returncode, out, err
+        rc = None
+    # bytes decoded by hand: text mode would turn a raw "\r" into "\n" and hide it
+    return rc, out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
 
 
 def _has_finding(output: str, rule: str | None, line: str | None) -> bool:

@@ -74,7 +74,7 @@ def test_usage_errors_exit_2_with_one_line(capsys, argv):
 def test_missing_file_is_checked_before_any_output(capsys):
     rc, out, err = _run(capsys, "--no-feasibility", GOOD, "/no/such/file.yaml")
     assert (rc, out) == (2, "")
-    assert err == "fsmtool validate: error: no such file: /no/such/file.yaml\n"
+    assert err == "fsmtool validate: error: no such file: '/no/such/file.yaml'\n"
 
 
 def test_unknown_kind(capsys, tmp_path):

@@ -10,6 +10,18 @@ from fsmtool.errors import UsageError
 _KIND_WORDS = {"Machine": "machine", "Composite": "composite", "Scenario": "scenario"}
 
 
+def check_input(text: str, role: str = "file") -> None:
+    """UsageError unless ``text`` names a regular file (a FIFO, device or folder says what it is)."""
+    from fsmtool.findings import quote
+    from fsmtool.load.reading import examine
+
+    problem = examine(text)
+    if problem is not None and problem.reason == "missing":
+        raise UsageError(f"no such {role}: {quote(text, 200)}")
+    if problem is not None and problem.reason == "not-a-file":
+        raise UsageError(f"{role} {quote(text, 200)} {problem.message}")
+
+
 def read_spec(text: str, accepted: tuple[type, ...], role: str = "file"):
     """The spec of file ``text``, one of ``accepted``; UsageError when missing or of another kind.
 
@@ -18,8 +30,7 @@ def read_spec(text: str, accepted: tuple[type, ...], role: str = "file"):
     from fsmtool.load import load_file
 
     path = Path(text)
-    if not path.is_file():
-        raise UsageError(f"no such {role}: '{path}'")
+    check_input(text, role)
     spec = load_file(path)
     if not isinstance(spec, accepted):
         wanted = " or ".join(_KIND_WORDS.get(t.__name__, t.__name__) for t in accepted)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 
 from fsmtool.findings import Finding, Severity
@@ -49,14 +48,11 @@ def check_file(path: str, feasibility: bool = True) -> list[Finding]:
 
 
 def run(args) -> int:
-    from fsmtool.errors import UsageError
+    from fsmtool.cli.inputs import check_input
     from fsmtool.report.findings import render_json, render_text
 
     for path in args.files:
-        if not os.path.exists(path):
-            raise UsageError(f"no such file: {path}")
-        if os.path.isdir(path):
-            raise UsageError(f"{path} is a directory, not a file")
+        check_input(path)
     results = [(path, check_file(path, args.feasibility)) for path in args.files]
     render = render_json if args.format == "json" else render_text
     sys.stdout.write(render(results))

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from fsmtool.findings import Finding, Severity, error, locate
+from fsmtool.findings import Finding, Severity, error, locate, quote
 from fsmtool.load.machine import check_machine_data
+from fsmtool.load.reading import examine, identity
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.spec.composite import Composite, Ramp, Segment, SwitchRule
@@ -29,7 +30,7 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
         pointer = f"/schedule/{index}/machine"
         # Read through the path as joined, so findings in it read like the composite's own path.
         path = base / raw["machine"]
-        key = path.resolve()
+        key = identity(path)  # never Path.resolve(): it raises on a symlink loop
         if key not in machines:
             machines[key] = _referenced_machine(path, raw["machine"], source, pointer, findings)
         machine = machines[key]
@@ -52,32 +53,70 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
     return composite, sort_findings(findings + check_composite(composite))
 
 
+MAX_LISTED = 12  # sibling files a "not found" message names
+
+
 def _referenced_machine(path: Path, written: str, source: SourceMap, pointer: str,
                         findings: list[Finding]):
-    """The Machine a segment names, or None with a finding saying why not."""
+    """The Machine a segment names, or None with a finding at the segment's line saying why not.
+
+    Another file's content is never quoted here: a file that is not a machine (not a mapping with
+    `states`) is reported as such, without its findings, which would quote it.
+    """
     where = locate(source, pointer)
-    if not path.is_file():
-        siblings = sorted(p.name for p in path.parent.glob("*.yaml")) if path.parent.is_dir() else []
-        hint = suggest(Path(written).name, siblings)
-        listing = f"; files there: {', '.join(siblings)}" if siblings else ""
-        findings.append(error(f"machine file '{written}' not found (looked for {path}){hint}{listing}",
-                              "composite.missing-machine", where))
+    named = f"machine file {quote(written)}"
+    problem = examine(path)
+    if problem is not None and problem.reason == "missing":
+        findings.append(error(f"{named} not found ({quote(str(path), 120)} {problem.message})"
+                              f"{_siblings(path, written)}", "composite.missing-machine", where))
+        return None
+    if problem is not None:
+        rule = "composite.not-a-file" if problem.reason == "not-a-file" else "composite.unreadable-machine"
+        findings.append(error(f"{named} {problem.message}", rule, where))
         return None
     data, machine_source, parse_findings = read_yaml(path)
-    findings.extend(parse_findings)
     if data is None:
+        findings.extend(parse_findings)
+        findings.append(error(f"{named} cannot be read as YAML (see its own findings)",
+                              "composite.invalid-machine", where))
         return None
     if isinstance(data, dict) and data.get("kind") == "composite":
-        findings.append(error(f"'{written}' is a composite; a composite schedules machines, not other "
+        findings.append(error(f"{quote(written)} is a composite; a composite schedules machines, not other "
                               "composites (list its segments here instead)", "composite.nested", where))
         return None
+    if not isinstance(data, dict) or "states" not in data:
+        held = "a mapping without 'states'" if isinstance(data, dict) else _kind_of_value(data)
+        findings.append(error(f"{named} is not a machine file: it holds {held}, not a mapping with "
+                              "'states'", "composite.invalid-machine", where))
+        return None
+    findings.extend(parse_findings)
     machine, machine_findings = check_machine_data(data, machine_source)
     findings.extend(machine_findings)
     if machine is None or any(f.severity is Severity.ERROR for f in machine_findings):
-        findings.append(error(f"machine file '{written}' is invalid (its errors are listed at its own "
-                              "lines)", "composite.invalid-machine", where))
+        findings.append(error(f"{named} is invalid (its errors are listed at its own lines)",
+                              "composite.invalid-machine", where))
         return None
     return machine
+
+
+def _kind_of_value(data) -> str:
+    """What a parsed file holds, without a word of its content."""
+    if isinstance(data, bool):
+        return "a boolean"
+    kinds = {str: "a string", list: "a list", int: "a number", float: "a number", type(None): "nothing"}
+    return kinds.get(type(data), "a value")
+
+
+def _siblings(path: Path, written: str) -> str:
+    """"; did you mean ...? files there: ..." from the folder the segment points into."""
+    try:
+        siblings = sorted(p.name for p in path.parent.glob("*.yaml")) if path.parent.is_dir() else []
+    except OSError:
+        return ""
+    hint = suggest(Path(written).name, siblings)
+    shown = ", ".join(quote(s) for s in siblings[:MAX_LISTED])
+    shown += ", ..." if len(siblings) > MAX_LISTED else ""
+    return f"{hint}; files there: {shown}" if siblings else hint
 
 
 def _ramp(raw) -> Ramp | None:
