@@ -153,10 +153,10 @@ def test_an_oversized_or_special_checkpoint_is_refused_unread(tmp_path):
     with pytest.raises(FsmtoolError, match="larger than"):
         read_checkpoint(big)
     os.mkfifo(tmp_path / "fifo.json")  # no writer: a read would block for ever
-    with pytest.raises(FsmtoolError, match="not a regular file"):
+    with pytest.raises(FsmtoolError, match=r"is a named pipe \(FIFO\), not a file"):
         read_checkpoint(tmp_path / "fifo.json")
     os.symlink("loop.json", tmp_path / "loop.json")
-    with pytest.raises(FsmtoolError, match="cannot read checkpoint"):
+    with pytest.raises(FsmtoolError, match="is a symlink loop"):
         read_checkpoint(tmp_path / "loop.json")
     with pytest.raises(UsageError, match="nothing to resume"):
         read_checkpoint(tmp_path / "absent.json")
@@ -217,7 +217,7 @@ def test_a_resume_of_a_changed_machine_is_refused(folder, tmp_path, capsys):
     changed.write_text(_retuned(Path(STAND).read_text()))
     args = ["optimize", str(changed), *SEARCH, "--generations", "2", "--out", str(folder), "--resume"]
     assert main(args) == 2
-    assert "machine 'stand' as it was then (it has changed since)" in capsys.readouterr().err
+    assert "machine file of 'stand' as it was then (it has changed since)" in capsys.readouterr().err
 
 
 def _retuned(text: str) -> str:

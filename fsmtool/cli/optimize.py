@@ -41,7 +41,7 @@ def run(args) -> int:
     from fsmtool.cli.inputs import read_spec
     from fsmtool.cli.outputs import claim_in_place, default_out, manifest
     from fsmtool.optimize import GainSpace, SearchConfig
-    from fsmtool.optimize.checkpoint import spec_digest
+    from fsmtool.optimize.checkpoint import file_digest
     from fsmtool.spec import Machine
     from fsmtool.spec.scenario import Scenario
 
@@ -57,7 +57,7 @@ def run(args) -> int:
     except FsmtoolError as exc:
         raise UsageError(str(exc)) from None
     out = Path(args.out) if args.out else default_out(machine.name, "-optimize")
-    search = {"machine": machine.name, "machine_sha256": spec_digest(machine),
+    search = {"machine": machine.name, "machine_sha256": file_digest(args.file),
               "keys": [f"{k}.{p}" for k, p in space.keys], "settings": _settings(args, scenario)}
     if args.resume:
         start = _resume(out / CHECKPOINT, search, config, space)
@@ -89,11 +89,11 @@ def _check_options(args) -> None:
 
 def _settings(args, scenario) -> dict:
     """The options that decide what a cost means and which candidates are drawn: a resume repeats them."""
-    from fsmtool.optimize.checkpoint import spec_digest
+    from fsmtool.optimize.checkpoint import file_digest
 
     where = None
     if scenario is not None:
-        where = {"path": str(Path(args.scenario).resolve()), "sha256": spec_digest(scenario)}
+        where = {"path": str(Path(args.scenario).resolve()), "sha256": file_digest(args.scenario)}
     return {"method": args.method, "population": args.population, "duration": args.duration,
             "sigma": args.sigma, "gain_range": args.gain_range, "min_speed": args.min_speed,
             "seed": args.seed, "scenario": where}
@@ -145,7 +145,7 @@ def _search(args, machine, space, config, out: Path, search: dict, start) -> int
         write_json(out / CHECKPOINT, checkpoint_data(file=str(args.file), min_speed=objective.min_speed,
                                                      baseline=baseline, state=state, **search))
         write_atomic(out / "best.yaml", _best_header(machine, state) + dump_machine(
-            space.machine_at(state.best_x)))
+            space.machine_at(state.best_x), str(out)))
 
     print(f"baseline cost {baseline['cost']:.2f} (effort {baseline['effort_rate']:.2f} rad/s, "
           f"speed {baseline['mean_speed_mps']:.2f} m/s, fell {baseline['fell']})", file=sys.stderr)

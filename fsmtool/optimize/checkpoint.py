@@ -2,16 +2,14 @@
 
 A checkpoint is read back from a folder anyone may have written into, so it is untrusted input: at most
 MAX_CHECKPOINT_BYTES of a regular file, JSON without NaN or Infinity, every key and type checked by the
-schema (a finding names the key), and a resume is refused unless it is the same search.
+schema (a finding names the key), and a resume is refused unless it is the same search: the same
+machine and scenario files (by digest) and the same options.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
-import os
-import stat
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, MachineError, UsageError
@@ -29,10 +27,14 @@ FLAGS = {"method": "--method", "population": "--population", "duration": "--dura
          "scenario": "--scenario"}
 
 
-def spec_digest(spec) -> str:
-    """A digest of what a machine or scenario says (not where it says it: comments and layout aside)."""
-    blank = dataclasses.replace(spec, source=SourceMap()) if hasattr(spec, "source") else spec
-    return hashlib.sha256(repr(blank).encode()).hexdigest()
+def file_digest(path: str | Path) -> str:
+    """The SHA-256 of a machine or scenario file: a resume needs the very file the search began with."""
+    from fsmtool.load.reading import read_limited
+
+    data, problem = read_limited(path)
+    if problem is not None:
+        raise FsmtoolError(f"'{path}' {problem.message}")
+    return hashlib.sha256(data).hexdigest()
 
 
 def checkpoint_data(*, machine: str, machine_sha256: str, file: str, keys: list[str], settings: dict,
@@ -45,23 +47,17 @@ def checkpoint_data(*, machine: str, machine_sha256: str, file: str, keys: list[
 def read_checkpoint(path: Path) -> dict:
     """The checked contents of checkpoint ``path``; UsageError when absent, FsmtoolError when unreadable,
     MachineError (every finding, each naming its key) when it breaks the schema."""
+    from fsmtool.load.reading import read_limited
+
     path = Path(path)
-    try:
-        info = os.stat(path)
-    except FileNotFoundError:
-        raise UsageError(f"nothing to resume: '{path}' does not exist") from None
-    except OSError as exc:
-        raise FsmtoolError(f"cannot read checkpoint '{path}': {exc.strerror or exc}") from None
-    if not stat.S_ISREG(info.st_mode):
-        raise FsmtoolError(f"checkpoint '{path}' is not a regular file")
-    try:
-        with open(path, "rb") as handle:
-            data = handle.read(MAX_CHECKPOINT_BYTES + 1)
-    except OSError as exc:
-        raise FsmtoolError(f"cannot read checkpoint '{path}': {exc.strerror or exc}") from None
-    if len(data) > MAX_CHECKPOINT_BYTES:
+    data, problem = read_limited(path, MAX_CHECKPOINT_BYTES)
+    if problem is not None and problem.reason == "missing":
+        raise UsageError(f"nothing to resume: '{path}' {problem.message}")
+    if problem is not None and problem.reason == "too-large":
         raise FsmtoolError(f"checkpoint '{path}' is larger than {MAX_CHECKPOINT_BYTES} bytes: not one "
                            "fsmtool writes")
+    if problem is not None:
+        raise FsmtoolError(f"checkpoint '{path}' {problem.message}")
     try:
         raw = json.loads(data.decode("utf-8"), parse_constant=_no_constant)
     except (UnicodeDecodeError, ValueError, RecursionError) as exc:
@@ -85,7 +81,7 @@ def mismatches(saved: dict, *, machine: str, machine_sha256: str, keys: list[str
     if saved["machine"] != machine:
         out.append(f"machine '{saved['machine']}' (this run: '{machine}')")
     elif saved["machine_sha256"] != machine_sha256:
-        out.append(f"machine '{machine}' as it was then (it has changed since)")
+        out.append(f"machine file of '{machine}' as it was then (it has changed since)")
     if saved["keys"] != keys:
         out.append(f"gains {', '.join(saved['keys'])} (this machine: {', '.join(keys)})")
     for name, flag in FLAGS.items():

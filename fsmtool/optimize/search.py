@@ -176,6 +176,14 @@ def restore(space: GainSpace, config: SearchConfig, state: SearchState):
 
 def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
     """A CMA-ES optimiser in the state ``state`` left it: built from the seed, its generations replayed."""
+    told = state.cma.get("costs", [])
+    if len(told) != state.generation:
+        raise FsmtoolError(f"search state 'cma.costs' has {len(told)} generations, its 'generation' "
+                           f"is {state.generation}")
+    for index, costs in enumerate(told):  # checked before cma is imported (seconds: scipy, matplotlib)
+        if len(costs) != config.population:
+            raise FsmtoolError(f"search state 'cma.costs[{index}]' has {len(costs)} costs, the "
+                               f"population is {config.population}")
     import cma
 
     # Its own random generator (not numpy's global one, which anything may draw from): the same seed
@@ -184,16 +192,8 @@ def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
     options = {"popsize": config.population, "seed": float("nan"), "verbose": -9,
                "bounds": [-space.bound, space.bound], "randn": lambda lam, n: normal((lam, n))}
     es = cma.CMAEvolutionStrategy(np.zeros(space.dimension), config.sigma, options)
-    told = state.cma.get("costs", [])
-    if len(told) != state.generation:
-        raise FsmtoolError(f"search state 'cma.costs' has {len(told)} generations, its 'generation' "
-                           f"is {state.generation}")
-    for index, costs in enumerate(told):
-        points = es.ask()
-        if len(costs) != len(points):
-            raise FsmtoolError(f"search state 'cma.costs[{index}]' has {len(costs)} costs, the "
-                               f"population is {len(points)}")
-        es.tell(points, [float(c) for c in costs])
+    for costs in told:
+        es.tell(es.ask(), [float(c) for c in costs])
     if told and ([float(v) for v in es.mean] != state.cma.get("mean") or float(es.sigma) != state.sigma):
         raise FsmtoolError("search state 'cma' does not replay to its saved mean and step size: "
                            f"it was edited, or written by another version of cma (this is {cma.__version__})")
