@@ -167,7 +167,8 @@ def _state(raw: dict, balance: Balance, scale: float) -> State:
 
 
 def _gains(raw: dict | None) -> dict[str, Gains]:
-    return {key: Gains(float(g["kp"]), float(g["kd"])) for key, g in (raw or {}).items()}
+    # only the schema's keys: an unknown key (a finding already) is ignored by the build, whatever it holds
+    return {key: Gains(float(g["kp"]), float(g["kd"])) for key, g in (raw or {}).items() if key in GAIN_KEYS}
 
 
 def _balance(raw: dict, inherited: Balance, scale: float) -> Balance:
