@@ -8,10 +8,11 @@ import pytest
 mujoco = pytest.importorskip("mujoco")
 pytest.importorskip("casadi")
 
-from fsmtool.check.feasibility.dynamics import BOTH  # noqa: E402
-from fsmtool.body.locate import model_file  # noqa: E402
-from fsmtool.check.feasibility.engine import engine_for  # noqa: E402
 from tests_binding import biped2d_at  # noqa: E402
+
+from fsmtool.body.locate import model_file  # noqa: E402
+from fsmtool.check.feasibility.dynamics import BOTH  # noqa: E402
+from fsmtool.check.feasibility.engine import engine_for  # noqa: E402
 from fsmtool.errors import ModelError  # noqa: E402
 
 RNG_SEED = 7

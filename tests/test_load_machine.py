@@ -110,17 +110,22 @@ def _without_source(machine):
 
 
 # Shipped machine files (composites in the same folder have their own tests).
-SHIPPED = [p for p in sorted((CORPUS.parent.parent / "machines").glob("*.yaml"))
+SHIPPED = [p for p in sorted((CORPUS.parent.parent / "machines").rglob("*.yaml"))
            if kind_of(read_yaml(p)[0]) == "machine"]
 
 
 @pytest.mark.parametrize("path", sorted((CORPUS / "valid").glob("*.yaml")) + SHIPPED, ids=lambda p: p.stem)
 def test_dump_load_round_trip(path, tmp_path):
+    from fsmtool.body.locate import model_file
+
     first = load_machine(path)
     text = dump_machine(first)
-    second = load_machine(_write(tmp_path, text))
-    assert _without_source(second) == _without_source(first)
-    assert dump_machine(second) == text
+    second = load_machine(_write(tmp_path, dump_machine(first, str(tmp_path))))
+    # written elsewhere, a bound model's MJCF path is rewritten to point at the same file
+    assert model_file(second.model).resolve() == model_file(first.model).resolve()
+    same_model = dataclasses.replace(second, model=first.model)
+    assert _without_source(same_model) == _without_source(first)
+    assert dump_machine(second, str(path.parent)) == text
 
 
 def test_dump_quotes_names_that_look_like_other_things(tmp_path):

@@ -22,7 +22,7 @@ MACHINES = Path(__file__).resolve().parent.parent / "machines"
 def _machine_files() -> list[Path]:
     """Every machines/*.yaml whose kind is a machine (absent kind), composites and scenarios aside."""
     files = []
-    for path in sorted(MACHINES.glob("*.yaml")):
+    for path in sorted(MACHINES.rglob("*.yaml")):
         data, _, _ = read_yaml(path)
         if isinstance(data, dict) and "kind" not in data:
             files.append(path)
@@ -48,7 +48,8 @@ def test_the_four_shipped_gaits_are_there():
 @pytest.mark.parametrize("path", MACHINE_FILES, ids=lambda p: p.name)
 def test_machine_file_loads_compiles_to_finite_phases_and_round_trips(path):
     text = path.read_text()
-    assert text.startswith("# yaml-language-server: $schema=../schemas/machine.schema.json")
+    up = "../" * len(path.relative_to(MACHINES).parts)
+    assert text.startswith(f"# yaml-language-server: $schema={up}schemas/machine.schema.json")
     machine = load_machine(path)
     program = compile_program(machine)
     assert program.n_phase == len(machine.states) * (2 if machine.symmetric else 1)
@@ -63,8 +64,8 @@ def test_machine_file_loads_compiles_to_finite_phases_and_round_trips(path):
     assert not [str(f) for f in findings]
     assert again.states == machine.states
     assert dict(again.gains) == dict(machine.gains)
-    assert (again.name, again.symmetric, again.interpolation, again.balance) == (
-        machine.name, machine.symmetric, machine.interpolation, machine.balance)
+    fields = ("name", "symmetric", "interpolation", "balance", "model", "physics")
+    assert [getattr(again, f) for f in fields] == [getattr(machine, f) for f in fields]
     assert kind_of(data) == "machine"
 
 

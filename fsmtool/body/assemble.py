@@ -27,6 +27,12 @@ class Needs:
     others: tuple[str, ...]  # every other body of the biped
 
 
+def _one_line(exc: Exception, limit: int = 300) -> str:
+    """MuJoCo's message on one line, shortened: a finding never spans lines."""
+    text = " ".join(str(exc).split())
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
 def load_spec(path: str):
     """The MjSpec of an MJCF file; ModelError when it does not parse."""
     import mujoco
@@ -34,14 +40,14 @@ def load_spec(path: str):
     try:
         return mujoco.MjSpec.from_file(str(path))
     except (ValueError, RuntimeError) as exc:  # MuJoCo reports a bad MJCF as ValueError
-        raise ModelError(f"model {str(path)!r} does not load: {str(exc).strip()[:300]}") from None
+        raise ModelError(f"model {str(path)!r} does not load: {_one_line(exc)}") from None
 
 
 def compile_spec(spec, path: str):
     try:
         return spec.compile()
     except (ValueError, RuntimeError) as exc:
-        raise ModelError(f"model {str(path)!r} does not compile: {str(exc).strip()[:300]}") from None
+        raise ModelError(f"model {str(path)!r} does not compile: {_one_line(exc)}") from None
 
 
 CAMERA = "follow"  # a camera of this name follows the biped (the bundled model's); else fsmtool adds one

@@ -75,7 +75,7 @@ def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
                 "turn about the y axis")
     if ref.sign is not None and ref.sign != sign:
         return (f"{part} joint {ref.joint!r} turns about {axis.round(6).tolist()}, so its sign is {sign:+g}, "
-                f"not {ref.sign:+g} (fsmtool's angles turn about -y: a forward thigh swing is positive)")
+                f"not {ref.sign:+g} (fsmtool's hinges turn about -y; see docs/conventions.md)")
     return None
 
 

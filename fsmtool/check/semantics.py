@@ -196,8 +196,8 @@ def _joint_of(role: str, stance_side: str, swing_side: str) -> str:
 
 def _check_limits(machine: Machine) -> list[Finding]:
     """Every target within its joint's range (swing hip: relative to the torso); the torso in TORSO_RANGE."""
-    from fsmtool.body.problems import model_problems
     from fsmtool.body.limits import channel_limits
+    from fsmtool.body.problems import model_problems
 
     problems = model_problems(machine.model, machine.physics)
     if problems:

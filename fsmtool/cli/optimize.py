@@ -145,7 +145,7 @@ def _search(args, machine, space, config, out: Path, search: dict, start) -> int
         write_json(out / CHECKPOINT, checkpoint_data(file=str(args.file), min_speed=objective.min_speed,
                                                      baseline=baseline, state=state, **search))
         write_atomic(out / "best.yaml", _best_header(machine, state) + dump_machine(
-            space.machine_at(state.best_x)))
+            space.machine_at(state.best_x), str(out)))
 
     print(f"baseline cost {baseline['cost']:.2f} (effort {baseline['effort_rate']:.2f} rad/s, "
           f"speed {baseline['mean_speed_mps']:.2f} m/s, fell {baseline['fell']})", file=sys.stderr)

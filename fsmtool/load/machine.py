@@ -205,13 +205,15 @@ def _gain_lines(gains, indent: str) -> list[str]:
     return [f"{indent}{k}: {_flow({'kp': gains[k].kp, 'kd': gains[k].kd})}" for k in ordered]
 
 
-def dump_machine(machine: Machine) -> str:
-    """YAML text (radians) that loads back to a Machine equal to ``machine`` (its SourceMap aside)."""
+def dump_machine(machine: Machine, folder: str | None = None) -> str:
+    """YAML text (radians) that loads back to a Machine equal to ``machine`` (its SourceMap aside).
+
+    ``folder``: where the text will be written, so that a bound model's MJCF path still points at it."""
     lines = [
         "version: " + _scalar(machine.version),
         "name: " + _scalar(machine.name),
         "description: " + _scalar(machine.description),
-        *dump_lines(machine.model, machine.physics),
+        *dump_lines(machine.model, machine.physics, folder),
         "units: radians",
         "symmetric: " + _scalar(machine.symmetric),
         "interpolation: " + machine.interpolation.value,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 from fsmtool.spec.model import (
@@ -38,7 +39,9 @@ def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
     root = tuple(_joint(raw["root"][part], scale, part != "pitch") for part in ROOT_PARTS)
     legs = tuple(LegRef(*(_joint(raw["legs"][side][part], scale, False) for part in LEG_PARTS),
                         foot=raw["legs"][side].get("foot")) for side in SIDE_NAMES)
-    base = str(Path(source.path).parent) if source is not None and source.path else "."
+    # a package's file does not depend on where the machine file is
+    base = str(Path(source.path).parent) if source is not None and source.path and not raw.get("package") \
+        else "."
     return ModelBinding(mjcf=raw["mjcf"], root=root, legs=legs, package=raw.get("package"), base=base,
                         name=raw.get("name"))
 
@@ -60,14 +63,17 @@ def _joint_data(ref: JointRef):
     return out
 
 
-def model_data(model: ModelRef):
-    """The `model` value of a machine file (radians) for a model reference."""
+def model_data(model: ModelRef, folder: str | None = None):
+    """The `model` value of a machine file (radians) for a model reference; a binding's MJCF path is
+    rewritten relative to ``folder``, where the file will be written (default: where it was read)."""
     if isinstance(model, str):
         return model
     out: dict = {}
     if model.name:
         out["name"] = model.name
     out["mjcf"] = model.mjcf
+    if folder is not None and not model.package:
+        out["mjcf"] = Path(os.path.relpath(Path(model.base) / model.mjcf, folder)).as_posix()
     if model.package:
         out["package"] = model.package
     out["root"] = {part: _joint_data(ref) for part, ref in zip(ROOT_PARTS, model.root, strict=True)}
@@ -80,9 +86,9 @@ def model_data(model: ModelRef):
     return out
 
 
-def dump_lines(model: ModelRef, physics: Physics) -> list[str]:
+def dump_lines(model: ModelRef, physics: Physics, folder: str | None = None) -> list[str]:
     """YAML lines (flow style, JSON-compatible) of the `model` and, when set, `physics` keys."""
-    lines = ["model: " + json.dumps(model_data(model))]
+    lines = ["model: " + json.dumps(model_data(model, folder))]
     settings = {k: v for k, v in (("timestep", physics.timestep), ("integrator", physics.integrator))
                 if v is not None}
     if settings:

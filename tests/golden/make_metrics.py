@@ -27,7 +27,8 @@ def runs():
         yield name, load_file(ROOT / "machines" / f"{name}.yaml"), None, None
     for path in sorted((ROOT / "machines" / "scenarios").glob("*.yaml")):
         machine = SCENARIOS.get(path.stem, "walk")
-        yield f"{machine}+{path.stem}", load_file(ROOT / "machines" / f"{machine}.yaml"), load_file(path), None
+        spec = load_file(ROOT / "machines" / f"{machine}.yaml")
+        yield f"{machine}+{path.stem}", spec, load_file(path), None
 
 
 def measure() -> dict:
