@@ -165,11 +165,17 @@ def test_an_oversized_or_special_checkpoint_is_refused_unread(tmp_path):
 def test_the_largest_search_fits_the_size_limit():
     """MAX_GENERATIONS x MAX_POPULATION costs of the longest float text, as the CLI indents them."""
     cost = 1.2345678901234567e+100
-    generation = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_GENERATIONS * L.MAX_POPULATION,
-                  "best_cost": cost, "generation_best": cost, "generation_median": cost, "sigma": cost}
-    state = {"cma": {"costs": [[cost] * L.MAX_POPULATION] * L.MAX_GENERATIONS, "mean": [cost] * 200},
-             "history": [generation] * L.MAX_GENERATIONS, "best_x": [cost] * 200}
-    assert len(json.dumps(state, indent=2)) < 0.6 * MAX_CHECKPOINT_BYTES
+
+    def size(generations: int) -> int:
+        entry = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_GENERATIONS * L.MAX_POPULATION,
+                 "best_cost": cost, "generation_best": cost, "generation_median": cost, "sigma": cost}
+        state = {"cma": {"costs": [[cost] * L.MAX_POPULATION] * generations, "mean": [cost] * 200},
+                 "history": [entry] * generations, "best_x": [cost] * 200}
+        return len(json.dumps({"state": state}, indent=2))
+
+    # the text grows by the same amount each generation: measure ten, extrapolate to the limit
+    largest = size(10) + (size(20) - size(10)) * (L.MAX_GENERATIONS - 10) // 10
+    assert largest < 10e6 < MAX_CHECKPOINT_BYTES
 
 
 def test_the_schema_bounds_the_settings_by_the_limits_module():

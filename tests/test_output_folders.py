@@ -189,7 +189,7 @@ MOUNTED = """mount -t tmpfs -o {options} tmpfs "$1" && shift && exec "$@" """
 @pytest.mark.physics
 @pytest.mark.skipif(not _unshare_works(), reason="needs unprivileged user and mount namespaces")
 @pytest.mark.parametrize(("options", "args", "code", "message"), [
-    ("size=64k", [], 1, "No space left on device"),  # the plots do not fit
+    ("size=4k", ["--no-report"], 1, "No space left on device"),  # one page: the manifest does not fit
     ("ro", ["--no-report"], 2, "Read-only file system"),
 ])
 def test_a_real_full_or_read_only_file_system(tmp_path, options, args, code, message):

@@ -18,7 +18,7 @@ from fsmtool.spec.source import SourceMap
 
 CHECKPOINT = "checkpoint.json"
 # The largest checkpoint a search within the limits writes (MAX_GENERATIONS x MAX_POPULATION costs of 23
-# characters, indented, plus the history) is under 9 MB; tests/test_checkpoint.py builds it.
+# characters, indented, plus the history) is under 10 MB; tests/test_checkpoint.py builds it.
 MAX_CHECKPOINT_BYTES = 16 * 2**20  # [bytes]
 FORMAT = {"kind": "checkpoint", "version": 1}
 # The option each setting comes from, as a message names it.
