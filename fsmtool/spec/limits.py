@@ -73,6 +73,20 @@ MAX_TERRAIN_X = 1000.0  # [m] farther than the biped walks in an hour at 0.25 m/
 MAX_STEP_HEIGHT = 1.0  # [m] a step up or down of the biped's leg length
 MAX_SLOPE_DEG = 30.0  # [deg] steeper than any walkable ramp
 
+# -- command-line options (fsmtool/cli/options.py checks them, naming the option) -----------------------
+# A control period of at most 10 ms (100 Hz) keeps every state and push (>= MIN_TIME) at least one
+# control step long.
+MAX_CONTROL_DT = MIN_TIME  # [s]
+MAX_SEED = 2**32 - 1  # seeds are non-negative (numpy refuses -1); 32 bits are plenty and print short
+MAX_PLAYBACK_SPEED = 100.0  # [-] `view --speed`: beyond that the viewer shows one frame per second of walk
+# A gain search: a checkpoint keeps every generation's costs (CMA-ES replays them on resume), so these
+# also bound a checkpoint's size (fsmtool/optimize/checkpoint.py MAX_CHECKPOINT_BYTES holds the worst).
+MAX_GENERATIONS = 1000  # hours of search at any population: more is a new search from best.yaml
+MAX_POPULATION = 256  # [candidates per generation] 16 batches of the default 16
+MAX_SIGMA = 5.0  # [-] log-gain units: a step of exp(5), a factor of 150, is beyond any gain range
+MAX_GAIN_RANGE = 100.0  # [-] each gain within [k0/100, 100 k0]: wider spans kp 3 to 30 000 from kp 300
+MAX_SPEED = 10.0  # [m/s] `--min-speed`: faster than Usain Bolt's average
+
 MAX_SEGMENTS = 100  # segments of a composite's schedule
 
 # -- names -----------------------------------------------------------------------------------------------
