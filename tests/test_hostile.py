@@ -122,6 +122,11 @@ def test_case_folders_are_named_by_defect():
         assert re.fullmatch(r"[0-9]{2}-[a-z0-9-]+", case.name), case.name
 
 
+def test_every_defect_has_a_case():
+    """Issue 9 lists 14 defects; each stays fixed in at least one case."""
+    assert {int(case.name[:2]) for case in CASES} >= set(range(1, 15))
+
+
 @pytest.mark.parametrize(("case", "spec"), list(_params()))
 def test_hostile_case(case: Path, spec: dict, tmp_path: Path):
     unknown = set(spec) - KEYS
