@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsmtool.body import load_body
 from fsmtool.errors import MachineError
 from fsmtool.load import check_file, load_file
 from fsmtool.load.kinds import check_data
@@ -162,24 +163,24 @@ def test_an_unknown_push_body_is_a_model_error():
     from fsmtool.sim.world import World
 
     with pytest.raises(ModelError, match="body 'head' not in model; available: .*torso"):
-        World(Scenario(pushes=(Push(at=0, force=1, body="head"),)), "biped2d", 1.0)
+        World(Scenario(pushes=(Push(at=0, force=1, body="head"),)), load_body("biped2d"), 1.0)
 
 
 def test_friction_is_set_on_every_geom():
-    from fsmtool.sim.biped import bundled_model_path
+    from fsmtool.body import load_body
     from fsmtool.sim.world import build_model
 
-    model = build_model(Scenario(friction=0.4), bundled_model_path("biped2d"))
+    model = build_model(Scenario(friction=0.4), load_body("biped2d"))
     assert np.all(model.geom_friction[:, 0] == 0.4)
 
 
 def test_balls_wait_apart_and_behind_all_terrain():
-    from fsmtool.sim.biped import bundled_model_path
+    from fsmtool.body import load_body
     from fsmtool.sim.world import build_model
 
     scenario = Scenario(balls=tuple(Ball(at=float(i)) for i in range(20)),
                         terrain=(Terrain(TerrainKind.SLOPE, -40.0, degrees=-30),))
-    model = build_model(scenario, bundled_model_path("biped2d"))
+    model = build_model(scenario, load_body("biped2d"))
     xs = [model.body(f"ball_{i}").pos[0] for i in range(20)]
     assert max(xs) < -40.0 and min(np.diff(sorted(xs))) >= 2 * 0.1
     assert min(xs) > ground_profile(scenario)[0].x0  # on the ground, not beyond its start

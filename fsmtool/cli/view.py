@@ -120,9 +120,10 @@ def run(args) -> int:
         raise FsmtoolError(NO_DISPLAY)
     if os.environ.get("MUJOCO_GL") in ("egl", "osmesa"):
         os.environ.pop("MUJOCO_GL")  # offscreen-only backends: the viewer needs a window (glfw)
+    from fsmtool.body import body_of
     from fsmtool.report.plots import state_labels
     from fsmtool.sim.program import compile_program
-    from fsmtool.sim.simulate import model_name, natural_duration
+    from fsmtool.sim.simulate import natural_duration
     from fsmtool.sim.world import World
     from fsmtool.spec.scenario import Scenario
 
@@ -135,7 +136,7 @@ def run(args) -> int:
     print(f"{spec.name}: live in the viewer (space: pause, backspace: restart, close the window to quit)",
           file=sys.stderr)
     while True:
-        world = World(scenario, model_name(spec), duration)
+        world = World(scenario, body_of(spec), duration)
         try:
             _live(spec, world, labels, speed, duration)
         except Restart:
@@ -162,7 +163,7 @@ def _live(spec, world, labels, speed: float, duration: float) -> None:
     except Exception as exc:  # noqa: BLE001 - any window-system failure means the same to the user
         raise FsmtoolError(f"cannot open MuJoCo's viewer: {exc}") from None
     with viewer:
-        camera = mujoco.mj_name2id(world.model, mujoco.mjtObj.mjOBJ_CAMERA, "follow")
+        camera = mujoco.mj_name2id(world.model, mujoco.mjtObj.mjOBJ_CAMERA, world.camera)
         if camera >= 0:
             viewer.cam.type, viewer.cam.fixedcamid = mujoco.mjtCamera.mjCAMERA_FIXED, camera
         player = LivePlayer(viewer, world.model, data, labels, speed)

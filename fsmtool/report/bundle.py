@@ -21,10 +21,10 @@ def write_report(run, out: Path, *, video: bool = False, progress=None) -> list[
     frame_rate); ``progress(done, total)`` follows the video's frames. metrics.json is the caller's.
     """
     labels = state_labels(run.program)
-    written = [write_timeseries(out / "timeseries.npz", run.timeseries, labels)]
+    written = [write_timeseries(out / "timeseries.npz", run.timeseries, labels, run.program.channels)]
     events = run.metrics.get("perturbations")
-    plots = write_plots(run.timeseries, labels, out, ctrl_low=run.biped.ctrl_low,
-                        ctrl_high=run.biped.ctrl_high, events=events)
+    plots = write_plots(run.timeseries, labels, out, channels=run.program.channels,
+                        torque_low=run.biped.torque_low, torque_high=run.biped.torque_high, events=events)
     written += plots
     mp4 = gif = None
     if video:
@@ -36,7 +36,7 @@ def write_report(run, out: Path, *, video: bool = False, progress=None) -> list[
         states = np.asarray(world.frames)
         names = [f"{label}, stance {p.stance}" for label, p in zip(labels, run.program.phases, strict=True)]
         write_video(world.model, states, frame_labels(world.frame_times, run.timeseries, names),
-                    out / "report.mp4", out / "report.gif", progress=progress)
+                    out / "report.mp4", out / "report.gif", camera=world.camera, progress=progress)
         mp4, gif = "report.mp4", "report.gif"
         written += [out / mp4, out / gif]
     written.append(write_html(out / "report.html", run.metrics, [p.name for p in plots], mp4, gif))
