@@ -189,7 +189,7 @@ def _scalar(value) -> str:
             return ".nan"
         if math.isinf(value):
             return ".inf" if value > 0 else "-.inf"
-        return repr(value)
+        return repr(float(value))  # a float subclass (numpy's float64) would repr as 'np.float64(...)'
     if isinstance(value, int):
         return str(value)
     return json.dumps(value, ensure_ascii=False)  # a JSON string is a YAML double-quoted scalar
