@@ -182,8 +182,8 @@ def test_shipped_runs_are_bit_for_bit_what_they_were():
     golden = json.loads((ROOT / "tests" / "golden" / "metrics.json").read_text(encoding="utf-8"))
     now = json.loads(json.dumps(measure(), sort_keys=True))
     assert sorted(now) == sorted(golden)
-    for label in golden:
-        assert now[label] == golden[label], label
+    for label in golden:  # every figure recorded then is unchanged; figures added since are not compared
+        assert {k: now[label].get(k) for k in golden[label]} == golden[label], label
 
 
 def test_channel_arrays_are_the_convention(tmp_path):

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from fsmtool.errors import ModelError
+from fsmtool.findings import quote
 from fsmtool.spec.model import Physics
 
 PREFIX = "fsmtool_"  # names of everything fsmtool adds to a model
@@ -40,14 +41,14 @@ def load_spec(path: str):
     try:
         return mujoco.MjSpec.from_file(str(path))
     except (ValueError, RuntimeError) as exc:  # MuJoCo reports a bad MJCF as ValueError
-        raise ModelError(f"model {str(path)!r} does not load: {_one_line(exc)}") from None
+        raise ModelError(f"model {quote(str(path))} does not load: {_one_line(exc)}") from None
 
 
 def compile_spec(spec, path: str):
     try:
         return spec.compile()
     except (ValueError, RuntimeError) as exc:
-        raise ModelError(f"model {str(path)!r} does not compile: {_one_line(exc)}") from None
+        raise ModelError(f"model {quote(str(path))} does not compile: {_one_line(exc)}") from None
 
 
 CAMERA = "follow"  # a camera of this name follows the biped (the bundled model's); else fsmtool adds one
@@ -154,7 +155,7 @@ def add_missing(spec, model, needs: Needs, found: dict[str, int | None]) -> bool
             joint = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, name)
             body = spec.body(model.body(int(model.jnt_bodyid[joint])).name)
             if body is None:
-                raise ModelError(f"ankle joint {name!r}: its body has no name in the MJCF")
+                raise ModelError(f"ankle joint {quote(name)}: its body has no name in the MJCF")
             site = body.add_site(name=f"{PREFIX}ankle_{name}", pos=list(model.jnt_pos[joint]),
                                  size=[0.01, 0, 0])
             spec.add_sensor(name=f"{PREFIX}ankle_{name}", type=sens.mjSENS_FRAMEPOS, objtype=obj.mjOBJ_SITE,

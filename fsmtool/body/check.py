@@ -10,6 +10,7 @@ import difflib
 
 import numpy as np
 
+from fsmtool.findings import quote
 from fsmtool.spec.model import LEG_PARTS, ROOT_PARTS, SIDE_NAMES, JointRef, ModelBinding
 
 _SLIDE, _HINGE = 2, 3  # mjtJoint values
@@ -58,23 +59,24 @@ def axis_sign(axis: np.ndarray) -> float | None:
 
 
 def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
-    kind = int(model.jnt_type[joint])
+    kind, name = int(model.jnt_type[joint]), quote(ref.joint)
     axis = world_axis(model, joint)
+    along = axis.round(6).tolist()
     if part in ROOT_AXES:
         if kind != _SLIDE:
-            return f"root {part} joint {ref.joint!r} must be a slide; it is a {_kind(kind)}"
+            return f"root {part} joint {name} must be a slide; it is a {_kind(kind)}"
         if not np.allclose(axis, ROOT_AXES[part], atol=1e-6):
-            return (f"root {part} joint {ref.joint!r} slides along {axis.round(6).tolist()}; fsmtool needs "
+            return (f"root {part} joint {name} slides along {along}; fsmtool needs "
                     f"{ROOT_AXES[part].tolist()} (forward is +x, up is +z)")
         return None
     if kind != _HINGE:
-        return f"{part} joint {ref.joint!r} must be a hinge; it is a {_kind(kind)}"
+        return f"{part} joint {name} must be a hinge; it is a {_kind(kind)}"
     sign = axis_sign(axis)
     if sign is None:
-        return (f"{part} joint {ref.joint!r} turns about {axis.round(6).tolist()}; a planar biped's hinges "
+        return (f"{part} joint {name} turns about {along}; a planar biped's hinges "
                 "turn about the y axis")
     if ref.sign is not None and ref.sign != sign:
-        return (f"{part} joint {ref.joint!r} turns about {axis.round(6).tolist()}, so its sign is {sign:+g}, "
+        return (f"{part} joint {name} turns about {along}, so its sign is {sign:+g}, "
                 f"not {ref.sign:+g} (fsmtool's hinges turn about -y; see docs/conventions.md)")
     return None
 
@@ -96,10 +98,10 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
         where = pointer + "/joint"  # a joint given as a plain name is located at the name itself
         jid = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, ref.joint)
         if jid < 0:
-            out.append((where, f"joint {ref.joint!r} not in model; {closest(ref.joint, joints)}"))
+            out.append((where, f"joint {quote(ref.joint)} not in model; {closest(ref.joint, joints)}"))
             continue
         if ref.joint in seen:
-            out.append((where, f"joint {ref.joint!r} is bound twice ({seen[ref.joint]} and {pointer})"))
+            out.append((where, f"joint {quote(ref.joint)} is bound twice ({seen[ref.joint]} and {pointer})"))
             continue
         seen[ref.joint] = pointer
         problem = _joint_problem(model, jid, part, ref)
@@ -110,7 +112,7 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
     bodies = names_of(model, obj.mjOBJ_BODY, model.nbody)
     for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
         if leg.foot is not None and mujoco.mj_name2id(model, obj.mjOBJ_BODY, leg.foot) < 0:
-            message = f"body {leg.foot!r} not in model; {closest(leg.foot, bodies)}"
+            message = f"body {quote(leg.foot)} not in model; {closest(leg.foot, bodies)}"
             out.append((f"/model/legs/{side}/foot", message))
     return out
 
@@ -126,9 +128,9 @@ def actuator_problem(model, joint: int, name: str) -> str | None:
     """None when exactly one torque motor drives ``joint``; else what is wrong."""
     import mujoco
 
-    found = leg_actuators(model, joint)
+    found, name = leg_actuators(model, joint), quote(name)
     if len(found) != 1:
-        return (f"joint {name!r} has {len(found)} actuators; fsmtool drives each leg joint with exactly one "
+        return (f"joint {name} has {len(found)} actuators; fsmtool drives each leg joint with exactly one "
                 "motor")
     a = found[0]
     label = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_ACTUATOR, a) or f"#{a}"
@@ -136,8 +138,8 @@ def actuator_problem(model, joint: int, name: str) -> str | None:
         int(model.actuator_biastype[a]) == int(mujoco.mjtBias.mjBIAS_NONE) and \
         int(model.actuator_dyntype[a]) == int(mujoco.mjtDyn.mjDYN_NONE)
     if not direct:
-        return (f"actuator {label!r} of joint {name!r} is not a torque motor (a position or velocity servo, "
+        return (f"actuator {label!r} of joint {name} is not a torque motor (a position or velocity servo, "
                 "or one with dynamics); fsmtool computes torques itself: use <motor>")
     if model.actuator_gear[a, 0] * model.actuator_gainprm[a, 0] == 0:
-        return f"actuator {label!r} of joint {name!r} has zero gain or gear"
+        return f"actuator {label!r} of joint {name} has zero gain or gear"
     return None

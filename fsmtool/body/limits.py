@@ -14,6 +14,7 @@ from pathlib import Path
 from fsmtool.body.channels import LEG_CHANNELS
 from fsmtool.body.locate import bundled_path
 from fsmtool.errors import ModelError
+from fsmtool.findings import quote
 from fsmtool.spec.model import ModelRef, Physics
 
 
@@ -27,7 +28,7 @@ def xml_joint_limits(path: Path) -> dict[str, tuple[float, float]]:
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as exc:
-        raise ModelError(f"model file {str(path)!r} is not valid XML: {exc}") from None
+        raise ModelError(f"model file {quote(str(path))} is not valid XML: {exc}") from None
     compiler = root.find("compiler")
     degrees = (compiler.get("angle", "degree") if compiler is not None else "degree") == "degree"
     limits: dict[str, tuple[float, float]] = {}

@@ -46,6 +46,7 @@ MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot
 MIN_TIMESTEP = 0.0001  # [s] 0.1 ms: finer buys nothing for a biped and costs 5x the bundled model's time
 MAX_TIMESTEP = 0.01  # [s] 10 ms: coarser and contacts and PD servos go unstable
 MAX_JOINT_OFFSET = 6.3  # [rad] a joint's zero-pose offset: just over a full turn (2 pi)
+MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's walker is 2 kB; meshes are apart)
 
 # -- scenarios -------------------------------------------------------------------------------------------
 # A push: 10 kN is more than ten times the biped's weight (88 kg); more is a launch, not a push.
