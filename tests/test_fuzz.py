@@ -18,11 +18,13 @@ import yaml
 from fsmtool.errors import FsmtoolError
 from fsmtool.findings import Severity
 from fsmtool.load import check_file, parse_yaml
+from fsmtool.spec import limits as L
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED = sorted(p for p in (ROOT / "machines").rglob("*.yaml"))
 MUTANTS = int(os.environ.get("FSMTOOL_FUZZ", "300"))  # mutants validated
 SIMULATIONS = 100 if "FSMTOOL_FUZZ" in os.environ else 4  # validated mutants simulated at most
+FEASIBILITY = 20 if "FSMTOOL_FUZZ" in os.environ else 2  # of those machines, feasibility-checked at most
 SEED = 20261216
 CHECK_SECONDS = 5  # a mutant's validation may take at most this (a hang fails the mutant)
 SIM_DURATION = 2.0  # [s] simulated time of each simulated mutant
@@ -30,6 +32,10 @@ SIM_SECONDS = 60  # wall-clock limit of one such simulation
 
 EXTREME_NUMBERS = (0, -1, 1e308, -1e308, 1e-300, -1e-300, math.inf, -math.inf, math.nan, 10**30, 2**63,
                    -(10**18), 0.5, 3600.0001, 10001)
+# Numbers at the bounds themselves (fsmtool/spec/limits.py): valid, so they reach the checks and the run.
+BOUNDARY_NUMBERS = (L.MIN_TIME, L.MAX_DURATION, L.MAX_KP, L.MAX_KD, L.MAX_PUSH_FORCE, -L.MAX_PUSH_FORCE,
+                    L.MAX_ANGLE, -L.MAX_ANGLE, L.MAX_BALANCE, L.MIN_GAIN_SCALE, L.MAX_GAIN_SCALE, 0.0, 1e-300,
+                    L.MIN_FRICTION, L.MAX_START_NOISE, L.MAX_BALL_MASS, L.MAX_BALL_SPEED)
 HOSTILE_STRINGS = ("", "a\nb", "x\x00y", "\u202eevil", "ünïcødé ✓", "a" * 500, "../../escaped",
                    "/tmp/x/victim", "machine.yaml:1:1: error: forged", "\r\n\x1b[2K", "..", " ")
 HOSTILE_PATHS = ("../../../../../../../../../../etc/passwd", "/dev/zero", ".", "missing.yaml",
@@ -88,6 +94,8 @@ def _mutate_value(rng: random.Random, value, key):
     if isinstance(value, bool):
         return rng.choice([not value, "yes", 1, None])
     if isinstance(value, (int, float)):
+        if rng.random() < 0.5:
+            return rng.choice(BOUNDARY_NUMBERS)
         return rng.choice(EXTREME_NUMBERS + (str(value), [value], {"v": value}, None, True))
     if isinstance(value, str):
         return rng.choice(HOSTILE_STRINGS + (value * 2, value.upper(), value[:-1], 1, None, [value]))
@@ -135,7 +143,10 @@ def _data_mutant(rng: random.Random, data) -> str:
         key = path[-1] if path else None
         new = _deep(value, rng.choice((70, 200))) if rng.random() < 0.03 else _mutate_value(rng, value, key)
         data = _replace(data, path, new)
-    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=10**6)
+    try:
+        return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=10**6)
+    except RecursionError:  # PyYAML's writer recurses per level; JSON (a YAML subset) goes deeper
+        return json.dumps(data, ensure_ascii=False)
 
 
 # -- text-level mutations ------------------------------------------------------------------------------
@@ -250,6 +261,8 @@ def run_fuzz(tmp: Path, count: int, simulate_at_most: int, on_valid=None) -> dic
             figures[kind] = figures.get(kind, 0) + 1
             if on_valid is not None and figures["simulated"] < simulate_at_most:
                 figures["simulated"] += 1
+                kind = f"simulated {type(spec).__name__.lower()}s"
+                figures[kind] = figures.get(kind, 0) + 1
                 problem = on_valid(spec)
                 if problem:
                     failures.append(f"mutant {index} ({origin.name}): {problem}")
@@ -271,8 +284,21 @@ def test_fuzz_validation(tmp_path):
     assert figures["mutants"] == MUTANTS and figures["validated"] > 0
 
 
+_FEASIBILITY_RUNS: list = []
+
+
+def _feasibility(spec) -> None:
+    """validate's feasibility check of a machine or composite (a crash there is a traceback of validate)."""
+    from fsmtool.cli.validate import FEASIBILITY as CHECKERS
+
+    checker = CHECKERS.get(type(spec).__name__)
+    if checker is not None and len(_FEASIBILITY_RUNS) < FEASIBILITY:
+        _FEASIBILITY_RUNS.append(type(spec).__name__)
+        checker(spec)
+
+
 def _simulate_spec(spec) -> str | None:
-    """Why the simulation of a validated spec is not fine, or None."""
+    """Why the feasibility check or the simulation of a validated spec is not fine, or None."""
     from fsmtool.sim.simulate import simulate
     from fsmtool.spec.machine import Machine
     from fsmtool.spec.scenario import Scenario
@@ -280,6 +306,7 @@ def _simulate_spec(spec) -> str | None:
     previous = signal.signal(signal.SIGALRM, _alarm)
     signal.setitimer(signal.ITIMER_REAL, SIM_SECONDS)
     try:
+        _feasibility(spec)
         if isinstance(spec, Scenario):
             from fsmtool.load import load_file
 
@@ -291,11 +318,11 @@ def _simulate_spec(spec) -> str | None:
             assert run.metrics["kind"] == kind
         json.dumps(run.metrics, allow_nan=False)  # finite figures: a blow-up is a fall, not a nan
     except Hang:
-        return f"simulation hung over {SIM_SECONDS} s"
+        return f"feasibility or simulation hung over {SIM_SECONDS} s"
     except FsmtoolError:
         return None
     except Exception as exc:  # noqa: BLE001
-        return f"simulation raised {type(exc).__name__}: {exc}"
+        return f"feasibility or simulation raised {type(exc).__name__}: {exc}"
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, previous)
@@ -306,4 +333,5 @@ def _simulate_spec(spec) -> str | None:
 def test_fuzz_simulation(tmp_path):
     """Validated mutants run (SIM_DURATION each): no exception but FsmtoolError, finite metrics."""
     figures = run_fuzz(tmp_path, MUTANTS, SIMULATIONS, on_valid=_simulate_spec)
+    print(f"fuzz: feasibility checks of {len(_FEASIBILITY_RUNS)} specs")
     assert figures["simulated"] == min(SIMULATIONS, figures["validated"])

@@ -65,6 +65,8 @@ def _too_large(size: int | None, limit: int) -> Unreadable:
 
 def examine(path) -> Unreadable | None:
     """Why ``path`` is not a readable regular file within MAX_BYTES, or None when it looks like one."""
+    if "\x00" in os.fspath(path):  # no file has such a name; os.stat would raise ValueError
+        return Unreadable("missing", "does not exist (a path cannot hold a NUL character)")
     try:
         st = os.stat(path)
     except OSError as exc:
@@ -81,7 +83,7 @@ def identity(path) -> tuple:
     """What makes two paths the same file (device and inode), or the path itself when it cannot be stat'ed."""
     try:
         st = os.stat(path)
-    except OSError:
+    except (OSError, ValueError):  # ValueError: a NUL in the path
         return ("path", os.fspath(path))
     return ("inode", st.st_dev, st.st_ino)
 
