@@ -63,8 +63,8 @@ def _too_large(size: int | None, limit: int) -> Unreadable:
                                    "kilobytes)")
 
 
-def examine(path) -> Unreadable | None:
-    """Why ``path`` is not a readable regular file within MAX_BYTES, or None when it looks like one."""
+def examine(path, limit: int = MAX_BYTES) -> Unreadable | None:
+    """Why ``path`` is not a readable regular file within ``limit`` bytes, or None when it looks like one."""
     if "\x00" in os.fspath(path):  # no file has such a name; os.stat would raise ValueError
         return Unreadable("missing", "does not exist (a path cannot hold a NUL character)")
     try:
@@ -74,8 +74,8 @@ def examine(path) -> Unreadable | None:
     kind = kind_of_mode(st.st_mode)
     if kind is not None:
         return Unreadable("not-a-file", f"is {kind}, not a file")
-    if st.st_size > MAX_BYTES:
-        return _too_large(st.st_size, MAX_BYTES)
+    if st.st_size > limit:
+        return _too_large(st.st_size, limit)
     return None
 
 
@@ -94,7 +94,7 @@ def read_limited(path, limit: int = MAX_BYTES) -> tuple[bytes | None, Unreadable
     The path is stat'ed before it is opened (a device is never opened), and the open file is checked
     again, so a file swapped for a FIFO or device in between is refused too.
     """
-    problem = examine(path)
+    problem = examine(path, limit)
     if problem is not None:
         return None, problem
     try:
