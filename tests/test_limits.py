@@ -5,6 +5,7 @@ from __future__ import annotations
 import fnmatch
 import json
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -139,7 +140,8 @@ def test_names_are_the_safe_pattern(name):
     ("wälk", False),
 ])
 def test_safe_name(name, good):
-    assert L.is_safe_name(name) is good
+    # searched as jsonschema does (re.search), where a bare $ would also match before a final newline
+    assert (re.search(L.NAME_PATTERN, name) is not None) is good
 
 
 def test_finite_within():

@@ -8,7 +8,6 @@ numbers. Each bound says why it is where it is; values are SI unless the name sa
 from __future__ import annotations
 
 import math
-import re
 
 # -- time ------------------------------------------------------------------------------------------------
 # Longest run: an hour of simulated time is far beyond any gait experiment and keeps a run finite
@@ -95,13 +94,7 @@ MAX_SEGMENTS = 100  # segments of a composite's schedule
 # runs/<name>, so no separator, no leading dot, no "..", no space or control character, 1-64 characters.
 # (?!\n) before $: Python's $ (jsonschema searches with re) also matches before a final newline.
 NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}(?!\n)$"
-_NAME = re.compile(NAME_PATTERN)
 MAX_NAME_LENGTH = 64  # [characters] of a state's name (and `next`, `initial`): messages quote it
-
-
-def is_safe_name(name: object) -> bool:
-    """Whether ``name`` matches NAME_PATTERN (a name that can name a folder and nothing else)."""
-    return isinstance(name, str) and _NAME.fullmatch(name) is not None
 
 
 def finite_within(value: object, low: float, high: float) -> bool:
