@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from fsmtool.errors import MachineError
-from fsmtool.findings import Finding, Location, Severity, error
+from fsmtool.findings import Finding, Location, Severity, error, quote
 from fsmtool.load.composite import check_composite_data
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.scenario import check_scenario_data
@@ -33,8 +33,8 @@ def check_data(data, source) -> tuple[object | None, list[Finding]]:
         hint = suggest(kind, KINDS) if isinstance(kind, str) else ""
         location = Location(source.path or "<data>", pos.line if pos else None, pos.column if pos else None,
                             "/kind")
-        return None, [error(f"unknown kind {kind!r}; known kinds: {', '.join(KINDS)}{hint}", "schema.enum",
-                            location)]
+        return None, [error(f"unknown kind {quote(kind)}; known kinds: {', '.join(KINDS)}{hint}",
+                            "schema.enum", location)]
     return checker(data, source)
 
 
