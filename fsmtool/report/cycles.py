@@ -1,0 +1,211 @@
+"""The gait figures of a report: every joint over the normalised gait cycle against human walking, and a
+zoom on the last seconds of a long run. Also the report's gait section (its HTML fragment)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from fsmtool.analysis.gait import PERCENT, SIDE_NAMES, GaitAnalysis, SegmentGait, analyse
+from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, normative
+from fsmtool.analysis.series import run_series
+from fsmtool.body.channels import LEG_KINDS
+from fsmtool.report.files import atomic
+from fsmtool.spec.limits import MAX_SEGMENTS
+
+DPI = 100
+SIDE_COLOURS = ("tab:blue", "tab:red")  # left, right
+LONG_RUN = 10.0  # [s] runs longer than this also get the zoom on their last seconds
+ZOOM_WINDOW = 3.0  # [s] the zoom's span: four or five strides of a walk
+ZOOM = "joints-last.png"
+# the cycle figure of a machine, and of each segment of a composite (1-based, as the report counts them)
+CYCLE_FILES = ("cycles.png", *(f"cycles-{k}.png" for k in range(1, MAX_SEGMENTS + 1)))
+GAIT_FILES = (ZOOM, *CYCLE_FILES)
+
+
+def _save(fig, path: Path) -> Path:
+    with atomic(path) as tmp:
+        fig.savefig(tmp, dpi=DPI, format="png")
+    return path
+
+
+def draw_human(ax, kind: str) -> None:
+    """The human mean (dashed) and its +-1 SD band (grey), behind whatever is drawn next."""
+    mean, sd = human_band(kind, PERCENT)
+    ax.fill_between(PERCENT, mean - sd, mean + sd, color="0.8", lw=0, zorder=0, label="human +-1 SD")
+    ax.plot(PERCENT, mean, color="0.45", lw=1, ls="--", zorder=1, label="human mean")
+    ax.axvline(normative()["toe_off_percent"], color="0.55", lw=0.8, ls=":", zorder=1)
+
+
+def _cycles(ax, values: np.ndarray, mask: np.ndarray, colour: str, label: str) -> None:
+    """Every cycle thin, their mean thick with a +-1 SD band."""
+    from matplotlib.collections import LineCollection
+
+    part = values[mask]
+    if part.shape[0] == 0:
+        return
+    lines = np.stack([np.broadcast_to(PERCENT, part.shape), part], axis=-1)
+    ax.add_collection(LineCollection(lines, colors=colour, linewidths=0.4, alpha=0.25, zorder=2))
+    mean, sd = part.mean(axis=0), part.std(axis=0)
+    ax.fill_between(PERCENT, mean - sd, mean + sd, color=colour, alpha=0.2, lw=0, zorder=3)
+    ax.plot(PERCENT, mean, color=colour, lw=2, zorder=4, label=f"{label} mean +-1 SD ({part.shape[0]})")
+
+
+def _toe_offs(ax, gait: SegmentGait) -> None:
+    """A line at each leg's mean toe-off: stance before it, swing after."""
+    for s, colour in enumerate(SIDE_COLOURS):
+        shares = [c.stance_share for c in gait.cycles if c.side == s]
+        if shares:
+            ax.axvline(100.0 * float(np.mean(shares)), color=colour, lw=1, ls="--", zorder=5)
+
+
+def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Path:
+    """Hip, knee and ankle angles (clinical convention, against the human bands) and torques over 0..100 %
+    of the gait cycle, left and right legs in their colours."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(11, 9))
+    axes = fig.subplots(3, 2, sharex=True)
+    human = figures.get("human") or {}
+    for k, kind in enumerate(LEG_KINDS):
+        ang, tq = axes[k]
+        draw_human(ang, kind)
+        for s, colour in enumerate(SIDE_COLOURS):
+            mask = gait.side(s)
+            _cycles(ang, clinical(kind, gait.angle[:, :, k]), mask, colour, SIDE_NAMES[s])
+            _cycles(tq, gait.torque[:, :, k], mask, colour, SIDE_NAMES[s])
+        for ax in (ang, tq):
+            _toe_offs(ax, gait)
+            ax.set_xlim(0, 100)
+        sim = human.get(kind)
+        note = f": r {sim['r']:.2f}, RMS {sim['rms_deg']:.0f} deg" if sim else ""
+        ang.set_title(f"{CLINICAL_NAME[kind]}{note}", fontsize="medium")
+        ang.set_ylabel(f"{CLINICAL_NAME[kind]}\n[deg]")
+        tq.set_ylabel(f"{kind} torque [N m]")
+        tq.autoscale_view()
+    axes[0][0].legend(loc="upper right", fontsize="x-small")
+    axes[0][1].set_title("joint torque (fsmtool's signs)", fontsize="medium")
+    for ax in axes[-1]:
+        ax.set_xlabel("% of the gait cycle (touch-down to touch-down of the same foot)")
+    fig.suptitle(f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted grey the "
+                 "human's", fontsize="medium")
+    fig.subplots_adjust(top=0.9, bottom=0.07, left=0.08, right=0.98, hspace=0.3, wspace=0.22)
+    return _save(fig, path)
+
+
+def zoom_figure(ts: dict, channels: tuple[str, ...], path: Path, window: float = ZOOM_WINDOW) -> Path:
+    """The last ``window`` seconds of every channel against its target, over the feet's contacts."""
+    from matplotlib.figure import Figure
+
+    time = np.asarray(ts["time"])
+    keep = time >= time[-1] - window
+    t = time[keep]
+    fig = Figure(figsize=(10, 12))
+    axes = fig.subplots(len(channels) + 1, 1, sharex=True,
+                        gridspec_kw={"height_ratios": [1] * len(channels) + [0.5]})
+    for i, (ax, name) in enumerate(zip(axes, channels, strict=False)):
+        ax.plot(t, ts["angle"][keep, i], color="black", lw=1, label="angle")
+        ax.plot(t, ts["target"][keep, i], color="tab:blue", lw=1, ls="--", label="target")
+        ax.set_ylabel(f"{name}\n[rad]")
+    axes[0].legend(loc="upper right", fontsize="small")
+    contact = np.asarray(ts["contact"], bool)[keep]
+    for s, colour in enumerate(SIDE_COLOURS):
+        axes[-1].fill_between(t, s + 0.1, s + 0.9, where=contact[:, s], color=colour, lw=0, step="mid")
+    axes[-1].set_yticks([0.5, 1.5], ["left foot", "right foot"])
+    axes[-1].set_xlabel("time [s]")
+    axes[-1].set_xlim(t[0], t[-1])
+    fig.suptitle(f"the last {window:g} s: joint angles against their targets (torso and swing hip in the "
+                 "world frame), and the feet on the ground", fontsize="medium")
+    fig.subplots_adjust(top=0.95, bottom=0.05, left=0.1, right=0.97)
+    return _save(fig, path)
+
+
+def _title(machine: str, figures: dict) -> str:
+    if not figures.get("stride_time_s"):
+        return f"{machine}: no steady gait cycle"
+    n = figures["cycles"]
+    return (f"{machine}: {n['left']} left and {n['right']} right cycles, stride "
+            f"{figures['stride_length_m']['mean']:.2f} m in {figures['stride_time_s']['mean']:.2f} s, "
+            f"naturalness {figures['naturalness']:.2f}")
+
+
+def write_gait(run, out: Path, analysis: GaitAnalysis | None = None) -> tuple[dict, list[Path]]:
+    """(metrics.json's ``gait``, the figures written): a cycle figure per segment with steady cycles and,
+    for a run longer than LONG_RUN, the zoom on its last seconds."""
+    analysis = analysis or analyse(run_series(run), composite=run.metrics.get("kind") == "composite")
+    gait = analysis.to_metrics()
+    per_segment = gait.get("segments")
+    written = []
+    for g in analysis.segments:
+        if not g.cycles:
+            continue
+        figures = per_segment[g.segment] if per_segment is not None else gait
+        name = CYCLE_FILES[g.segment + 1] if analysis.composite else CYCLE_FILES[0]
+        written.append(cycle_figure(g, figures, out / name, _title(g.machine, figures)))
+    time = np.asarray(run.timeseries["time"])
+    if time.size and time[-1] - time[0] > LONG_RUN:
+        written.append(zoom_figure(run.timeseries, run.program.channels, out / ZOOM))
+    return gait, written
+
+
+def _num(value, unit: str = "", scale: float = 1.0, digits: int = 3) -> str:
+    if value is None:
+        return "-"
+    return f"{scale * value:.{digits}g}{unit}"
+
+
+def _sides(pair: dict | None, scale: float = 100.0, unit: str = " %") -> str:
+    if not pair:
+        return "-"
+    return " / ".join(f"{_num(pair.get(s), unit, scale)}" for s in SIDE_NAMES)
+
+
+def _figure_rows(f: dict) -> list[tuple[str, str]]:
+    cv, asym = f.get("variability_cv") or {}, f.get("asymmetry") or {}
+    return [
+        ("steady cycles (left / right)", f"{f['cycles']['left']} / {f['cycles']['right']}"),
+        ("stride length", _num((f.get("stride_length_m") or {}).get("mean"), " m")),
+        ("stride time", _num((f.get("stride_time_s") or {}).get("mean"), " s")),
+        ("cadence", _num(f.get("cadence_steps_per_min"), " steps/min", digits=4)),
+        ("stance share (left / right)", _sides(f.get("stance_share"))),
+        ("swing share (left / right)", _sides(f.get("swing_share"))),
+        ("double support / flight", f"{_num(f.get('double_support_share'), ' %', 100)} / "
+                                    f"{_num(f.get('flight_share'), ' %', 100)}"),
+        ("variability (CV of stride time, stride length, step time)",
+         " / ".join(_num(cv.get(k), " %", 100, 2) for k in ("stride_time", "stride_length", "step_time"))),
+        ("left/right asymmetry (step time, stance, stride length)",
+         " / ".join(_num(asym.get(k), " %", 100, 2) for k in ("step_time", "stance_share", "stride_length"))),
+    ]
+
+
+def _human_rows(f: dict) -> str:
+    human = f.get("human")
+    if not human:
+        return ""
+    rows = "".join(f"<tr><td>{CLINICAL_NAME[k]}</td><td>{v['r']:.2f}</td><td>{v['rms_deg']:.1f}</td>"
+                   f"<td>{v['score']:.2f}</td></tr>" for k, v in human.items())
+    return ("<table><tr><th>against human walking</th><th>r</th><th>RMS [deg]</th><th>score</th></tr>"
+            f"{rows}<tr><th>naturalness</th><td colspan=\"3\"><b>{f['naturalness']:.2f}</b> "
+            "(0 to 1; docs/gait-analysis.md)</td></tr></table>")
+
+
+def gait_section(gait: dict, files: list[str]) -> str:
+    """report.html's gait section: the figures per segment, the human comparison, the cycle figures."""
+    import html
+
+    parts = ["<h2>Gait cycles</h2>"]
+    blocks = [(seg["machine"], seg) for seg in gait["segments"]] if "segments" in gait else [("", gait)]
+    for machine, f in blocks:
+        if machine:
+            parts.append(f"<h3>segment {html.escape(machine)}</h3>")
+        if not f.get("stride_time_s"):
+            parts.append("<p>no steady gait cycle (touch-down to touch-down of the same foot)</p>")
+            continue
+        rows = "".join(f"<tr><th>{label}</th><td>{value}</td></tr>" for label, value in _figure_rows(f))
+        parts.append(f"<table>{rows}</table>{_human_rows(f)}")
+    for name in files:
+        caption = ("The last seconds: joints against their targets, feet on the ground" if name == ZOOM else
+                   "Joints over the gait cycle against human walking (grey: Winter 1991, mean +-1 SD)")
+        parts.append(f'<h3>{caption}</h3><img src="{name}" alt="{caption}">')
+    return "".join(parts)
