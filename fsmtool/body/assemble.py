@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 from fsmtool.errors import ModelError
 from fsmtool.findings import quote
-from fsmtool.spec.model import Physics
+from fsmtool.spec.limits import MAX_TIMESTEP, MIN_TIMESTEP
+from fsmtool.spec.model import INTEGRATORS, Physics
 
 PREFIX = "fsmtool_"  # names of everything fsmtool adds to a model
 _CONTACT_FOUND = [1, 0, 1]  # contact sensor intprm: data "found", no reduction, one slot
@@ -71,8 +72,15 @@ def ensure_view(spec, root: str) -> str:
 
 
 def apply_physics(spec, physics: Physics) -> None:
+    """Set the machine's overrides on ``spec``; the schema's bounds hold here too (specs built in code)."""
     import mujoco
 
+    if physics.timestep is not None and not MIN_TIMESTEP <= physics.timestep <= MAX_TIMESTEP:
+        raise ModelError(f"physics timestep {physics.timestep:g} s is outside [{MIN_TIMESTEP:g}, "
+                         f"{MAX_TIMESTEP:g}] s")
+    if physics.integrator is not None and physics.integrator not in INTEGRATORS:
+        raise ModelError(f"physics integrator {quote(physics.integrator)} is not one of "
+                         f"{', '.join(INTEGRATORS)}")
     if physics.timestep is not None:
         spec.option.timestep = physics.timestep
     if physics.integrator is not None:

@@ -11,6 +11,7 @@ import difflib
 import numpy as np
 
 from fsmtool.findings import quote
+from fsmtool.spec.limits import MAX_JOINT_OFFSET
 from fsmtool.spec.model import LEG_PARTS, ROOT_PARTS, SIDE_NAMES, JointRef, ModelBinding
 
 _SLIDE, _HINGE = 2, 3  # mjtJoint values
@@ -105,6 +106,8 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
             continue
         seen[ref.joint] = pointer
         problem = _joint_problem(model, jid, part, ref)
+        if problem is None and abs(ref.offset) > MAX_JOINT_OFFSET:
+            problem = f"offset {ref.offset:g} of joint {quote(ref.joint)} is beyond +-{MAX_JOINT_OFFSET:g}"
         if problem is None and part in LEG_PARTS:
             problem = actuator_problem(model, jid, ref.joint)
         if problem is not None:

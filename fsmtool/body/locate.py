@@ -69,7 +69,7 @@ def binding_path(binding: ModelBinding) -> Path:
         path = root.joinpath(*rel.parts)
         try:
             inside = path.resolve().is_relative_to(root.resolve())
-        except (OSError, RuntimeError):
+        except (OSError, RuntimeError, ValueError):  # ValueError: a NUL in the path
             inside = False
         if not inside:
             raise ModelError(f"mjcf {quote(binding.mjcf)} is not inside package {quote(binding.package)}")
