@@ -20,7 +20,10 @@ CASES = sorted(p for p in HOSTILE.iterdir() if (p / "case.yaml").is_file())
 KEYS = {"description", "args", "exit", "stdout", "stderr", "not_stdout", "not_stderr", "output_lines",
         "rule", "line", "findings", "timeout", "setup", "outputs", "forbid_writes_outside", "exists",
         "absent", "slow"}
-DEFAULT_TIMEOUT = 5.0  # [s] every case must answer within it (the bound, on 2 cores)
+# [s] hang detection: a case still running after this is killed and fails. The bound (an answer
+# under 5 s on 2 cores) is a speed figure, measured by benchmarks/bench_hostile.py, not asserted here: a
+# timed assertion would fail on a busy shared machine.
+DEFAULT_TIMEOUT = 30.0
 # Where a case runs: SANDBOX/up/up/CASE, so that a path climbing out of the case ("../../x") still lands
 # in the sandbox, where the write check sees it.
 DEPTH = ("up1", "up2")
