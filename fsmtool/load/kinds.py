@@ -8,6 +8,7 @@ from fsmtool.load.composite import check_composite_data
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.scenario import check_scenario_data
 from fsmtool.load.schema import sort_findings, suggest
+from fsmtool.load.search import check_search_data
 from fsmtool.load.yamlsafe import read_yaml
 
 # kind -> checker(data, SourceMap) -> (spec or None, findings). Composites and scenarios add one entry each.
@@ -15,6 +16,7 @@ KINDS = {
     "machine": check_machine_data,
     "composite": check_composite_data,
     "scenario": check_scenario_data,
+    "search": check_search_data,
 }
 DEFAULT_KIND = "machine"
 

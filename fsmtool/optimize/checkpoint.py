@@ -47,26 +47,31 @@ def checkpoint_data(*, machine: str, machine_sha256: str, file: str, keys: list[
 def read_checkpoint(path: Path) -> dict:
     """The checked contents of checkpoint ``path``; UsageError when absent, FsmtoolError when unreadable,
     MachineError (every finding, each naming its key) when it breaks the schema."""
+    path = Path(path)
+    raw = read_json(path, MAX_CHECKPOINT_BYTES)
+    from fsmtool.load.schema import validate_against_schema
+
+    findings = validate_against_schema(raw, "checkpoint", SourceMap(path=str(path)))
+    if findings:
+        raise MachineError(findings)
+    return raw
+
+
+def read_json(path: Path, limit: int):
+    """The JSON of checkpoint ``path`` (at most ``limit`` bytes, no NaN); UsageError when absent."""
     from fsmtool.load.reading import read_limited
 
-    path = Path(path)
-    data, problem = read_limited(path, MAX_CHECKPOINT_BYTES)
+    data, problem = read_limited(path, limit)
     if problem is not None and problem.reason == "missing":
         raise UsageError(f"nothing to resume: '{path}' {problem.message}")
     if problem is not None and problem.reason == "too-large":
-        raise FsmtoolError(f"checkpoint '{path}' is larger than {MAX_CHECKPOINT_BYTES} bytes: not one "
-                           "fsmtool writes")
+        raise FsmtoolError(f"checkpoint '{path}' is larger than {limit} bytes: not one fsmtool writes")
     if problem is not None:
         raise FsmtoolError(f"checkpoint '{path}' {problem.message}")
     try:
         raw = json.loads(data.decode("utf-8"), parse_constant=_no_constant)
     except (UnicodeDecodeError, ValueError, RecursionError) as exc:
         raise FsmtoolError(f"checkpoint '{path}' is not JSON: {str(exc)[:200]}") from None
-    from fsmtool.load.schema import validate_against_schema
-
-    findings = validate_against_schema(raw, "checkpoint", SourceMap(path=str(path)))
-    if findings:
-        raise MachineError(findings)
     return raw
 
 

@@ -56,3 +56,103 @@ class Objective:
         """Keep at least ``speed_share`` of the starting machine's speed; a machine that stays put stays."""
         moving = baseline.mean_speed_mps > 0.2 and not baseline.fell
         return Objective(duration, speed_share * baseline.mean_speed_mps if moving else None)
+
+
+# -- a search file's objective: named terms with weights ------------------------------------------------
+# What each term measures, per evaluation run, and its unit (docs/optimize.md).
+TERM_UNITS = {"seed": "rad", "fall": "-", "speed": "m/s", "distance": "m", "effort": "rad/s",
+              "naturalness": "-"}
+NOT_FINITE = 1e6  # a term that came out nan or inf (a blown-up run) counts this much, never nan
+STAND_SPEED = 0.2  # [m/s] a start slower than this on average is a stand: it must keep standing
+SPEED_SHARE = 0.9  # [-] the default target: 90 % of the start's own speed (only from a start that stays up)
+
+
+def figures(result: SimResult) -> dict:
+    """The plain numbers of a run every term is computed from (what a backend sends back)."""
+    survived = result.fall_time_s if result.fell else result.duration_s
+    return {"fell": bool(result.fell), "survived_s": float(survived or 0.0),
+            "duration_s": float(result.duration_s), "distance_m": float(result.distance_m),
+            "mean_speed_mps": float(result.mean_speed_mps),
+            "sum_abs_joint_velocity": float(result.sum_abs_joint_velocity)}
+
+
+def term_value(term, run: dict, duration: float) -> float:
+    """The value of ``term`` (fsmtool.spec.search.Term) for one run's figures, before its weight."""
+    survived = max(run["survived_s"], 1e-6)
+    if term.name == "seed":  # the course project's measure, unchanged: sum |joint angular velocity|
+        value = run["sum_abs_joint_velocity"]
+    elif term.name == "effort":  # the same per second survived: a fall does not make it smaller
+        value = run["sum_abs_joint_velocity"] / survived
+    elif term.name == "fall":
+        value = 1.0 - min(run["survived_s"] / duration, 1.0) if run["fell"] else 0.0
+    elif term.name == "speed":
+        value = max(0.0, term.target - run["mean_speed_mps"])
+    elif term.name == "distance":
+        value = max(0.0, abs(run["distance_m"]) - term.allowance)
+    elif term.name == "naturalness" and "naturalness" in run:  # 0: like the normative human curves
+        value = 1.0 - run["naturalness"]
+    else:
+        from fsmtool.errors import FsmtoolError
+
+        raise FsmtoolError(f"term {term.name!r} cannot be computed by this fsmtool (see docs/optimize.md)")
+    return float(value) if np.isfinite(value) else NOT_FINITE
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """A candidate's cost over a set of scenarios, each term's mean value, and the runs' figures."""
+
+    cost: float
+    terms: dict  # term name -> mean over the scenarios, before weighting
+    runs: dict  # scenario -> figures (see ``figures``) and that scenario's cost
+
+    def to_dict(self) -> dict:
+        runs = {k: dict(v) for k, v in self.runs.items()}
+        return {"cost": self.cost, "terms": dict(self.terms), "runs": runs}
+
+    @property
+    def falls(self) -> int:
+        return sum(bool(r["fell"]) for r in self.runs.values())
+
+    @property
+    def mean_speed(self) -> float:
+        return float(np.mean([r["mean_speed_mps"] for r in self.runs.values()])) if self.runs else 0.0
+
+
+def evaluate_terms(terms, runs: dict[str, dict], duration: float) -> Evaluation:
+    """cost = mean over the scenarios of sum(weight * term); ``runs``: scenario -> figures."""
+    per_scenario = {}
+    values: dict[str, list[float]] = {t.name: [] for t in terms}
+    for scenario, run in runs.items():
+        cost = 0.0
+        for term in terms:
+            value = term_value(term, run, duration)
+            values[term.name].append(value)
+            cost += term.weight * value
+        per_scenario[scenario] = {**run, "cost": float(cost)}
+    costs = [r["cost"] for r in per_scenario.values()]
+    return Evaluation(float(np.mean(costs)) if costs else 0.0,
+                      {k: float(np.mean(v)) for k, v in values.items()}, per_scenario)
+
+
+def default_terms(baseline_runs: dict[str, dict], gait: bool, target: float | None = None) -> tuple:
+    """The command line's objective as terms: effort + 1000 fall + 200 speed (or drift) shortfall.
+
+    The speed target is ``target`` when given, else 90 % of the start's mean speed; from a start that
+    falls (its speed says nothing) a gait needs a stated target: FsmtoolError saying so.
+    """
+    from fsmtool.errors import UsageError
+    from fsmtool.spec.search import Term
+
+    speed = float(np.mean([r["mean_speed_mps"] for r in baseline_runs.values()]))
+    fell = any(r["fell"] for r in baseline_runs.values())
+    base = (Term("effort", 1.0), Term("fall", FALL_WEIGHT))
+    if target is not None:
+        return (*base, Term("speed", SPEED_WEIGHT, target=float(target)))
+    if fell and gait:
+        raise UsageError(f"the starting machine falls (its mean speed {speed:.2f} m/s is no floor to keep): "
+                         "state the speed to reach (objective: speed: {weight: 200, target: MPS} in a search "
+                         "file, or --min-speed MPS)")
+    if speed > STAND_SPEED and not fell:
+        return (*base, Term("speed", SPEED_WEIGHT, target=SPEED_SHARE * speed))
+    return (*base, Term("distance", DRIFT_WEIGHT, allowance=DRIFT_ALLOWANCE))

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fsmtool.errors import FsmtoolError
+from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.optimize.objective import Objective, Score
 from fsmtool.optimize.space import GainSpace
 from fsmtool.spec.limits import MAX_DURATION, MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, MAX_SIGMA
@@ -87,6 +87,8 @@ class Generation:
     improved: bool
     state: SearchState
     best_score: Score
+    points: np.ndarray | None = None  # (population, dimension) the candidates of this generation
+    scores: list | None = None  # the score of each candidate
 
 
 def simulate_points(space: GainSpace, points: np.ndarray, config: SearchConfig, biped) -> list:
@@ -121,10 +123,11 @@ def start_state(space: GainSpace, baseline: Score, config: SearchConfig) -> Sear
 
 
 def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
-           state: SearchState | None = None, evaluator=evaluate) -> Iterator[Generation]:
+           state: SearchState | None = None, evaluator=evaluate, score_class=Score) -> Iterator[Generation]:
     """Run generations until config.generations are done, yielding each (resuming from ``state``).
 
-    ``evaluator(space, points, objective, config, biped) -> list[Score]`` is the simulation by default.
+    ``evaluator(space, points, objective, config, biped) -> list[Score]`` is the simulation by default;
+    a score has a ``cost`` and is kept as its ``to_dict()`` (or ``__dict__``), rebuilt by ``score_class``.
     """
     state = state or SearchState(best_x=[0.0] * space.dimension, sigma=config.sigma)
     rng, es = restore(space, config, state)
@@ -142,7 +145,7 @@ def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
         if improved:
             state.best_x = [float(v) for v in points[winner]]
             state.best_cost = float(costs[winner])
-            state.best_score = scores[winner].__dict__
+            state.best_score = _plain(scores[winner])
         if es is not None:
             es.tell(list(points), [float(c) for c in costs])
             state.sigma = float(es.sigma)
@@ -157,7 +160,12 @@ def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
         state.history.append({"generation": state.generation, "evaluations": state.evaluations,
                               "best_cost": state.best_cost, "generation_best": float(costs[winner]),
                               "generation_median": float(np.median(costs)), "sigma": state.sigma})
-        yield Generation(state.generation, costs, improved, state, Score(**state.best_score))
+        yield Generation(state.generation, costs, improved, state, score_class(**state.best_score), points,
+                         scores)
+
+
+def _plain(score) -> dict:
+    return score.to_dict() if hasattr(score, "to_dict") else dict(score.__dict__)
 
 
 def restore(space: GainSpace, config: SearchConfig, state: SearchState):
@@ -184,13 +192,13 @@ def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
         if len(costs) != config.population:
             raise FsmtoolError(f"search state 'cma.costs[{index}]' has {len(costs)} costs, the "
                                f"population is {config.population}")
-    import cma
+    cma = require_cma()
 
     # Its own random generator (not numpy's global one, which anything may draw from): the same seed
     # gives the same samples in this process and in a resumed one.
     normal = np.random.default_rng(config.seed + 1).standard_normal
     options = {"popsize": config.population, "seed": float("nan"), "verbose": -9,
-               "bounds": [-space.bound, space.bound], "randn": lambda lam, n: normal((lam, n))}
+               "bounds": space.cma_bounds(), "randn": lambda lam, n: normal((lam, n))}
     es = cma.CMAEvolutionStrategy(np.zeros(space.dimension), config.sigma, options)
     for costs in told:
         es.tell(es.ask(), [float(c) for c in costs])
@@ -198,3 +206,22 @@ def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
         raise FsmtoolError("search state 'cma' does not replay to its saved mean and step size: "
                            f"it was edited, or written by another version of cma (this is {cma.__version__})")
     return es
+
+
+CMA_MISSING = "--method cma needs the cma package: pip install 'fsmtool[optimize]' (or pip install cma)"
+
+
+def require_cma(*, import_it: bool = True):
+    """The cma package, or a clear error naming the extra that installs it; ``import_it=False`` only looks
+    (importing cma takes seconds: scipy and matplotlib)."""
+    import importlib.util
+
+    if importlib.util.find_spec("cma") is None:
+        raise UsageError(CMA_MISSING)
+    if not import_it:
+        return None
+    try:
+        import cma
+    except ImportError as exc:
+        raise UsageError(f"{CMA_MISSING}: importing it failed ({exc})") from None
+    return cma

@@ -89,6 +89,16 @@ MAX_SPEED = 10.0  # [m/s] `--min-speed`: faster than Usain Bolt's average
 
 MAX_SEGMENTS = 100  # segments of a composite's schedule
 
+# -- search files (kind: search; fsmtool/load/search.py) ------------------------------------------------
+MAX_PARAMETERS = 64  # searched numbers: every gain, target, duration and balance term of a 4-state machine
+MAX_SCENARIOS = 16  # scenarios in a training or held-out set: each costs one batch per generation
+# A search's evaluations (generations x population): each is a row of the checkpoint and of history.csv,
+# which bounds the checkpoint (fsmtool/optimize/record.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
+MAX_EVALUATIONS = 10_000
+MAX_WEIGHT = 1e6  # [-] of a term: a million times another is already "only this term"
+MAX_PARAMETER_VALUE = MAX_KP  # the largest number a parameter's bound may state (a kp; times are smaller)
+MAX_ALLOWANCE = 100.0  # [m] a stand's drift allowance: farther is walking
+
 # -- names -----------------------------------------------------------------------------------------------
 # A machine's, composite's or scenario's name is a file-name-safe word: it names the output folder
 # runs/<name>, so no separator, no leading dot, no "..", no space or control character, 1-64 characters.

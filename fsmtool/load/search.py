@@ -1,0 +1,195 @@
+"""Search files (kind: search): YAML -> schema -> the machine and scenarios they name -> Search spec.
+
+The machine and scenario files are read like a composite's segments (relative to the search file, their
+findings at their own lines, a finding at the search file's line naming the one that failed); every
+parameter path is resolved on the machine, its bounds checked against the start value and the kind's
+own bounds (fsmtool/spec/limits.py).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+from pathlib import Path
+
+from fsmtool.findings import Finding, Severity, error, locate, quote
+from fsmtool.load.reading import examine
+from fsmtool.load.schema import sort_findings, validate_against_schema
+from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.spec import limits as L
+from fsmtool.spec.composite import Composite
+from fsmtool.spec.machine import Machine
+from fsmtool.spec.scenario import Scenario
+from fsmtool.spec.search import (
+    Parameter,
+    PathError,
+    Scale,
+    ScenarioRef,
+    Search,
+    Term,
+    default_scale,
+    expand,
+    limits_of,
+    value_at,
+)
+from fsmtool.spec.source import SourceMap
+
+SCHEMA = "search"
+FLAT = "flat"  # a scenario entry meaning level ground and no perturbation
+DEFAULTS = {"method": "local", "generations": 20, "population": 16, "sigma": 0.3, "duration": 10.0,
+            "seed": 0, "holdout_every": 5}
+
+
+def check_search_data(data, source: SourceMap) -> tuple[Search | None, list[Finding]]:
+    """Schema, the files it names, parameter paths and bounds; the Search when nothing is wrong."""
+    findings = validate_against_schema(data, SCHEMA, source)
+    if any(f.rule != "schema.unknown-key" for f in findings):
+        return None, findings
+    base = Path(source.path).parent if source.path else Path.cwd()
+    machine = _referenced(base, data["machine"], source, "/machine", ("machine", "composite"), findings)
+    sets = data.get("scenarios") or {}
+    training = _scenarios(base, sets.get("training") or [FLAT], source, "/scenarios/training", findings)
+    heldout = _scenarios(base, sets.get("heldout") or [], source, "/scenarios/heldout", findings)
+    parameters = _parameters(machine, data.get("parameters") or [], source, findings) if machine else ()
+    terms = _terms(data.get("objective") or {}, source, findings)
+    settings = {k: data.get(k, v) for k, v in DEFAULTS.items()}
+    if settings["generations"] * settings["population"] > L.MAX_EVALUATIONS:
+        total = settings["generations"] * settings["population"]
+        findings.append(error(f"generations x population is {total} evaluations; at most {L.MAX_EVALUATIONS}",
+                              "search.too-many-evaluations",
+                              locate(source, "/generations" if "generations" in data else "")))
+    if any(f.severity is Severity.ERROR for f in findings) or machine is None:
+        return None, sort_findings(findings)
+    search = Search(name=data["name"], machine_path=data["machine"], machine=machine, parameters=parameters,
+                    terms=terms, training=training, heldout=heldout, description=data.get("description", ""),
+                    version=data["version"], source=source, **{k: settings[k] for k in DEFAULTS})
+    return search, sort_findings(findings)
+
+
+def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds: tuple[str, ...],
+                findings: list[Finding]):
+    """The spec of a file the search names, or None with a finding at ``pointer`` saying why not."""
+    from fsmtool.load.kinds import check_data, kind_of
+
+    path, where, named = base / written, locate(source, pointer), f"file {quote(written)}"
+    problem = examine(path)
+    if problem is not None:
+        findings.append(error(f"{named} {problem.message}", "search.unreadable-file", where))
+        return None
+    data, file_source, parse_findings = read_yaml(path)
+    findings.extend(parse_findings)
+    kind = kind_of(data) if data is not None else None
+    if data is None or not isinstance(data, dict) or kind not in kinds:
+        what = f"a {kind} file" if isinstance(kind, str) and data is not None else "not a file of its kind"
+        findings.append(error(f"{named} is {what}; a {' or '.join(kinds)} file is expected here",
+                              "search.wrong-kind", where))
+        return None
+    spec, more = check_data(data, file_source)
+    findings.extend(more)
+    if spec is None or any(f.severity is Severity.ERROR for f in more):
+        findings.append(error(f"{named} is invalid (its errors are listed at its own lines)",
+                              "search.invalid-file", where))
+        return None
+    return spec
+
+
+def _scenarios(base: Path, entries: list[str], source: SourceMap, pointer: str,
+               findings: list[Finding]) -> tuple[ScenarioRef, ...]:
+    out = []
+    for index, written in enumerate(entries):
+        if written == FLAT:
+            out.append(ScenarioRef(FLAT, Scenario()))
+            continue
+        scenario = _referenced(base, written, source, f"{pointer}/{index}", ("scenario",), findings)
+        if scenario is not None:
+            out.append(ScenarioRef(written, scenario))
+    return tuple(out)
+
+
+def _parameters(spec: Machine | Composite, entries: list[dict], source: SourceMap,
+                findings: list[Finding]) -> tuple[Parameter, ...]:
+    out: dict[str, Parameter] = {}
+    for index, raw in enumerate(entries):
+        at = f"/parameters/{index}"
+        try:
+            paths = expand(spec, raw["path"])
+        except PathError as exc:
+            findings.append(error(f"parameter {quote(raw['path'])}: {exc}", "search.unknown-path",
+                                  locate(source, f"{at}/path")))
+            continue
+        for path in paths:
+            if path in out:
+                findings.append(error(f"parameter {quote(path)} is searched twice", "search.duplicate-path",
+                                      locate(source, f"{at}/path")))
+                continue
+            parameter = _parameter(spec, path, raw, source, at, findings)
+            if parameter is not None:
+                out[path] = parameter
+    if len(out) > L.MAX_PARAMETERS:
+        findings.append(error(f"the parameters name {len(out)} numbers; at most {L.MAX_PARAMETERS}",
+                              "search.too-many-parameters", locate(source, "/parameters")))
+    return tuple(out.values())
+
+
+DEFAULT_RANGE = 4.0  # [-] a log-scaled parameter without bounds: within a factor of 4 (the CLI's default)
+
+
+def _parameter(spec, path: str, raw: dict, source: SourceMap, at: str, findings: list[Finding]):
+    """One resolved parameter, or None with a finding saying what is wrong with its bounds."""
+    start = value_at(spec, path)
+    scale = Scale(raw["scale"]) if "scale" in raw else default_scale(path)
+    floor, ceiling = limits_of(path)
+    name = quote(path)
+
+    def bad(message: str, key: str) -> None:
+        findings.append(error(f"parameter {name}: {message}", "search.bounds", locate(source, f"{at}/{key}")))
+
+    if "low" in raw:
+        low, high = float(raw["low"]), float(raw["high"])
+        for key, value in (("low", low), ("high", high)):
+            if not floor <= value <= ceiling:
+                bad(f"{key} {value:g} is outside the bounds of its kind, {floor:g} to {ceiling:g}", key)
+                return None
+    elif "range" in raw or (scale is Scale.LOG and "spread" not in raw):
+        if scale is not Scale.LOG:
+            bad("'range' is a factor, for a log-scaled parameter; give 'spread' or low and high", "range")
+            return None
+        factor = float(raw.get("range", DEFAULT_RANGE))
+        low, high = max(start / factor, floor), min(start * factor, ceiling)
+    elif "spread" in raw:
+        low, high = max(start - raw["spread"], floor), min(start + raw["spread"], ceiling)
+    else:
+        bad("give its bounds: low and high, or spread", "path")
+        return None
+    if scale is Scale.LOG and not (low > 0 and start > 0):
+        bad(f"a log scale needs positive values (start {start:g}, low {low:g}); a factor of 0 stays 0",
+            "path")
+        return None
+    if not (low < high and low <= start <= high) or not math.isfinite(start):
+        bad(f"the machine's value {start:g} must lie within low {low:g} < high {high:g}",
+            "low" if "low" in raw else "path")
+        return None
+    return Parameter(path, start, low, high, scale)
+
+
+def _terms(raw: dict, source: SourceMap, findings: list[Finding]) -> tuple[Term, ...]:
+    out = []
+    for name, value in raw.items():
+        entry = value if isinstance(value, dict) else {"weight": value}
+        if name == "naturalness" and not naturalness_available():
+            findings.append(error("term 'naturalness' needs fsmtool.analysis.gait (the gait analysis of "
+                                  "issue 11), which this fsmtool does not have; remove the term",
+                                  "search.unavailable-term",
+                                  locate(source, f"/objective/{name}", at_key=True)))
+            continue
+        out.append(Term(name, float(entry["weight"]), target=entry.get("target"),
+                        allowance=float(entry.get("allowance", 0.1))))
+    return tuple(out)
+
+
+def naturalness_available() -> bool:
+    """Whether the gait analysis with its naturalness figure is installed (docs/optimize.md)."""
+    try:
+        return importlib.util.find_spec("fsmtool.analysis.gait") is not None
+    except (ImportError, ValueError):
+        return False

@@ -1,0 +1,309 @@
+"""A gain search as frozen data: the machine, its free parameters by path, the objective's terms, scenarios.
+
+A parameter path names one number of a machine or composite in words, not file positions:
+``gains.knee.kp``, ``balance.cv``, ``states.lift.duration``, ``states.lift.targets.swing_hip``,
+``states.reach.gains.hip.kd``, ``states.reach.balance.cd``; a composite's own numbers
+``schedule.1.durations.from``, ``schedule.1.gain_scale.to``, ``schedule.2.gains.knee.kp``. A ``*`` stands
+for every name at its place (``gains.*.*``: every default gain). This module resolves such paths on a
+spec, reads and replaces their values (stdlib only: it knows nothing of files or physics).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, replace
+
+from fsmtool.spec import limits as L
+from fsmtool.spec.composite import Composite, Ramp
+from fsmtool.spec.machine import GAIN_KEYS, Balance, Gains, Machine
+from fsmtool.spec.scenario import Scenario
+from fsmtool.spec.source import SourceMap
+
+# The objective's terms (docs/optimize.md says what each measures and in which unit).
+TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness")
+METHODS = ("local", "cma")
+
+
+class Scale(enum.Enum):
+    """How a parameter moves: gains multiplicatively, angles, times and feedback additively."""
+
+    LOG = "log"
+    LINEAR = "linear"
+
+
+class PathError(ValueError):
+    """A parameter path that names nothing in the spec (the message says what is there instead)."""
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One searched number: its resolved path, start value, bounds and scale."""
+
+    path: str
+    start: float
+    low: float
+    high: float
+    scale: Scale
+
+
+@dataclass(frozen=True)
+class Term:
+    """One weighted term of the objective; ``target`` [m/s] for speed, ``allowance`` [m] for distance."""
+
+    name: str
+    weight: float
+    target: float | None = None
+    allowance: float = 0.1
+
+
+@dataclass(frozen=True)
+class ScenarioRef:
+    """A scenario of a set: its file as the search names it (``flat``: level ground) and its spec."""
+
+    path: str
+    scenario: Scenario
+
+
+@dataclass(frozen=True)
+class Search:
+    """What to search, how to score it and how long; defaults are the command line's."""
+
+    name: str
+    machine_path: str  # as the search file names it (relative to the search file)
+    machine: Machine | Composite
+    parameters: tuple[Parameter, ...]  # empty: every default gain, within a factor of 4 (today's search)
+    terms: tuple[Term, ...]  # empty: the command line's guarded effort objective
+    training: tuple[ScenarioRef, ...]
+    heldout: tuple[ScenarioRef, ...] = ()
+    method: str = "local"
+    generations: int = 20
+    population: int = 16
+    sigma: float = 0.3
+    duration: float = 10.0  # [s] each evaluation run
+    seed: int = 0
+    holdout_every: int = 5  # [generations] between held-out checks of the best so far
+    description: str = ""
+    version: int = 1
+    source: SourceMap = SourceMap()
+
+
+# -- paths ----------------------------------------------------------------------------------------------
+_PARTS = {"gains": ("kp", "kd"), "balance": ("cd", "cv"), "ramp": ("from", "to")}
+
+
+def split(path: str) -> list[str]:
+    return path.split(".")
+
+
+def choices(spec, tokens: list[str]) -> list[str]:
+    """The names that may follow ``tokens`` on a path into ``spec`` (what a ``*`` there expands to)."""
+    if isinstance(spec, Composite):
+        return _composite_choices(spec, tokens)
+    return _machine_choices(spec, tokens)
+
+
+def _machine_choices(machine: Machine, tokens: list[str]) -> list[str]:
+    depth, head = len(tokens), tokens[:1]
+    if depth == 0:
+        return ["gains", "balance", "states"]
+    if head == ["gains"]:
+        return list(machine.gains) if depth == 1 else list(_PARTS["gains"]) if depth == 2 else []
+    if head == ["balance"]:
+        return list(_PARTS["balance"]) if depth == 1 else []
+    if depth == 1:
+        return [s.name for s in machine.states]
+    state = next((s for s in machine.states if s.name == tokens[1]), None)
+    if state is None:
+        return []
+    if depth == 2:
+        return (["duration"] if math.isfinite(state.duration) else []) + ["targets", "gains", "balance"]
+    what = tokens[2]
+    if what == "targets":
+        return list(state.targets) if depth == 3 else []
+    if what == "gains":
+        return list(state.gains) if depth == 3 else list(_PARTS["gains"]) if depth == 4 else []
+    if what == "balance":
+        return list(_PARTS["balance"]) if depth == 3 else []
+    return []
+
+
+def _composite_choices(composite: Composite, tokens: list[str]) -> list[str]:
+    depth = len(tokens)
+    if depth == 0:
+        return ["schedule"]
+    if depth == 1:
+        return [str(i) for i in range(len(composite.segments))]
+    if not tokens[1].isdigit() or int(tokens[1]) >= len(composite.segments):
+        return []
+    segment = composite.segments[int(tokens[1])]
+    if depth == 2:
+        present = [k for k in ("durations", "gain_scale") if getattr(segment, k) is not None]
+        return present + (["gains"] if segment.gains else [])
+    if tokens[2] in ("durations", "gain_scale"):
+        return list(_PARTS["ramp"]) if depth == 3 else []
+    if tokens[2] == "gains":
+        return list(segment.gains) if depth == 3 else list(_PARTS["gains"]) if depth == 4 else []
+    return []
+
+
+def _allowed(spec, tokens: list[str], token: str) -> bool:
+    """Whether ``token`` may follow ``tokens``: a listed name, or a state gain override to add."""
+    if token in choices(spec, tokens):
+        return True
+    # a state may get an override of any gain key it inherits (searched from the inherited value)
+    return (isinstance(spec, Machine) and len(tokens) == 3 and tokens[2] == "gains" and token in GAIN_KEYS
+            and _inherited_gains(spec, tokens[1], token) is not None)
+
+
+def expand(spec, pattern: str) -> list[str]:
+    """Every concrete path ``pattern`` names in ``spec`` (each ``*`` expanded); PathError when none."""
+    found: list[list[str]] = [[]]
+    for token in split(pattern):
+        nxt = []
+        for prefix in found:
+            if token == "*":
+                names = choices(spec, prefix)
+            else:
+                names = [token] if _allowed(spec, prefix, token) else []
+            nxt.extend([*prefix, name] for name in names)
+        if not nxt:
+            raise PathError(_unknown(spec, found[0], token))
+        found = nxt
+    leaves = [p for p in found if not choices(spec, p) and _is_leaf(p)]
+    if not leaves:
+        raise PathError(f"'{pattern}' names no number; it goes on with one of: "
+                        f"{', '.join(choices(spec, found[0]))}")
+    return [".".join(p) for p in leaves]
+
+
+def _is_leaf(tokens: list[str]) -> bool:
+    return tokens[-1] in ("kp", "kd", "cd", "cv", "from", "to", "duration") or (
+        len(tokens) == 4 and tokens[2] == "targets")
+
+
+def _unknown(spec, prefix: list[str], token: str) -> str:
+    where = ".".join(prefix) or "the top level"
+    there = choices(spec, prefix)
+    listed = ", ".join(there) if there else "nothing to search"
+    return f"no '{token}' at {where}; there: {listed}"
+
+
+def _inherited_gains(machine: Machine, state_name: str, key: str) -> Gains | None:
+    state = next((s for s in machine.states if s.name == state_name), None)
+    if state is None:
+        return None
+    kind = key.split("_", 1)[-1]
+    for table in (state.gains, machine.gains):
+        for k in (key, kind):
+            if k in table:
+                return table[k]
+    return None
+
+
+def value_at(spec, path: str) -> float:
+    """The number ``path`` names (a state gain override it lacks: the value it inherits)."""
+    t = split(path)
+    if isinstance(spec, Composite):
+        segment = spec.segments[int(t[1])]
+        if t[2] == "gains":
+            return float(getattr(segment.gains[t[3]], t[4]))
+        ramp = getattr(segment, t[2])
+        return float(ramp.start if t[3] == "from" else ramp.end)
+    if t[0] == "gains":
+        return float(getattr(spec.gains[t[1]], t[2]))
+    if t[0] == "balance":
+        return float(getattr(spec.balance, t[1]))
+    state = spec.state(t[1])
+    if t[2] == "duration":
+        return float(state.duration)
+    if t[2] == "targets":
+        return float(state.targets[t[3]])
+    if t[2] == "gains":
+        return float(getattr(_inherited_gains(spec, t[1], t[3]), t[4]))
+    return float(getattr(spec.balance_for(state), t[3]))
+
+
+def with_values(spec, values: dict[str, float]):
+    """``spec`` with each path of ``values`` set to its number."""
+    for path, value in values.items():
+        spec = _set(spec, split(path), float(value))
+    return spec
+
+
+def _set(spec, t: list[str], value: float):
+    if isinstance(spec, Composite):
+        index = int(t[1])
+        segment = spec.segments[index]
+        if t[2] == "gains":
+            gains = dict(segment.gains)
+            gains[t[3]] = replace(gains[t[3]], **{t[4]: value})
+            segment = replace(segment, gains=gains)
+        else:
+            ramp = getattr(segment, t[2])
+            ramp = Ramp(value, ramp.end) if t[3] == "from" else Ramp(ramp.start, value)
+            segment = replace(segment, **{t[2]: ramp})
+        segments = list(spec.segments)
+        segments[index] = segment
+        return replace(spec, segments=tuple(segments))
+    if t[0] == "gains":
+        gains = dict(spec.gains)
+        gains[t[1]] = replace(gains[t[1]], **{t[2]: value})
+        return replace(spec, gains=gains)
+    if t[0] == "balance":
+        return replace(spec, balance=replace(spec.balance, **{t[1]: value}))
+    index = spec.state_index(t[1])
+    state = spec.states[index]
+    if t[2] == "duration":
+        state = replace(state, duration=value)
+    elif t[2] == "targets":
+        state = replace(state, targets={**state.targets, t[3]: value})
+    elif t[2] == "gains":
+        gains = dict(state.gains)
+        gains[t[3]] = replace(_inherited_gains(spec, t[1], t[3]), **{t[4]: value})
+        state = replace(state, gains=gains)
+    else:
+        balance = state.balance if state.balance is not None else spec.balance
+        state = replace(state, balance=replace(balance, **{t[3]: value}))
+    states = list(spec.states)
+    states[index] = state
+    return replace(spec, states=tuple(states))
+
+
+def pointer(spec, path: str) -> str:
+    """The JSON pointer of ``path``'s value in the spec's file (states by index)."""
+    t = split(path)
+    if isinstance(spec, Machine) and t[0] == "states":
+        t = ["states", str(spec.state_index(t[1])), *t[2:]]
+    return "/" + "/".join(t)
+
+
+def is_angle(path: str) -> bool:
+    """Whether the file states this number in its `units` (key-pose angles and balance gains)."""
+    t = split(path)
+    return "targets" in t or "balance" in t
+
+
+def default_scale(path: str) -> Scale:
+    """log for gains and gain scales (they act as factors), linear for angles, times and feedback."""
+    t = split(path)
+    return Scale.LOG if t[-1] in ("kp", "kd") or "gain_scale" in t else Scale.LINEAR
+
+
+def limits_of(path: str) -> tuple[float, float]:
+    """The bounds a file holds this number to (fsmtool/spec/limits.py), in the spec's units."""
+    t = split(path)
+    if t[-1] == "kp":
+        return 0.0, L.MAX_KP
+    if t[-1] == "kd":
+        return 0.0, L.MAX_KD
+    if "gain_scale" in t:
+        return L.MIN_GAIN_SCALE, L.MAX_GAIN_SCALE
+    if t[-1] in ("cd", "cv"):
+        return -L.MAX_BALANCE, L.MAX_BALANCE
+    if "targets" in t:
+        return -L.MAX_ANGLE, L.MAX_ANGLE
+    return L.MIN_TIME, L.MAX_DURATION  # a state's duration, a composite's duration ramp
+
+
+__all__ = ["Balance", "METHODS", "TERMS", "Parameter", "PathError", "Scale", "ScenarioRef", "Search", "Term"]
