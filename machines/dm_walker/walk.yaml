@@ -22,7 +22,9 @@ description: >-
   A two-state SIMBICON walk, mirrored, on dm_control's planar walker (28.5 kg): a timed lift with the
   swing knee tucked, then a reach that waits for touch-down, torso leaning forward. From rest on flat
   ground: 21.8 m in 20 s (1.09 m/s), 50 steps, no fall; rides out +-100 N x 0.1 s torso shoves every
-  2 s at any phase tried (17.3-18.1 m in 20 s); falls under +-150 N.
+  2 s at any phase tried (17.3-18.1 m in 20 s); falls under +-150 N. Also walks 20 s through the
+  shipped scenarios ball (3 kg at 8 m/s), step-up (5 cm), step-down (10 cm) and slope-up (5 degrees,
+  0.58 m/s); falls on slope-down (10 degrees) and under pushes.yaml's +-600 N, sized for biped2d.
 model:
   name: dm_walker
   package: dm_control
