@@ -182,6 +182,11 @@ def _terms(raw: dict, source: SourceMap, findings: list[Finding]) -> tuple[Term,
                                   "search.unavailable-term",
                                   locate(source, f"/objective/{name}", at_key=True)))
             continue
+        if name == "speed" and "target" not in entry:
+            findings.append(error("term 'speed' needs its target [m/s], the mean speed to reach: "
+                                  "speed: {weight: 200, target: 1.0}", "search.speed-target",
+                                  locate(source, f"/objective/{name}")))
+            continue
         out.append(Term(name, float(entry["weight"]), target=entry.get("target"),
                         allowance=float(entry.get("allowance", 0.1))))
     return tuple(out)
