@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import json
+import math
 import re
 from dataclasses import replace
 from pathlib import Path
@@ -183,7 +184,21 @@ def test_shipped_runs_are_bit_for_bit_what_they_were():
     now = json.loads(json.dumps(measure(), sort_keys=True))
     assert sorted(now) == sorted(golden)
     for label in golden:  # every figure recorded then is unchanged; figures added since are not compared
-        assert {k: now[label].get(k) for k in golden[label]} == golden[label], label
+        assert _same_figures({k: now[label].get(k) for k in golden[label]}, golden[label]), label
+
+
+def _same_figures(now, then) -> bool:
+    """Counts, flags, names and times exactly; other floats within 1e-9 relative (1e-12 absolute at 0):
+    the native step sums the law's products in another order than numpy's BLAS (docs/performance.md)."""
+    if isinstance(then, dict):
+        return isinstance(now, dict) and sorted(now) == sorted(then) and all(
+            _same_figures(now[k], then[k]) for k in then)
+    if isinstance(then, list):
+        return isinstance(now, list) and len(now) == len(then) and all(
+            _same_figures(a, b) for a, b in zip(now, then, strict=True))
+    if isinstance(then, float) and isinstance(now, float):
+        return math.isclose(now, then, rel_tol=1e-9, abs_tol=1e-12)
+    return type(now) is type(then) and now == then
 
 
 def test_channel_arrays_are_the_convention(tmp_path):
@@ -191,3 +206,23 @@ def test_channel_arrays_are_the_convention(tmp_path):
     qpos = np.zeros((1, biped.model.nq))
     qpos[0, biped.channel_qpos] = np.arange(7)
     assert biped.angles(qpos).tolist() == [list(range(7))]
+
+
+def test_scenarios_push_body_parts_whatever_the_model_calls_them():
+    """The scenario schema's push bodies are the body layer's parts; on dm_control's walker 'thigh_l' is
+    the body its left hip moves (left_thigh)."""
+    pytest.importorskip("dm_control")
+    from fsmtool.body import body_of
+    from fsmtool.body.channels import BODY_PARTS
+    from fsmtool.load import load_schema
+    from fsmtool.sim.world import World
+    from fsmtool.spec.scenario import Push, Scenario
+
+    enum = load_schema("scenario")["definitions"]["push"]["properties"]["body"]["enum"]
+    assert tuple(enum) == BODY_PARTS
+    body = body_of(load_file(ROOT / "machines" / "dm_walker" / "stand.yaml"))
+    world = World(Scenario(pushes=(Push(at=1.0, force=50.0, body="thigh_l"),)), body, 2.0)
+    (_, _, body_id, force, _), = world._pushes
+    assert world.model.body(body_id).name == "left_thigh" and force == 50.0
+    assert load_body("biped2d").biped.part_bodies == {
+        name: load_body("biped2d").model.body(name).id for name in BODY_PARTS}

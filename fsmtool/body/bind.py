@@ -12,7 +12,7 @@ import numpy as np
 
 from fsmtool.body import assemble
 from fsmtool.body.biped import Biped
-from fsmtool.body.channels import LEG_KINDS
+from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
 from fsmtool.body.check import axis_sign, binding_problems, leg_actuators, world_axis
 from fsmtool.body.locate import model_file
 from fsmtool.errors import ModelError
@@ -67,6 +67,10 @@ class Body:
         return spec
 
     def compile(self, spec):
+        from fsmtool.native import USERDATA
+
+        # userdata slots for the native control step (fsmtool/native): no effect on the physics
+        spec.nuserdata = max(int(spec.nuserdata), USERDATA)
         return assemble.compile_spec(spec, str(self.path))
 
     def bind(self, model) -> Biped:
@@ -148,7 +152,14 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
         ankle_pos=np.array([_sensor(model, f"ankle:{a}", found) for a in needs.ankles]),
         timestep=float(model.opt.timestep), hip_height=height, hip_lever=lever, leg_length=leg,
         foot_bodies=feet, root_body=int(model.jnt_bodyid[pitch]),
+        part_bodies=_parts(model, int(model.jnt_bodyid[pitch]), ids, feet),
     )
+
+
+def _parts(model, root: int, ids: list[int], feet: tuple[int, int]) -> dict[str, int]:
+    """Body part -> body id: the torso, and per leg the bodies its hip and knee move, and its foot."""
+    bodies = [root, *(int(model.jnt_bodyid[j]) for j in ids[1:5]), *feet]
+    return dict(zip(BODY_PARTS, bodies, strict=True))
 
 
 def _ctrl_range(model, actuators: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

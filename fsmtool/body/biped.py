@@ -42,6 +42,7 @@ class Biped:
     leg_length: float  # [m] hips' midpoint above the ankles' at qpos0
     hip_lever: tuple[float, float]  # [m] (forward, up) from the pitch axis to the hips, torso upright
     foot_bodies: tuple[int, int]  # body ids of the feet
+    part_bodies: dict  # body part (channels.BODY_PARTS) -> body id
     root_body: int  # body id the root joints move
 
     # Named accessors on batched arrays (n_sim, ...): the rest of the interpreter uses only these.

@@ -13,6 +13,9 @@ N_CHANNEL = len(CHANNELS)
 SIDES = ("l", "r")  # index 0 is the left leg
 LEG_KINDS = ("hip", "knee", "ankle")
 HIPS = slice(1, 3)  # the hip channels, left then right
+# The body parts a scenario may push: the torso (the body the root pitch hinge moves), then per leg the
+# bodies its hip, knee and ankle hinges move (the foot: the bound foot body).
+BODY_PARTS = ("torso", "thigh_l", "thigh_r", "shank_l", "shank_r", "foot_l", "foot_r")
 
 
 def channel_labels() -> tuple[str, ...]:
