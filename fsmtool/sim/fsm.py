@@ -123,9 +123,34 @@ def enter(program: Program, clocks: Clocks, durations: np.ndarray, rows: np.ndar
     clocks.due_time[rows] = np.where(seg < last, program.seg_end[seg] - TIME_TOLERANCE, np.inf)
     progress = segment_progress(program, clocks, time, rows)
     _set_duration(program, clocks, rows, current_durations(program, durations, clocks, progress, rows))
-    swing = program.swing_side[phase]
-    foot = np.where((program.exit[phase] == EXIT_SWING_CONTACT) & (swing >= 0), swing, NO_FOOT)
-    clocks.touch_index[rows] = rows * FEET_COLUMNS + foot
+    clocks.touch_index[rows] = rows * FEET_COLUMNS + touch_foot(program)[phase]
+
+
+def touch_foot(program: Program) -> np.ndarray:
+    """(P,) the foot whose touch-down ends each phase (0 left, 1 right), NO_FOOT where none does."""
+    swing = program.swing_side
+    return np.where((program.exit == EXIT_SWING_CONTACT) & (swing >= 0), swing, NO_FOOT)
+
+
+def tables(program: Program) -> dict[str, np.ndarray]:
+    """The FSM's rules as per-phase and per-segment tables: what ``enter`` and ``advance`` look up.
+
+    The native step (fsmtool/native) runs its exits and switches on exactly these, so both steps read
+    one definition: a phase times out if ``timed``, ends on a touch-down of ``touch_foot``, goes to
+    ``successor``; a due segment switches (to the next segment's ``seg_first``) at once where
+    ``seg_immediate`` or ``never``, else when an exit of a ``cycle_end`` phase fires; ``ramped`` phases
+    take their duration from the segment's ramp.
+    """
+    seg = program.segment
+    return {
+        "successor": program.successor, "segment": seg, "touch_foot": touch_foot(program),
+        "timed": program.exit != EXIT_NEVER, "never": program.exit == EXIT_NEVER,
+        "cycle_end": program.cycle_end,
+        "ramped": np.isfinite(program.seg_duration_ramp[seg, 0]) & (program.exit == EXIT_TIMEOUT),
+        "seg_end": program.seg_end, "seg_immediate": program.seg_switch == SWITCH_IMMEDIATE,
+        "seg_first": program.seg_first, "seg_duration_ramp": program.seg_duration_ramp,
+        "seg_gain_ramp": program.seg_gain_ramp,
+    }
 
 
 def touch_downs(clocks: Clocks, landed: np.ndarray, step: int) -> np.ndarray:

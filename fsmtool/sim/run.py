@@ -83,39 +83,82 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     and applies perturbations at each control step. ``observe(now, phase, sims)`` (optional) is called
     at every control step before the physics steps, with each simulation's current phase: a live viewer
     follows the run through it.
+
+    The quiet steps run in C (fsmtool/native) when the extension is built and nothing is observed; the
+    numpy loop below is the same law step by step, and the reference the native step is tested against.
     """
+    if observe is None:
+        from fsmtool.native import driver
+
+        result = driver.run(program, params, biped, options, world)
+        if result is not None:
+            return result
+    return _numpy_run(Setup(program, params, biped, options, world), observe)
+
+
+class Setup:
+    """Everything a run prepares before its first control step, for either step loop."""
+
+    def __init__(self, program: Program, params: BatchParams, biped: Biped, options: RunOptions,
+                 world=None, userdata=None) -> None:
+        from mujoco import batch as mjbatch
+
+        self.program, self.params, self.biped = program, params, biped
+        self.options, self.world = options, world
+        self.model = model = biped.model if world is None else world.model
+        self.n = n = params.n_sim
+        self.k = k = control_steps(biped, options)
+        self.dt = dt = k * biped.timestep
+        self.n_control = int(math.ceil(options.duration / dt - 1e-9))
+        nthread = max(1, min(n, options.nthread or _cores()))
+        self.sims = sims = mjbatch.Batch(model, n, nthread=nthread)
+        self.qpos, self.qvel, self.ctrl = sims.bind("qpos"), sims.bind("qvel"), sims.bind("ctrl")
+        self.sensordata = sims.bind("sensordata")
+        sims.reset()
+        if userdata is not None:  # before the world's start: its forward() calls meet a marked simulation
+            userdata(sims)
+        if world is not None:
+            world.start(sims, options.seed)
+        self.layout = layout = Layout.of(model)
+        self.obs = obs = layout.new_rows(n)
+        self.copies = layout.copies(obs, self.qpos, self.qvel, self.sensordata)
+        self.refresh()
+        self.contact = np.zeros((n, 2), bool)
+        self.feet = live_columns(self.sensordata, biped.foot_contact)
+        np.greater(self.feet(), 0, out=self.contact)
+        self.clocks = fsm.Clocks.start(program, params.duration)
+        self.metrics = metrics = MetricsAccumulator(program, biped, n, dt, k, layout)
+        metrics.begin(obs, self.contact)
+        metrics.track_effort(obs)
+        self.every_gain = compile_gains(program, params, biped, layout)
+        # MuJoCo clamps the controls of ctrllimited actuators to their range, exactly as np.clip would.
+        self.clip = not bool(model.actuator_ctrllimited[biped.leg_ctrl].all())
+        # MuJoCo resets a simulation whose state blows up (and only warns): without this it would carry on
+        # from the rest pose as if nothing had happened. The counters are live views, per simulation.
+        self.unstable = sims.warning[:, _unstable_warnings(), WARNING_COUNT]
+        self.active = np.ones(n, bool)
+
+    def refresh(self) -> None:
+        """The observation rows from the batch's state and sensors."""
+        for dst, src in self.copies:
+            np.copyto(dst, src)
+
+    def result(self, done: int, obs: np.ndarray, wall: float, timeseries: dict) -> BatchResult:
+        end_time = min(self.n_control * self.dt, self.options.duration)
+        results = self.metrics.finish(end_time, done, obs, wall)
+        return BatchResult(results, self.dt, self.biped.timestep, wall, timeseries)
+
+
+def _numpy_run(run: Setup, observe=None) -> BatchResult:
+    """The step loop in numpy: one batch of array operations per control step."""
     from mujoco import batch as mjbatch
 
-    model = biped.model if world is None else world.model
-    n = params.n_sim
-    k = control_steps(biped, options)
-    dt = k * biped.timestep
-    n_control = int(math.ceil(options.duration / dt - 1e-9))
-    nthread = max(1, min(n, options.nthread or _cores()))
-    sims = mjbatch.Batch(model, n, nthread=nthread)
-    qpos, qvel, ctrl = sims.bind("qpos"), sims.bind("qvel"), sims.bind("ctrl")
-    sensordata = sims.bind("sensordata")
-    sims.reset()
-    if world is not None:
-        world.start(sims, options.seed)
-
-    layout = Layout.of(model)
-    obs = layout.new_rows(n)
-    copies = layout.copies(obs, qpos, qvel, sensordata)
-    for dst, src in copies:
-        np.copyto(dst, src)
+    program, params, biped, metrics, clocks = run.program, run.params, run.biped, run.metrics, run.clocks
+    obs, layout, n, dt, k, sims, world = run.obs, run.layout, run.n, run.dt, run.k, run.sims, run.world
+    copies, contact, feet, every_gain, active = run.copies, run.contact, run.feet, run.every_gain, run.active
     obs_column = obs[:, :, None]
     blend = obs[:, layout.blend] if has_blends(params) else None
-    contact = np.zeros((n, 2), bool)
-    feet = live_columns(sensordata, biped.foot_contact)
-    np.greater(feet(), 0, out=contact)
-
-    clocks = fsm.Clocks.start(program, params.duration)
     ramps = fsm.has_ramps(program)
-    metrics = MetricsAccumulator(program, biped, n, dt, k, layout)
-    metrics.begin(obs, contact)
-    metrics.track_effort(obs)
-    every_gain = compile_gains(program, params, biped, layout)
     # One product per step gives the torques (rows :6) and the metrics' screens (rows 6:), which stay
     # below their bounds while no simulation may have fallen and no foot changed contact.
     gains = aligned_zeros((n, 6 + metrics.n_screens, layout.width))
@@ -126,12 +169,9 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     tau, screens = product[:, :6, 0], product[:, 6:, 0]
     quiet = np.zeros(bounds.shape, bool)
     wake = float(clocks.wake.min())  # [s] no exit or switch is due before
-    write_ctrl = column_writer(ctrl, biped.leg_ctrl)
-    # MuJoCo clamps the controls of ctrllimited actuators to their range, exactly as np.clip would.
-    clip = not bool(model.actuator_ctrllimited[biped.leg_ctrl].all())
-
-    recorder = _Recorder(program, params, biped) if options.record else None
-    active = np.ones(n, bool)
+    write_ctrl = column_writer(run.ctrl, biped.leg_ctrl)
+    clip = run.clip
+    recorder = Recording(run) if run.options.record else None
     ids = None  # None: step every simulation
     durations = params.duration
     done = 0
@@ -139,11 +179,9 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     (state_to, state_from), *rest = copies
     copy_more = rest[0] if len(rest) == 1 else None
     n_flags = quiet.size
-    # MuJoCo resets a simulation whose state blows up (and only warns): without this it would carry on
-    # from the rest pose as if nothing had happened. The counters are live views, per simulation.
-    unstable = sims.warning[:, _unstable_warnings(), WARNING_COUNT]
+    unstable = run.unstable
     copyto, matmul, less_equal, count_nonzero = np.copyto, np.matmul, np.less_equal, np.count_nonzero
-    for step in range(n_control):
+    for step in range(run.n_control):
         now = step * dt
         if step:  # ufuncs take out positionally: keyword parsing is a measurable part of a step here
             copyto(state_to, state_from)
@@ -191,8 +229,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
         if observe is not None:
             observe(now, clocks.phase, sims)
         if recorder is not None:
-            np.greater(feet(), 0, out=contact)
-            recorder.add(now, clocks, obs, layout, tau, contact)
+            recorder.add(step, clocks, obs, tau)
         done = step + 1
         if fell is not None and len(fell):
             ids = _stop(fell, step, active, clocks, metrics, obs)
@@ -210,21 +247,18 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
         if count_nonzero(unstable):
             blown = np.flatnonzero(unstable.any(axis=1) & active)
             if len(blown):
-                metrics.diverged(now + dt, blown, [_unstable_message(unstable[i]) for i in blown])
+                metrics.diverged(now + dt, blown, [unstable_message(unstable[i]) for i in blown])
                 ids = _stop(blown, step, active, clocks, metrics, obs)
                 wake = float(clocks.wake.min())
                 if not len(ids):
                     break
     wall = wallclock.perf_counter() - start
-    for dst, src in copies:
-        np.copyto(dst, src)
-    end_time = min(n_control * dt, options.duration)
-    results = metrics.finish(end_time, done, obs, wall)
-    return BatchResult(results, dt, biped.timestep, wall,
-                       recorder.arrays() if recorder is not None else {})
+    run.refresh()
+    series = recorder.arrays(done, metrics.stopped_at) if recorder is not None else {}
+    return run.result(done, obs, wall, series)
 
 
-def _unstable_message(counts: np.ndarray) -> str:
+def unstable_message(counts: np.ndarray) -> str:
     what = [name for name, count in zip(UNSTABLE_NAMES, counts, strict=True) if count]
     return f"MuJoCo found a non-finite or huge {' and '.join(what)} and reset the simulation"
 
@@ -251,38 +285,58 @@ def _cores() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
-class _Recorder:
-    """Collects the time series of every control step, in the frames of the machine's targets."""
+class Recording:
+    """The raw rows of every control step (observation, phase, torques, blend), kept at the cost of a copy;
+    ``timeseries`` turns them into the report's series afterwards, for all steps at once."""
 
-    def __init__(self, program: Program, params: BatchParams, biped: Biped) -> None:
-        self.program, self.params, self.biped = program, params, biped
-        self.columns: dict[str, list] = {k: [] for k in (
-            "time", "phase", "angle", "target", "torque", "com", "com_vel", "contact")}
+    def __init__(self, run: Setup) -> None:
+        self.run = run
+        shape = (run.n_control, run.n)
+        self.obs = np.zeros((*shape, run.layout.width))
+        self.tau = np.zeros((*shape, 6))
+        self.phase = np.zeros(shape, np.int64)
+        self.blend = np.zeros(shape)
 
-    def add(self, now, clocks: fsm.Clocks, obs, layout: Layout, tau, contact) -> None:
-        program, params, biped = self.program, self.params, self.biped
-        phase = clocks.phase
-        rows = np.arange(len(phase))
-        sensors = obs[:, layout.sensor:layout.one]
-        com, com_vel = biped.com_position(sensors), biped.com_velocity(sensors)
-        hip_world = program.hip_world[phase]
-        # angles in the frame of their targets: the swing hip as a world-frame thigh angle
-        angle = biped.angles(obs)
-        angle[:, 1:3] += hip_world * angle[:, :1]
-        blend = np.minimum(fsm.time_in_phase(clocks, now) / clocks.duration, 1.0)[:, None]
-        start_pose = params.target[rows, phase]
-        target = start_pose + blend * (params.target_next[rows, phase] - start_pose)
-        stance_x = biped.ankle_x(sensors)[rows, program.stance_side[phase]]
-        offset = control.balance_offset(params.cd[rows, phase], params.cv[rows, phase],
-                                        com[:, 0], stance_x, com_vel[:, 0])
-        target[:, 1:3] += hip_world * offset[:, None]
-        # a stance hip has no target of its own (it takes the torso's torque): NaN, not a fake 0
-        target[:, 1:3][program.hip_stance[phase] > 0] = np.nan
-        torque = biped.torques(tau)
-        for key, value in (("time", now), ("phase", phase), ("angle", angle), ("target", target),
-                           ("torque", torque), ("com", com), ("com_vel", com_vel),
-                           ("contact", contact)):
-            self.columns[key].append(np.array(value, copy=True))
+    def add(self, step: int, clocks: fsm.Clocks, obs: np.ndarray, tau: np.ndarray) -> None:
+        self.obs[step], self.tau[step], self.phase[step] = obs, tau, clocks.phase
+        now = step * self.run.dt
+        np.minimum(fsm.time_in_phase(clocks, now) / clocks.duration, 1.0, out=self.blend[step])
 
-    def arrays(self) -> dict[str, np.ndarray]:
-        return {k: np.stack(v) for k, v in self.columns.items()}
+    def arrays(self, done: int, stopped_at: np.ndarray) -> dict[str, np.ndarray]:
+        return timeseries(self.run, done, stopped_at, self.obs, self.phase, self.tau, self.blend)
+
+
+def timeseries(run: Setup, done: int, stopped_at: np.ndarray, obs: np.ndarray, phase: np.ndarray,
+               tau: np.ndarray, blend: np.ndarray) -> dict[str, np.ndarray]:
+    """The time series of the first ``done`` control steps, in the frames of the machine's targets.
+
+    Rows are (step, sim). A simulation that stopped keeps the values of its last step.
+    """
+    obs, phase, tau, blend = obs[:done].copy(), phase[:done].copy(), tau[:done].copy(), blend[:done].copy()
+    for i in np.flatnonzero((stopped_at >= 0) & (stopped_at < done - 1)):
+        last = stopped_at[i]
+        for series in (obs, phase, tau, blend):
+            series[last + 1:, i] = series[last, i]
+    program, params, biped, layout = run.program, run.params, run.biped, run.layout
+    steps, n = phase.shape
+    flat = lambda a: a.reshape(steps * n, *a.shape[2:])  # noqa: E731
+    rows, phase_flat, x = np.tile(np.arange(n), steps), flat(phase), flat(obs)
+    sensors = x[:, layout.sensor:layout.one]
+    com, com_vel = biped.com_position(sensors), biped.com_velocity(sensors)
+    hip_world = program.hip_world[phase_flat]
+    # angles in the frame of their targets: the swing hip as a world-frame thigh angle
+    angle = biped.angles(x)
+    angle[:, 1:3] += hip_world * angle[:, :1]
+    start_pose = params.target[rows, phase_flat]
+    target = start_pose + flat(blend)[:, None] * (params.target_next[rows, phase_flat] - start_pose)
+    stance_x = biped.ankle_x(sensors)[np.arange(len(rows)), program.stance_side[phase_flat]]
+    offset = control.balance_offset(params.cd[rows, phase_flat], params.cv[rows, phase_flat],
+                                    com[:, 0], stance_x, com_vel[:, 0])
+    target[:, 1:3] += hip_world * offset[:, None]
+    # a stance hip has no target of its own (it takes the torso's torque): NaN, not a fake 0
+    target[:, 1:3][program.hip_stance[phase_flat] > 0] = np.nan
+    contact = sensors[:, biped.foot_contact] > 0
+    shaped = lambda a: a.reshape(steps, n, *a.shape[1:])  # noqa: E731
+    return {"time": np.arange(steps) * run.dt, "phase": phase.astype(np.intp), "angle": shaped(angle),
+            "target": shaped(target), "torque": shaped(biped.torques(flat(tau))), "com": shaped(com.copy()),
+            "com_vel": shaped(com_vel.copy()), "contact": shaped(contact)}

@@ -197,6 +197,21 @@ class World:
             self.progress(now, self.duration)
             self._next_progress = now + 0.05
 
+    def next_due(self) -> float | None:
+        """[s] the earliest time at which ``apply`` has something to do (a push starts or ends, a ball is
+        thrown, a frame or a progress report is due); None: nothing more. A caller stepping many control
+        steps at once (the native step) calls ``apply`` again at that time at the latest."""
+        times = [end for _, end, *_ in self._on]
+        if self._next_push < len(self._pushes):
+            times.append(self._pushes[self._next_push][0])
+        if self._next_throw < len(self._throws):
+            times.append(self._throws[self._next_throw][0])
+        if self.frame_rate:
+            times.append(self._next_frame)
+        if self.progress is not None:
+            times.append(self._next_progress)
+        return min(times) if times else None
+
     def _throw(self, index: int, active: np.ndarray) -> None:
         """Place ball ``index`` and give it the velocity that meets the torso at the ball's time."""
         ball = self.scenario.balls[index]

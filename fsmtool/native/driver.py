@@ -1,0 +1,288 @@
+"""run_batch on the native step: the C callback runs the control steps, Python runs what it must see.
+
+Python prepares the run exactly as the numpy loop does (fsmtool.sim.run.Setup), hands the C step the
+compiled tables, and advances the batch in chunks of many control steps with one ``Batch.step`` each.
+Chunks end where the world has something to do (a push, a throw, a video frame, progress). After a chunk
+Python replays the C step's log (transitions, contact changes) into the metrics, step by step, with the
+metrics' own methods, and settles what it must decide:
+
+- a fall found by the C step's screens: Python's exact test (metrics.falls) names it, and the fallen
+  simulation is run again from the chunk's start to the fall, so that it is left where the numpy loop
+  leaves it (not stepped after its fall);
+- a MuJoCo error or blow-up: the simulations concerned are run again from the chunk's start one control
+  step at a time, checked after each as the numpy loop checks them.
+
+A run the native step cannot take (an observer, an unsupported model, the callback held elsewhere)
+returns None, and run_batch takes the numpy loop.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import time as wallclock
+
+import numpy as np
+
+from fsmtool import native
+from fsmtool.errors import FsmtoolError
+from fsmtool.native import tables as native_tables
+from fsmtool.sim import fsm
+from fsmtool.sim.run import BatchResult, RunOptions, Setup, timeseries, unstable_message
+
+CHUNK = 500  # control steps per Batch.step call at most: bounds the log and the work a rewind redoes
+_RK4 = 1  # mjtIntegrator.mjINT_RK4: four forward passes (and control callbacks) per physics step
+
+
+class Fallback(Exception):
+    """The native step met something only the numpy loop settles exactly: run the batch there."""
+
+
+def unsupported(model) -> str | None:
+    """Why the native step cannot run ``model``, or None."""
+    if int(model.nuserdata) < native.USERDATA:
+        return f"the model has {model.nuserdata} userdata slots, the native step needs {native.USERDATA}"
+    if (np.asarray(model.sensor_needstage) > 2).any():
+        return "the model has acceleration-stage sensors"
+    return None
+
+
+def run(program, params, biped, options: RunOptions, world=None) -> BatchResult | None:
+    """The batch on the native step, or None when the numpy loop must run it."""
+    step = native.module()
+    model = biped.model if world is None else world.model
+    if step is None or unsupported(model) is not None:
+        return None
+    import mujoco
+
+    if mujoco.get_mjcb_control() is not None or not native.acquire():
+        return None
+    try:
+        try:
+            return _Run(step, program, params, biped, options, world).go()
+        except Fallback:
+            return None
+    finally:
+        mujoco.set_mjcb_control(None)
+        step.release()
+        native.release()
+
+
+class _Run:
+    def __init__(self, step, program, params, biped, options, world) -> None:
+        import mujoco
+
+        self.step_module = step
+        token = float(np.random.default_rng().integers(1, 2**52))
+        self.run = run = Setup(program, params, biped, options, world, userdata=_marker(token))
+        self.state = native_tables.State(run)
+        # the metrics keep their contact screens up to date as contacts are replayed; the C step has its own
+        screens = run.metrics.n_screens
+        run.metrics.attach_screens(np.zeros((run.n, screens, run.layout.width)), np.zeros((run.n, screens)))
+        nforward = 4 if int(run.model.opt.integrator) == _RK4 else 1
+        self.tables = native_tables.build(run, self.state, token, nforward, CHUNK)
+        step.configure(*self.tables.packed())
+        self.callback = ctypes.CDLL(step.__file__).fsmtool_control
+        mujoco.set_mjcb_control(self.callback)
+
+    def go(self) -> BatchResult:
+        run, state = self.run, self.state
+        start = wallclock.perf_counter()
+        s = 0
+        self.done = 0
+        while s < run.n_control and run.active.any():
+            end = self._chunk_end(s)
+            self._chunk(s, end)
+            s = end
+        wall = wallclock.perf_counter() - start
+        run.refresh()
+        stopped = state.status != self.step_module.RUNNING
+        run.obs[stopped] = state.obs[stopped]  # a stopped simulation's last row (its sensors included)
+        run.metrics.abs_velocity[:] = state.effort()
+        series = {}
+        if run.options.record:
+            series = timeseries(run, self.done, run.metrics.stopped_at, *self.tables.record())
+        return run.result(self.done, run.obs, wall, series)
+
+    def _chunk_end(self, s: int) -> int:
+        """The control step the next chunk ends before: where the world next has something to do."""
+        run = self.run
+        end = min(run.n_control, s + CHUNK)
+        if run.world is not None:
+            self.step_module.set_armed(False)  # the world may call forward(); that is not a physics step
+            run.world.apply(run.sims, s * run.dt, run.active)
+            # a world that cannot say when it acts next is applied at every control step
+            due = run.world.next_due() if hasattr(run.world, "next_due") else s * run.dt
+            if due is not None:
+                end = min(end, max(s + 1, _first_step_at(due, run.dt)))
+        return end
+
+    def _ids(self):
+        active = self.run.active
+        return None if active.all() else np.flatnonzero(active).astype(np.int32)
+
+    def _chunk(self, s: int, end: int) -> None:
+        from mujoco import batch as mjbatch
+
+        run, state = self.run, self.state
+        running = run.active.copy()
+        before = state.snapshot(run.sims)
+        state.log_count[0] = 0
+        failed = np.zeros(0, np.intp)
+        self.step_module.set_armed(True)
+        try:
+            run.sims.step(ids=self._ids(), nstep=(end - s) * run.k)
+        except mjbatch.SimulationError as exc:
+            failed = np.asarray(exc.ids, np.intp)
+        finally:
+            self.step_module.set_armed(False)
+        if state.log_count[0] > state.log_capacity:
+            raise FsmtoolError(f"native step: {state.log_count[0]} events in a chunk of {end - s} steps "
+                               f"(capacity {state.log_capacity})")
+        suspect = np.zeros(run.n, bool)
+        suspect[failed] = True
+        suspect |= run.unstable.any(axis=1)
+        suspect &= running
+        fell = running & ~suspect & (state.status == self.step_module.FELL)
+        events = state.log_rows(keep=~suspect)
+        stops = []
+        if fell.any():
+            self._back_to_falls(before, np.flatnonzero(fell), s)
+            stops += [(int(state.stop_step[i]), "fell", int(i)) for i in np.flatnonzero(fell)]
+        if suspect.any():
+            extra, more_stops = self._step_by_step(before, np.flatnonzero(suspect), s, end)
+            events = np.concatenate([events, extra])
+            stops += more_stops
+        self._replay(events, stops)
+        self.done = end if run.active.any() else max(stop for stop, _, _ in stops) + 1
+
+    def _back_to_falls(self, before, sims: np.ndarray, s: int) -> None:
+        """Run the fallen simulations again from the chunk's start up to their fall (not past it)."""
+        run, state = self.run, self.state
+        after = state.rows(sims)
+        state.restore(before, sims, run.sims)
+        for fall_step in np.unique(state.stop_step_of(after)):
+            group = sims[state.stop_step_of(after) == fall_step]
+            if fall_step > s:
+                self._step(group, (fall_step - s) * run.k)
+        state.put_rows(sims, after)
+
+    def _step(self, sims: np.ndarray, nstep: int) -> np.ndarray:
+        """Step ``sims`` by nstep physics steps with the log kept aside; returns those that failed."""
+        from mujoco import batch as mjbatch
+
+        state = self.state
+        count = int(state.log_count[0])
+        self.step_module.set_armed(True)
+        try:
+            self.run.sims.step(ids=sims.astype(np.int32), nstep=nstep)
+            failed = np.zeros(0, np.intp)
+        except mjbatch.SimulationError as exc:
+            failed = np.asarray(exc.ids, np.intp)
+        finally:
+            self.step_module.set_armed(False)
+        state.log_count[0] = count
+        return failed
+
+    def _step_by_step(self, before, sims: np.ndarray, s: int, end: int):
+        """The simulations that failed or blew up, again from the chunk's start, one control step at a time,
+        checked after each step as the numpy loop checks them. Returns their log rows and stops."""
+        from mujoco import batch as mjbatch
+
+        run, state, step_module = self.run, self.state, self.step_module
+        state.restore(before, sims, run.sims)
+        run.sims.warning[sims] = before.warning[sims]
+        rows, stops = [], []
+        live = sims.copy()
+        for t in range(s, end):
+            if not len(live):
+                break
+            state.log_count[0] = 0
+            pre = run.sims.state[live].copy()
+            step_module.set_armed(True)
+            try:
+                run.sims.step(ids=live.astype(np.int32), nstep=run.k)
+                failed = np.zeros(0, np.intp)
+            except mjbatch.SimulationError as exc:
+                failed = np.asarray(exc.ids, np.intp)
+            finally:
+                step_module.set_armed(False)
+            rows.append(state.log_rows())
+            now = t * run.dt
+            fell = live[state.status[live] == step_module.FELL]
+            if len(fell):  # not stepped after its fall
+                run.sims.state[fell] = pre[np.searchsorted(live, fell)]
+                stops += [(t, "fell", int(i)) for i in fell]
+            if len(failed):
+                run.metrics.diverged(now + run.dt, failed, [run.sims.error(int(i)) for i in failed])
+                stops += [(t, "diverged", int(i)) for i in failed]
+            rest = np.setdiff1d(live, np.concatenate([fell, failed]))
+            blown = rest[run.unstable[rest].any(axis=1)]
+            if len(blown):
+                run.metrics.diverged(now + run.dt, blown, [unstable_message(run.unstable[i]) for i in blown])
+                stops += [(t, "diverged", int(i)) for i in blown]
+            for i in np.concatenate([failed, blown]).astype(np.intp):
+                state.status[i], state.stop_step[i] = step_module.STOPPED, t
+            live = np.setdiff1d(rest, blown)
+        return (np.concatenate(rows) if rows else state.log_rows()[:0]), stops
+
+    def _replay(self, events: np.ndarray, stops: list) -> None:
+        """The chunk's transitions, contact changes and stops into the metrics, in the numpy loop's order."""
+        run, state, metrics = self.run, self.state, self.run.metrics
+        kind = self.step_module
+        stop_at: dict[int, list] = {}
+        for step, what, sim in stops:
+            stop_at.setdefault(step, []).append((what, sim))
+        steps = np.union1d(np.unique(events[:, 0]) if len(events) else [], list(stop_at)).astype(np.int64)
+        order = np.lexsort((events[:, 1], events[:, 0])) if len(events) else []
+        events = events[order]
+        phases = np.zeros(run.n, np.intp)
+        com = np.zeros_like(run.obs)
+        com_col = run.layout.sensor + run.biped.com
+        bounds = np.searchsorted(events[:, 0], steps, "left"), np.searchsorted(events[:, 0], steps, "right")
+        for step, lo, hi in zip(steps.tolist(), *bounds, strict=True):
+            now = step * run.dt
+            here = events[lo:hi]
+            moves = here[here[:, 2] == kind.LOG_TRANSITION]
+            if len(moves):
+                sims = moves[:, 1].astype(np.intp)
+                phases[sims] = moves[:, 3]
+                com[sims, com_col] = state.log_com_of(moves)
+                metrics.transitions(step, now, sims, phases, com)
+            touches = here[here[:, 2] == kind.LOG_CONTACT]
+            if len(touches):
+                feet = metrics.prev_feet.copy()
+                sims = touches[:, 1].astype(np.intp)
+                feet[sims, 0] = touches[:, 3] & 1
+                feet[sims, 1] = touches[:, 3] >> 1
+                metrics.contacts(step, feet, run.active)
+            for what, sim in stop_at.get(step, []):
+                self._stop(step, now, what, sim)
+
+    def _stop(self, step: int, now: float, what: str, sim: int) -> None:
+        run, state = self.run, self.state
+        rows = np.array([sim], np.intp)
+        if what == "fell" and not len(run.metrics.falls(now, state.obs, rows)):
+            raise Fallback(f"simulation {sim}: the C step saw a fall at step {step}, metrics.falls does not")
+        run.metrics.abs_velocity[sim] = state.effort()[sim]
+        run.active[sim] = False
+        fsm.freeze(run.clocks, rows)
+        run.metrics.stop(step, rows, state.obs)
+
+
+def _marker(token: float):
+    """Write each simulation's index and the run's token into its userdata: the callback finds it there."""
+    def mark(sims) -> None:
+        userdata = sims.bind("userdata")
+        userdata[:, 0] = np.arange(sims.nsim)
+        userdata[:, 1] = token
+    return mark
+
+
+def _first_step_at(time: float, dt: float, eps: float = 1e-9) -> int:
+    """The first control step whose time reaches ``time`` within eps (World.apply's comparison)."""
+    step = int(np.ceil((time - eps) / dt))
+    while step > 0 and (step - 1) * dt >= time - eps:
+        step -= 1
+    while step * dt < time - eps:
+        step += 1
+    return step

@@ -1,0 +1,171 @@
+"""The arrays the C step reads and writes: the compiled tables of a run and the per-simulation state rows.
+
+Every table comes from the modules that define it (fsm.tables, feedback.compile_gains through Setup,
+metrics' fall rules, the Biped's indices), laid out in the order the extension names them
+(``_step.SCALARS``, ``REALS``, ``POINTERS``), so the C side has no copy of a rule, only of indices.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.sim import fsm, metrics
+from fsmtool.sim.feedback import has_blends
+
+
+class State:
+    """Per-simulation rows the C step keeps between control steps (Python owns the memory)."""
+
+    def __init__(self, run) -> None:
+        from fsmtool.native import _step
+
+        self.step = _step
+        n, clocks = run.n, run.clocks
+        self.icol = {name: k for k, name in enumerate(_step.ICOLS)}
+        self.istate = np.zeros((n, len(_step.ICOLS)), np.int64)
+        self.dstate = np.zeros((n, _step.D_COLS))
+        columns = {"phase": clocks.phase, "entry_step": clocks.entry_step,
+                   "touch_foot": clocks.touch_index % fsm.FEET_COLUMNS,
+                   "feet0": run.metrics.prev_feet[:, 0], "feet1": run.metrics.prev_feet[:, 1]}
+        for name, values in columns.items():
+            self.istate[:, self.icol[name]] = values
+        self.istate[:, self.icol["stop_step"]] = -1
+        for k, name in enumerate(("entry_time", "segment_start", "duration", "deadline", "due_time", "wake")):
+            self.dstate[:, k] = getattr(clocks, name)
+        self.prevsens = np.ascontiguousarray(run.sensordata, dtype=np.float64).copy()
+        self.obs = run.obs.copy()
+        self.log_count = np.zeros(1, np.int64)
+
+    @property
+    def status(self) -> np.ndarray:
+        return self.istate[:, self.icol["status"]]
+
+    @property
+    def stop_step(self) -> np.ndarray:
+        return self.istate[:, self.icol["stop_step"]]
+
+    def stop_step_of(self, rows) -> np.ndarray:
+        return rows[0][:, self.icol["stop_step"]]
+
+    def effort(self) -> np.ndarray:
+        """(n, 6) the effort integral so far (|joint velocity| summed over control steps)."""
+        total, block = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK
+        return self.dstate[:, total:total + 6] + self.dstate[:, block:block + 6]
+
+    def allocate_log(self, capacity: int) -> None:
+        self.log_capacity = capacity
+        self.log = np.zeros((capacity, self.step.LOG_COLS), np.int64)
+        self.log_com = np.zeros(capacity)
+
+    def log_rows(self, keep: np.ndarray | None = None) -> np.ndarray:
+        """(m, 5) this chunk's log: step, sim, kind, value, the centre of mass x as float64 bits."""
+        count = int(self.log_count[0])
+        rows = np.concatenate([self.log[:count], self.log_com[:count].view(np.int64)[:, None]], axis=1)
+        return rows if keep is None else rows[keep[rows[:, 1]]]
+
+    @staticmethod
+    def log_com_of(rows: np.ndarray) -> np.ndarray:
+        return np.ascontiguousarray(rows[:, 4]).view(np.float64)
+
+    def _arrays(self):
+        return self.istate, self.dstate, self.prevsens, self.obs
+
+    def snapshot(self, sims) -> Snapshot:
+        return Snapshot(sims.state.copy(), sims.warning.copy(), tuple(a.copy() for a in self._arrays()))
+
+    def rows(self, sims: np.ndarray) -> tuple:
+        return tuple(a[sims].copy() for a in self._arrays())
+
+    def put_rows(self, sims: np.ndarray, rows: tuple) -> None:
+        for a, values in zip(self._arrays(), rows, strict=True):
+            a[sims] = values
+
+    def restore(self, before: Snapshot, sims: np.ndarray, batch) -> None:
+        """Simulations ``sims`` back to the snapshot: their batch state rows and their C step rows."""
+        batch.state[sims] = before.state[sims]
+        self.put_rows(sims, tuple(a[sims] for a in before.arrays))
+
+
+@dataclass
+class Snapshot:
+    state: np.ndarray
+    warning: np.ndarray
+    arrays: tuple
+
+
+@dataclass
+class Tables:
+    scalars: dict
+    reals: dict
+    arrays: dict
+
+    def packed(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(scalars, reals, pointers) in the extension's order; the arrays stay referenced here."""
+        from fsmtool.native import _step
+
+        scalars = np.array([int(self.scalars[k]) for k in _step.SCALARS], np.int64)
+        reals = np.array([float(self.reals[k]) for k in _step.REALS], np.float64)
+        pointers = np.array([self.arrays[k].ctypes.data if self.arrays.get(k) is not None else 0
+                             for k in _step.POINTERS], np.uint64)
+        return scalars, reals, pointers
+
+    def record(self) -> tuple:
+        return tuple(self.arrays[k] for k in ("rec_obs", "rec_phase", "rec_tau", "rec_blend"))
+
+
+def _i64(values) -> np.ndarray:
+    return np.ascontiguousarray(values, dtype=np.int64)
+
+
+def _f64(values) -> np.ndarray:
+    return np.ascontiguousarray(values, dtype=np.float64)
+
+
+def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
+    """The tables of ``run`` (a fsmtool.sim.run.Setup) for the C step."""
+    program, params, biped, layout, acc = run.program, run.params, run.biped, run.layout, run.metrics
+    model, n = run.model, run.n
+    rules = fsm.tables(program)
+    state.allocate_log(2 * n * chunk + 16)  # at most one transition and one contact change per step
+    record = bool(run.options.record)
+    shape = (run.n_control, n) if record else (0, n)
+    arrays = {
+        "gains": _f64(run.every_gain), "durations": _f64(params.duration),
+        **{k: _i64(rules[k]) for k in ("successor", "segment", "touch_foot", "timed", "never", "cycle_end",
+                                       "ramped", "seg_immediate", "seg_first")},
+        **{k: _f64(rules[k]) for k in ("seg_end", "seg_duration_ramp", "seg_gain_ramp")},
+        "rules": _f64(acc.rules.T), "rule_bounds": _f64(acc.bounds),
+        "leg_ctrl": _i64(biped.leg_ctrl), "ctrl_low": _f64(biped.ctrl_low),
+        "ctrl_high": _f64(biped.ctrl_high),
+        "foot_col": _i64(biped.foot_contact),
+        "effort_col": _i64(np.sort(biped.channel_dof[1:]) + layout.qvel),
+        "nonfoot_col": _i64(layout.sensor + np.asarray(biped.nonfoot_contact, np.int64)),
+        "ankle_z_col": _i64(layout.sensor + biped.ankle_pos + 2),
+        "istate": state.istate, "dstate": state.dstate, "prevsens": state.prevsens, "obs": state.obs,
+        "log": state.log, "log_com": state.log_com, "log_count": state.log_count,
+        "rec_obs": np.zeros((*shape, layout.width)), "rec_tau": np.zeros((*shape, 6)),
+        "rec_phase": np.zeros(shape, np.int64), "rec_blend": np.zeros(shape),
+    }
+    if not record:
+        for key in ("rec_obs", "rec_tau", "rec_phase", "rec_blend"):
+            arrays[key] = None
+    if not len(biped.nonfoot_contact):
+        arrays["nonfoot_col"] = None
+    scalars = {
+        "n": n, "P": program.n_phase, "S": len(program.seg_end), "width": layout.width, "nq": model.nq,
+        "nv": model.nv, "nsens": model.nsensordata, "nu": model.nu, "k": run.k, "nforward": nforward,
+        "n_control": run.n_control, "n_rule": acc.rules.shape[1], "n_nonfoot": len(biped.nonfoot_contact),
+        "has_blends": has_blends(params), "ramps": fsm.has_ramps(program), "clip": run.clip,
+        "record": record, "log_capacity": state.log_capacity, "pitch_qpos": biped.channel_qpos[0],
+        "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING, "com_col": layout.sensor + biped.com,
+    }
+    forward, up = biped.hip_lever
+    reals = {
+        "dt": run.dt, "time_tolerance": fsm.TIME_TOLERANCE, "token": token,
+        "pitch_sign": biped.channel_sign[0], "pitch_offset": biped.channel_offset[0],
+        "height_qpos0": biped.root_z0, "hip_height": biped.hip_height, "lever_forward": forward,
+        "lever_up": up, "fall_hip": acc.fall_hip, "fall_pitch": metrics.FALL_TORSO_PITCH,
+    }
+    return Tables(scalars, reals, arrays)
