@@ -7,61 +7,13 @@ from importlib import resources
 
 import numpy as np
 import pytest
+from gait_synthetic import DT, SPEED, Program, human_curve, recording
 
 from fsmtool.analysis.cycles import N_POINTS, clean_contact, cut_cycles, normalised, touch_downs
 from fsmtool.analysis.gait import PERCENT, analyse, batch_naturalness, gait_naturalness
 from fsmtool.analysis.normative import RMS_SCALE, human_band, naturalness, normative, similarity
 from fsmtool.analysis.series import gait_series
 from fsmtool.body.channels import LEG_KINDS, channel
-
-DT = 0.005  # [s]
-SPEED = 1.2  # [m/s]
-
-
-def _contacts(time, stride=1.0, stance=0.6, offset=0.5):
-    """Left foot down for the first ``stance`` of each stride, the right one ``offset`` later."""
-    phase_l = np.mod(time, stride) / stride
-    phase_r = np.mod(time - offset * stride, stride) / stride
-    return np.stack([phase_l < stance, phase_r < stance], axis=1)
-
-
-def _recording(duration=8.0, stride=1.0, stance=0.6, offset=0.5, curves=None, world_hip=False,
-               segment_switch=None):
-    """A recorded run's dict (the recorder's keys) and its phase tables.
-
-    ``curves(kind, cycle_phase)`` gives each leg joint's clinical angle [deg] over the cycle (0..1);
-    ``world_hip`` records the hips as world-frame thigh angles (torso pitch added), as the recorder does
-    for a swing hip; ``segment_switch`` [s] starts a second segment then.
-    """
-    time = np.arange(0.0, duration, DT)
-    contact = _contacts(time, stride, stance, offset)
-    angle = np.zeros((time.size, 7))
-    angle[:, 0] = 0.05 * np.sin(2 * np.pi * time)  # torso pitch [rad]
-    sign = {"hip": 1.0, "knee": -1.0, "ankle": 1.0}
-    for kind in LEG_KINDS:
-        for side, shift in ((0, 0.0), (1, offset)):
-            cycle = np.mod(time / stride - shift, 1.0)
-            deg = curves(kind, cycle) if curves else 10 * np.sin(2 * np.pi * cycle)
-            angle[:, channel(kind, side)] = sign[kind] * np.radians(deg)
-    if world_hip:
-        angle[:, 1:3] += angle[:, :1]
-    phase = np.zeros(time.size, int)
-    segments = ["walk"]
-    if segment_switch is not None:
-        phase[time >= segment_switch] = 1
-        segments = ["walk", "walk_fast"]
-    ts = {"time": time, "phase": phase, "angle": angle, "torque": np.ones((time.size, 6)),
-          "com": np.stack([SPEED * time, np.zeros_like(time), np.ones_like(time)], axis=1),
-          "contact": contact}
-    n_phase = len(segments)
-    tables = {"phase_segment": np.arange(n_phase), "segment_names": np.array(segments),
-              "phase_hip_world": np.full((n_phase, 2), 1.0 if world_hip else 0.0)}
-    return ts, tables
-
-
-def _human(kind, cycle):
-    data = normative()
-    return np.interp(100 * cycle, data["percent"], data["joints"][kind]["mean"])
 
 
 def test_short_gaps_are_chatter_and_long_ones_are_air():
@@ -74,7 +26,7 @@ def test_short_gaps_are_chatter_and_long_ones_are_air():
 
 
 def test_cycles_of_a_regular_walk_have_its_figures():
-    series = gait_series(*_recording())
+    series = gait_series(*recording())
     cycles = cut_cycles(series)
     left = [c for c in cycles if c.side == 0]
     assert len(left) == 5  # touch-downs at 1..7 s (the run starts on the foot): 6 cycles, the first dropped
@@ -95,19 +47,19 @@ def test_cycles_of_a_regular_walk_have_its_figures():
 
 def test_a_limping_walk_shows_its_asymmetry():
     # the right foot lands 0.4 s after the left: left-to-right steps 0.4 s, right-to-left 0.6 s
-    figures = analyse(gait_series(*_recording(offset=0.4))).to_metrics()
+    figures = analyse(gait_series(*recording(offset=0.4))).to_metrics()
     assert figures["asymmetry"]["step_time"] == pytest.approx(0.4, abs=0.03)
     assert figures["variability_cv"]["step_time"] == pytest.approx(0.2, abs=0.02)
 
 
 def test_a_run_has_flight_and_no_double_support():
-    figures = analyse(gait_series(*_recording(stance=0.4))).to_metrics()
+    figures = analyse(gait_series(*recording(stance=0.4))).to_metrics()
     assert figures["double_support_share"] == 0.0
     assert figures["flight_share"] == pytest.approx(0.2, abs=0.01)
 
 
 def test_heel_toe_chatter_adds_no_cycle():
-    ts, tables = _recording()
+    ts, tables = recording()
     plain = len(cut_cycles(gait_series(ts, tables)))
     chatter = ts["contact"].copy()
     for t in (2.2, 3.3, 4.1):  # a 10 ms lift in mid-stance of the left foot
@@ -115,8 +67,21 @@ def test_heel_toe_chatter_adds_no_cycle():
     assert len(cut_cycles(gait_series({**ts, "contact": chatter}, tables))) == plain
 
 
+def test_a_bounce_before_the_landing_is_not_a_stride():
+    """A foot that touches for 10 ms, flies 100 ms and then lands (the shipped run's feet do) makes one
+    cycle, not two."""
+    ts, tables = recording()
+    plain = cut_cycles(gait_series(ts, tables))
+    bounced = ts["contact"].copy()
+    for t in range(1, 8):  # each left touch-down at t s comes after a touch at t - 0.11 s
+        start = int(round((t - 0.11) / DT))
+        bounced[start:start + 2, 0] = True
+    cycles = cut_cycles(gait_series({**ts, "contact": bounced}, tables))
+    assert [(c.start, c.end) for c in cycles] == [(c.start, c.end) for c in plain]
+
+
 def test_cycles_are_cut_per_segment():
-    series = gait_series(*_recording(duration=12.0, segment_switch=6.25))
+    series = gait_series(*recording(duration=12.0, segment_switch=6.25))
     analysis = analyse(series)
     assert analysis.composite
     for g in analysis.segments:
@@ -125,24 +90,24 @@ def test_cycles_are_cut_per_segment():
         assert all(series.segment[c.start] == series.segment[c.end] for c in g.cycles)
     first, second = (len(g.cycles) for g in analysis.segments)
     # no cycle straddles the switch, and each leg's first cycle in a segment is a start-up
-    assert first + second < len(cut_cycles(gait_series(*_recording(duration=12.0))))
+    assert first + second < len(cut_cycles(gait_series(*recording(duration=12.0))))
     metrics = analysis.to_metrics()
     assert [s["machine"] for s in metrics["segments"]] == ["walk", "walk_fast"]
     assert metrics["cycles"]["left"] == sum(s["cycles"]["left"] for s in metrics["segments"])
 
 
 def test_a_stand_has_no_cycle_and_no_naturalness():
-    ts, tables = _recording()
+    ts, tables = recording()
     ts["contact"] = np.ones_like(ts["contact"])
     figures = analyse(gait_series(ts, tables)).to_metrics()
     assert figures["cycles"] == {"left": 0, "right": 0}
     assert figures["naturalness"] is None
     assert batch_naturalness({k: (v if k == "time" else v[:, None]) for k, v in ts.items()},
-                             _Program(tables)).tolist() == [0.0]
+                             Program(tables)).tolist() == [0.0]
 
 
 def test_normalised_cycles_run_from_touch_down_to_touch_down():
-    series = gait_series(*_recording())
+    series = gait_series(*recording())
     cycles = cut_cycles(series)
     ramp = np.repeat(np.arange(series.time.size, dtype=float)[:, None, None], 2, axis=2)
     curves = normalised(ramp, cycles)
@@ -183,7 +148,7 @@ def test_the_human_curve_scores_one_and_a_flat_or_flipped_curve_scores_less():
 def test_a_biped_walking_the_human_curves_is_natural(world_hip):
     """fsmtool's signs (knee bent negative, hip recorded as a thigh angle while swinging) map onto the
     clinical ones: a recording of the human curves themselves scores ~1."""
-    ts, tables = _recording(curves=_human, world_hip=world_hip)
+    ts, tables = recording(curves=human_curve, world_hip=world_hip)
     series = gait_series(ts, tables)
     assert gait_naturalness(series) == pytest.approx(1.0, abs=0.02)
     figures = analyse(series).to_metrics()
@@ -191,26 +156,17 @@ def test_a_biped_walking_the_human_curves_is_natural(world_hip):
 
 
 def test_the_knee_sign_matters():
-    ts, tables = _recording(curves=_human)
+    ts, tables = recording(curves=human_curve)
     ts["angle"][:, [channel("knee", 0), channel("knee", 1)]] *= -1  # knee flexion read as extension
     figures = analyse(gait_series(ts, tables)).to_metrics()
     assert figures["human"]["knee"]["score"] == 0.0
     assert figures["naturalness"] < 0.7
 
 
-class _Program:
-    """The three fields of a Program that gait analysis reads."""
-
-    def __init__(self, tables):
-        self.segment = tables["phase_segment"]
-        self.hip_world = tables["phase_hip_world"]
-        self.seg_labels = tuple(tables["segment_names"].tolist())
-
-
 def test_batch_naturalness_scores_each_simulation():
-    human, _ = _recording(curves=_human)
-    flat, tables = _recording(curves=lambda kind, cycle: np.zeros_like(cycle))
+    human, _ = recording(curves=human_curve)
+    flat, tables = recording(curves=lambda kind, cycle: np.zeros_like(cycle))
     batch = {k: (human[k] if k == "time" else np.stack([human[k], flat[k]], axis=1)) for k in human}
-    scores = batch_naturalness(batch, _Program(tables))
+    scores = batch_naturalness(batch, Program(tables))
     assert scores.shape == (2,)
     assert scores[0] > 0.95 and scores[1] == 0.0

@@ -1,7 +1,9 @@
 """Gait cycles: touch-down to touch-down of the same foot, cut per segment, with each cycle's figures.
 
 A touch-down is a foot landing after at least STRIKE_MIN_AIRTIME in the air (the rule of metrics.json's
-``steps``): shorter gaps in a foot's contact are heel-toe chatter and count as contact. A cycle belongs
+``steps``): shorter gaps in a foot's contact are heel-toe chatter and count as contact. A contact shorter
+than MIN_STANCE between two swings is a bounce or a scuff, not a stance, and counts as air (``steps``
+counts it). A cycle belongs
 to a segment when it starts and ends in it; a leg's first cycle in a segment is left out, since it
 starts from rest or from the previous machine's gait.
 """
@@ -16,6 +18,7 @@ from fsmtool.analysis.series import N_SIDES, GaitSeries
 from fsmtool.sim.metrics import STRIKE_MIN_AIRTIME
 
 N_POINTS = 101  # samples of a normalised cycle: 0, 1, ..., 100 % of the cycle
+MIN_STANCE = 0.05  # [s] a shorter contact is a bounce (measured: the shipped run's feet bounce for 6 ms)
 
 
 @dataclass(frozen=True)
@@ -34,17 +37,27 @@ class Cycle:
     flight_share: float  # [-] of the cycle with no foot on the ground
 
 
-def clean_contact(contact: np.ndarray, dt: float, min_air: float = STRIKE_MIN_AIRTIME) -> np.ndarray:
-    """(T,) contact of one foot with every gap shorter than ``min_air`` [s] after a contact filled in."""
+def _runs(on: np.ndarray, value: bool) -> list[tuple[int, int]]:
+    """(start, end) of every run of ``value`` with the other value on both sides (end exclusive)."""
+    edges = np.diff(on.astype(np.int8))
+    starts = np.flatnonzero(edges == (1 if value else -1)) + 1
+    ends = np.flatnonzero(edges == (-1 if value else 1)) + 1
+    return [(int(a), int(ends[k])) for a in starts if (k := np.searchsorted(ends, a)) < ends.size]
+
+
+def clean_contact(contact: np.ndarray, dt: float, min_air: float = STRIKE_MIN_AIRTIME,
+                  min_stance: float = MIN_STANCE) -> np.ndarray:
+    """(T,) contact of one foot: gaps shorter than ``min_air`` [s] filled in, then contacts shorter than
+    ``min_stance`` [s] between two swings taken out."""
     on = np.asarray(contact, bool).copy()
     if on.size < 2 or dt <= 0:
         return on
-    edges = np.diff(on.astype(np.int8))
-    offs, ons = np.flatnonzero(edges == -1) + 1, np.flatnonzero(edges == 1) + 1
-    for off in offs:  # each gap in the air that follows a contact: fill it when it is short
-        after = ons[np.searchsorted(ons, off)] if np.searchsorted(ons, off) < ons.size else None
-        if after is not None and (after - off) * dt < min_air - 1e-9:
-            on[off:after] = True
+    for start, end in _runs(on, False):
+        if (end - start) * dt < min_air - 1e-9:
+            on[start:end] = True
+    for start, end in _runs(on, True):
+        if (end - start) * dt < min_stance - 1e-9:
+            on[start:end] = False
     return on
 
 

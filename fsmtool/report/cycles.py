@@ -10,7 +10,7 @@ import numpy as np
 from fsmtool.analysis.gait import PERCENT, SIDE_NAMES, GaitAnalysis, SegmentGait, analyse
 from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, normative
 from fsmtool.analysis.series import run_series
-from fsmtool.body.channels import LEG_KINDS
+from fsmtool.body.channels import LEG_KINDS, channel
 from fsmtool.report.files import atomic
 from fsmtool.spec.limits import MAX_SEGMENTS
 
@@ -80,12 +80,12 @@ def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Pa
             ax.set_xlim(0, 100)
         sim = human.get(kind)
         note = f": r {sim['r']:.2f}, RMS {sim['rms_deg']:.0f} deg" if sim else ""
-        ang.set_title(f"{CLINICAL_NAME[kind]}{note}", fontsize="medium")
+        ang.set_title(f"{CLINICAL_NAME[kind]}{note}", fontsize="medium", y=1.0)  # y: no layout pass
         ang.set_ylabel(f"{CLINICAL_NAME[kind]}\n[deg]")
         tq.set_ylabel(f"{kind} torque [N m]")
         tq.autoscale_view()
     axes[0][0].legend(loc="upper right", fontsize="x-small")
-    axes[0][1].set_title("joint torque (fsmtool's signs)", fontsize="medium")
+    axes[0][1].set_title("joint torque (fsmtool's signs)", fontsize="medium", y=1.0)
     for ax in axes[-1]:
         ax.set_xlabel("% of the gait cycle (touch-down to touch-down of the same foot)")
     fig.suptitle(f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted grey the "
@@ -95,29 +95,34 @@ def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Pa
 
 
 def zoom_figure(ts: dict, channels: tuple[str, ...], path: Path, window: float = ZOOM_WINDOW) -> Path:
-    """The last ``window`` seconds of every channel against its target, over the feet's contacts."""
+    """The last ``window`` seconds of every channel against its target (left and right legs in their
+    colours on one axes per joint), over the feet's contacts."""
     from matplotlib.figure import Figure
 
     time = np.asarray(ts["time"])
-    keep = time >= time[-1] - window
+    keep = np.flatnonzero(time >= time[-1] - window)
+    keep = keep[::max(1, keep.size // 2000)]  # a 1000 px wide plot shows no more
     t = time[keep]
-    fig = Figure(figsize=(10, 12))
-    axes = fig.subplots(len(channels) + 1, 1, sharex=True,
-                        gridspec_kw={"height_ratios": [1] * len(channels) + [0.5]})
-    for i, (ax, name) in enumerate(zip(axes, channels, strict=False)):
-        ax.plot(t, ts["angle"][keep, i], color="black", lw=1, label="angle")
-        ax.plot(t, ts["target"][keep, i], color="tab:blue", lw=1, ls="--", label="target")
-        ax.set_ylabel(f"{name}\n[rad]")
-    axes[0].legend(loc="upper right", fontsize="small")
+    rows = [[0], *([channel(kind, side) for side in range(2)] for kind in LEG_KINDS)]
+    fig = Figure(figsize=(10, 9))
+    axes = fig.subplots(len(rows) + 1, 1, sharex=True, gridspec_kw={"height_ratios": [1] * len(rows) + [0.4]})
+    for ax, columns in zip(axes, rows, strict=False):
+        for col in columns:
+            colour = "black" if len(columns) == 1 else SIDE_COLOURS[columns.index(col)]
+            ax.plot(t, ts["angle"][keep, col], color=colour, lw=1.2, label=channels[col])
+            ax.plot(t, ts["target"][keep, col], color=colour, lw=0.8, ls="--")
+        ax.set_ylabel(f"{' / '.join(channels[c] for c in columns)}\n[rad]")
+        ax.legend(loc="upper right", fontsize="x-small", ncol=2)
     contact = np.asarray(ts["contact"], bool)[keep]
     for s, colour in enumerate(SIDE_COLOURS):
         axes[-1].fill_between(t, s + 0.1, s + 0.9, where=contact[:, s], color=colour, lw=0, step="mid")
     axes[-1].set_yticks([0.5, 1.5], ["left foot", "right foot"])
     axes[-1].set_xlabel("time [s]")
     axes[-1].set_xlim(t[0], t[-1])
-    fig.suptitle(f"the last {window:g} s: joint angles against their targets (torso and swing hip in the "
-                 "world frame), and the feet on the ground", fontsize="medium")
-    fig.subplots_adjust(top=0.95, bottom=0.05, left=0.1, right=0.97)
+    fig.suptitle(f"the last {window:g} s: joint angles (solid) against their targets (dashed), left blue, "
+                 "right red;\ntorso and swing hip in the world frame (as their targets); below, the feet on "
+                 "the ground", fontsize="medium")
+    fig.subplots_adjust(top=0.92, bottom=0.06, left=0.1, right=0.97)
     return _save(fig, path)
 
 

@@ -1,0 +1,53 @@
+"""``fsmtool compare RUN_A RUN_B [...]``: simulate run folders side by side in compare.html."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fsmtool.errors import UsageError
+
+
+def add_parser(parser) -> None:
+    parser.add_argument("runs", nargs="+", metavar="RUN",
+                        help="run folders written by `fsmtool simulate --out DIR` (two or more)")
+    parser.add_argument("--out", metavar="DIR",
+                        help="output folder (default: runs/compare_<first>_<second>)")
+
+
+def run(args) -> int:
+    from fsmtool.analysis.folder import read_run
+    from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
+    from fsmtool.report.compare import COMPARE_FILES, MAX_RUNS, entries, write_compare
+
+    if not 2 <= len(args.runs) <= MAX_RUNS:
+        raise UsageError(f"compare takes 2 to {MAX_RUNS} run folders, got {len(args.runs)}")
+    runs = [read_run(folder) for folder in args.runs]  # every folder checked before anything is written
+    items = entries(runs)
+    name = "compare_" + "_".join(e.figures["machine"] for e in items[:2])
+    out = Path(args.out) if args.out else default_out(name)
+    folder = RunFolder(out, COMPARE_FILES)
+    try:
+        with write_errors(out):
+            written = write_compare(items, folder.staging)
+            folder.commit(manifest("compare", name, [p.name for p in written],
+                                   runs=[str(r.path) for r in runs]))
+    finally:
+        folder.discard()
+    print(summary(items, out))
+    return 0
+
+
+def summary(items, out: Path) -> str:
+    """One line per run and where the page is."""
+    lines = []
+    for e in items:
+        f = e.figures
+        speed = "-" if f["mean_speed_mps"] is None else f"{f['mean_speed_mps']:.2f} m/s"
+        stride = "-" if f["stride_length_m"] is None else f"{f['stride_length_m']:.2f} m"
+        effort = "-" if f["effort_per_m"] is None else f"{f['effort_per_m']:.0f} rad/m"
+        natural = "-" if f["naturalness"] is None else f"{f['naturalness']:.2f}"
+        fell = ", FELL" if f["fell"] else ""
+        lines.append(f"  {e.label:<24} speed {speed:>9}  stride {stride:>7}  effort {effort:>9}  "
+                     f"naturalness {natural}{fell}")
+    lines.append(f"  page: {out / 'compare.html'}")
+    return "\n".join(lines)

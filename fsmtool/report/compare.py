@@ -1,0 +1,237 @@
+"""compare.html: runs side by side: a table of their figures with the winners marked, and their gait
+cycles and time series overlaid (fsmtool compare)."""
+
+from __future__ import annotations
+
+import html
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fsmtool.analysis.folder import RunFolder
+from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
+from fsmtool.analysis.normative import CLINICAL_NAME, clinical
+from fsmtool.analysis.series import gait_series
+from fsmtool.body.channels import LEG_KINDS
+from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
+from fsmtool.report.files import atomic, write_json
+from fsmtool.report.html import STYLE
+
+COMPARE_FILES = ("compare.html", "compare.json", "compare-cycles.png", "compare-time.png")
+MAX_RUNS = 8  # runs on one page: each needs a colour one can tell apart
+DPI = 100
+MAX_POINTS = 4000  # points of a time plot's line
+EXTRA_STYLE = """.best{background:#e3f3e3;font-weight:bold}.most{background:#fbe6cf;font-weight:bold}
+.tag{font-size:0.8em;font-weight:normal;color:#555}.headline li{margin:0.3em 0}"""
+# (key, label, unit, format, what the largest value is called, the class marking it)
+ROWS = (
+    ("fell", "fell", "", "", None, None),
+    ("simulated_s", "simulated", "s", ".1f", None, None),
+    ("mean_speed_mps", "mean speed", "m/s", ".3f", "fastest", "best"),
+    ("distance_m", "distance", "m", ".2f", "farthest", "best"),
+    ("stride_length_m", "stride length", "m", ".3f", "longest strides", "best"),
+    ("stride_time_s", "stride time", "s", ".3f", None, None),
+    ("cadence_steps_per_min", "cadence", "steps/min", ".1f", None, None),
+    ("double_support_share", "double support", "%", ".1%", None, None),
+    ("flight_share", "flight", "%", ".1%", None, None),
+    ("effort_per_m", "effort per metre", "rad/m", ".1f", "most effort", "most"),
+    ("effort_per_s", "effort per second", "rad/s", ".1f", "most effort", "most"),
+    ("naturalness", "naturalness (0 to 1)", "", ".3f", "most natural", "best"),
+)
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One run of the comparison."""
+
+    label: str
+    folder: Path
+    metrics: dict
+    analysis: GaitAnalysis
+    arrays: dict
+    figures: dict
+
+
+def _number(value) -> float | None:
+    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) \
+        and np.isfinite(value) else None
+
+
+def run_figures(metrics: dict, gait: dict) -> dict:
+    """The table's figures of one run: metrics.json's and the gait analysis's."""
+    fell = bool(metrics.get("fell"))
+    simulated = _number(metrics.get("simulated_s")) or _number(
+        metrics.get("fall_time_s") if fell else metrics.get("duration_s"))
+    distance, effort = _number(metrics.get("distance_m")), _number(metrics.get("sum_abs_joint_velocity"))
+    return {
+        "machine": str(metrics.get("machine", "?")), "model": str(metrics.get("model", "?")), "fell": fell,
+        "simulated_s": simulated, "mean_speed_mps": _number(metrics.get("mean_speed_mps")),
+        "distance_m": distance,
+        "stride_length_m": (gait.get("stride_length_m") or {}).get("mean"),
+        "stride_time_s": (gait.get("stride_time_s") or {}).get("mean"),
+        "cadence_steps_per_min": gait.get("cadence_steps_per_min"),
+        "double_support_share": gait.get("double_support_share"), "flight_share": gait.get("flight_share"),
+        "effort_per_m": effort / abs(distance) if effort is not None and distance else None,
+        "effort_per_s": effort / simulated if effort is not None and simulated else None,
+        "naturalness": gait.get("naturalness"),
+    }
+
+
+def entries(runs: list[RunFolder]) -> list[Entry]:
+    """Each run analysed and labelled by its machine (and its folder where machines repeat)."""
+    names = [str(r.metrics.get("machine", "?")) for r in runs]
+    out = []
+    for run, name in zip(runs, names, strict=True):
+        label = f"{name} ({run.path.name})" if names.count(name) > 1 else name
+        analysis = analyse(gait_series(run.arrays, run.arrays),
+                           composite=run.metrics.get("kind") == "composite")
+        pooled = figures(analysis.all_cycles)
+        out.append(Entry(label, run.path, run.metrics, analysis, run.arrays,
+                         run_figures(run.metrics, pooled)))
+    return out
+
+
+def _leader(items: list[Entry], key: str) -> int | None:
+    values = [e.figures.get(key) for e in items]
+    known = [(v, i) for i, v in enumerate(values) if v is not None]
+    if len(known) < 2 or len({v for v, _ in known}) < 2:
+        return None
+    return max(known)[1]
+
+
+def headline(items: list[Entry]) -> list[str]:
+    """Plain sentences: which run is fastest, has the longest strides, takes the most effort."""
+    lines = []
+    for key, label, unit, fmt, word, _ in ROWS:
+        lead = _leader(items, key) if word else None
+        if lead is None:
+            continue
+        unit = f" {unit}" if unit else ""
+        others = [f"{e.label} {format(e.figures[key], fmt)}{unit}" for i, e in enumerate(items)
+                  if i != lead and e.figures.get(key) is not None]
+        best = items[lead].figures[key]
+        lines.append(f"{word.capitalize()} ({label}): <b>{html.escape(items[lead].label)}</b>, "
+                     f"{format(best, fmt)}{unit} against {html.escape(', '.join(others))}")
+    for e in items:
+        if e.figures["fell"]:
+            lines.append(f'<span class="fell">{html.escape(e.label)} fell at {e.figures["simulated_s"]:.2f} '
+                         's</span>: its figures cover the time before the fall')
+    return lines
+
+
+def _cell(value, fmt: str, base, marked: str | None) -> str:
+    """One table cell; ``base`` (run 1's value, None in run 1's own column) gives the change against it."""
+    if isinstance(value, bool):
+        return '<td class="fell">yes</td>' if value else '<td class="ok">no</td>'
+    if value is None:
+        return "<td>-</td>"
+    diff = f' <span class="tag">{100 * (value - base) / abs(base):+.0f} %</span>' if base else ""
+    cls = f' class="{marked}"' if marked else ""
+    return f"<td{cls}>{format(value, fmt)}{diff}</td>"
+
+
+def table(items: list[Entry]) -> str:
+    """The figures table: a column per run, the leader of each row marked, the change against run 1."""
+    head = "".join(f"<th>{html.escape(e.label)}<br><span class=\"tag\">{html.escape(str(e.folder))}, "
+                   f"{html.escape(e.figures['model'])}</span></th>" for e in items)
+    rows = [f"<tr><th>figure</th>{head}</tr>"]
+    for key, label, unit, fmt, word, cls in ROWS:
+        lead = _leader(items, key) if word else None
+        base = items[0].figures.get(key)
+        cells = "".join(_cell(e.figures.get(key), fmt, base if i else None, cls if i == lead else None)
+                        for i, e in enumerate(items))
+        tag = f' <span class="tag">(marked: {word})</span>' if word else ""
+        shown_unit = f" [{unit}]" if unit and unit != "%" else ""
+        rows.append(f"<tr><th>{html.escape(label)}{shown_unit}{tag}</th>{cells}</tr>")
+    return "<table>" + "".join(rows) + "</table>"
+
+
+def _save(fig, path: Path) -> Path:
+    with atomic(path) as tmp:
+        fig.savefig(tmp, dpi=DPI, format="png")
+    return path
+
+
+def _colours(n: int) -> list:
+    from matplotlib import colormaps
+
+    return [colormaps["tab10"](i) for i in range(n)]
+
+
+def cycles_plot(items: list[Entry], path: Path) -> Path:
+    """Each run's (and segment's) mean hip, knee and ankle curve +-1 SD over the cycle, on the human bands."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 10))
+    axes = fig.subplots(3, 1, sharex=True)
+    for k, (ax, kind) in enumerate(zip(axes, LEG_KINDS, strict=True)):
+        draw_human(ax, kind)
+        for e, colour in zip(items, _colours(len(items)), strict=True):
+            for g in (g for g in e.analysis.segments if g.cycles):
+                curves = clinical(kind, g.angle[:, :, k])
+                mean, sd = curves.mean(axis=0), curves.std(axis=0)
+                name = e.label if len(e.analysis.segments) == 1 else f"{e.label}: {g.machine}"
+                score = figures(g).get("naturalness")
+                ax.fill_between(PERCENT, mean - sd, mean + sd, color=colour, alpha=0.2, lw=0, zorder=2)
+                ax.plot(PERCENT, mean, color=colour, lw=2, zorder=3,
+                        label=f"{name} ({len(g.cycles)} cycles, naturalness {score:.2f})")
+        ax.set_ylabel(f"{CLINICAL_NAME[kind]}\n[deg]")
+        ax.set_xlim(0, 100)
+    axes[0].legend(loc="upper right", fontsize="x-small")
+    axes[-1].set_xlabel("% of the gait cycle (touch-down to touch-down of the same foot; both legs pooled)")
+    fig.suptitle("mean joint curves +-1 SD over the gait cycle; grey: human walking (Winter 1991)",
+                 fontsize="medium")
+    fig.subplots_adjust(top=0.94, bottom=0.07, left=0.1, right=0.97)
+    return _save(fig, path)
+
+
+def time_plot(items: list[Entry], path: Path, window: float = ZOOM_WINDOW) -> Path:
+    """Forward speed and height of the centre of mass over each whole run, then the left leg's joints over
+    each run's last ``window`` seconds."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 11))
+    axes = fig.subplots(5, 1)
+    for e, colour in zip(items, _colours(len(items)), strict=True):
+        time = np.asarray(e.arrays["time"], float)
+        thin = slice(None, None, max(1, time.size // MAX_POINTS))
+        axes[0].plot(time[thin], e.arrays["com_vel"][thin, 0], color=colour, lw=1, label=e.label)
+        axes[1].plot(time[thin], e.arrays["com"][thin, 2], color=colour, lw=1)
+        series = gait_series(e.arrays, e.arrays)
+        last = time >= time[-1] - window
+        for k, kind in enumerate(LEG_KINDS):
+            axes[2 + k].plot(time[last] - time[-1], clinical(kind, series.angle[last, k, 0]), color=colour,
+                             lw=1)
+    axes[0].set_ylabel("COM forward\nspeed [m/s]")
+    axes[1].set_ylabel("COM height [m]")
+    axes[1].set_xlabel("time [s]")
+    for k, kind in enumerate(LEG_KINDS):
+        axes[2 + k].set_ylabel(f"left {CLINICAL_NAME[kind]}\n[deg]")
+    axes[-1].set_xlabel(f"time before the end of each run [s] (its last {window:g} s)")
+    axes[0].legend(loc="lower right", fontsize="small")
+    fig.subplots_adjust(top=0.97, bottom=0.06, left=0.12, right=0.97, hspace=0.45)
+    return _save(fig, path)
+
+
+def write_compare(items: list[Entry], out: Path) -> list[Path]:
+    """compare.html with its plots and compare.json (the table's figures) into ``out``."""
+    record = {"runs": [{"label": e.label, "folder": str(e.folder), **e.figures} for e in items]}
+    written = [write_json(out / "compare.json", record), cycles_plot(items, out / "compare-cycles.png"),
+               time_plot(items, out / "compare-time.png")]
+    title = "fsmtool compare: " + " vs ".join(e.label for e in items)
+    lines = "".join(f"<li>{line}</li>" for line in headline(items)) or "<li>no figure tells them apart</li>"
+    page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
+            f"<style>{STYLE}\n{EXTRA_STYLE}</style></head><body><h1>{html.escape(title)}</h1>"
+            f'<ul class="headline">{lines}</ul>{table(items)}'
+            "<p>Percentages: the change against the first run. Effort is the integral of the sum of the leg "
+            "joints' absolute angular velocities (metrics.json's sum_abs_joint_velocity) over the distance "
+            "walked or the time simulated; naturalness compares the mean hip, knee and ankle curves with "
+            "human walking (docs/gait-analysis.md). Every figure covers the time before a fall.</p>"
+            '<h2>Gait cycles</h2><img src="compare-cycles.png" alt="mean joint curves over the gait cycle">'
+            '<h2>Over time</h2><img src="compare-time.png" alt="centre of mass and joints over time">'
+            '<p>Files: <a href="compare.json">compare.json</a></p></body></html>\n')
+    written.append(out / "compare.html")
+    with atomic(out / "compare.html") as tmp:
+        tmp.write_text(page, encoding="utf-8")
+    return written

@@ -1,0 +1,173 @@
+"""fsmtool compare: run folders read back bounded and checked, the page marks the faster, longer-striding
+and harder-working run, and whatever is not a simulate run folder is refused in one line."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gait_synthetic import recording
+
+from fsmtool.analysis.folder import read_run
+from fsmtool.body.channels import channel_labels
+from fsmtool.cli.outputs import MANIFEST, manifest
+from fsmtool.errors import UsageError
+from fsmtool.report.compare import COMPARE_FILES, entries, write_compare
+from fsmtool.report.files import write_json
+from fsmtool.report.timeseries import write_timeseries
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _folder(path: Path, name: str, speed: float, effort: float, duration: float = 8.0) -> Path:
+    """A run folder as `fsmtool simulate --out` leaves it, of a synthetic walk at ``speed``."""
+    ts, tables = recording(duration=duration, speed=speed)
+    path.mkdir(parents=True)
+    write_timeseries(path / "timeseries.npz", {**ts, **tables}, ["walk"], channel_labels())
+    write_json(path / "metrics.json", {
+        "machine": name, "kind": "machine", "model": "biped2d", "fell": False, "duration_s": duration,
+        "simulated_s": duration, "distance_m": speed * duration, "mean_speed_mps": speed,
+        "sum_abs_joint_velocity": effort})
+    write_json(path / MANIFEST, manifest("simulate", name, ["metrics.json", "timeseries.npz"]))
+    return path
+
+
+@pytest.fixture
+def two(tmp_path):
+    # fast: 1.2 m/s, 100 rad over 9.6 m; slow: 0.8 m/s, 200 rad over 6.4 m (more effort either way)
+    return (_folder(tmp_path / "fast", "quick", 1.2, 100.0), _folder(tmp_path / "slow", "plod", 0.8, 200.0))
+
+
+def _row(page: str, label: str) -> str:
+    match = re.search(rf"<tr><th>{re.escape(label)}.*?</tr>", page)
+    assert match, label
+    return match.group(0)
+
+
+def test_the_page_marks_faster_longer_strides_and_more_effort(two, tmp_path):
+    out = tmp_path / "cmp"
+    out.mkdir()
+    items = entries([read_run(p) for p in two])
+    written = write_compare(items, out)
+    assert sorted(p.name for p in written) == sorted(COMPARE_FILES)
+    page = (out / "compare.html").read_text()
+    cells = lambda row: re.findall(r"<td[^>]*>.*?</td>", row)  # noqa: E731
+    speed, stride = cells(_row(page, "mean speed")), cells(_row(page, "stride length"))
+    assert 'class="best"' in speed[0] and 'class="best"' not in speed[1]
+    assert 'class="best"' in stride[0] and 'class="best"' not in stride[1]
+    for label in ("effort per metre", "effort per second"):
+        effort = cells(_row(page, label))
+        assert 'class="most"' in effort[1] and 'class="most"' not in effort[0]
+    assert "Fastest (mean speed): <b>quick</b>" in page
+    assert "Longest strides (stride length): <b>quick</b>" in page
+    assert "Most effort (effort per metre): <b>plod</b>" in page
+    record = json.loads((out / "compare.json").read_text())["runs"]
+    assert record[0]["stride_length_m"] == pytest.approx(1.2, rel=0.02)
+    assert record[1]["stride_length_m"] == pytest.approx(0.8, rel=0.02)
+    assert record[1]["effort_per_m"] == pytest.approx(200.0 / 6.4)
+    # self-contained: every image is a file beside the page, nothing refers outside the folder
+    for src in re.findall(r'(?:src|href)="([^"]+)"', page):
+        assert "/" not in src and (out / src).is_file(), src
+
+
+def test_one_machine_twice_is_told_apart_by_folder(tmp_path):
+    a = _folder(tmp_path / "before", "walk", 1.0, 100.0)
+    b = _folder(tmp_path / "best", "walk", 1.1, 90.0)
+    assert [e.label for e in entries([read_run(a), read_run(b)])] == ["walk (before)", "walk (best)"]
+
+
+def _refusal(path: Path) -> str:
+    with pytest.raises(UsageError) as info:
+        read_run(path)
+    return str(info.value)
+
+
+def test_what_is_not_a_simulate_run_folder_is_refused(two, tmp_path):
+    good, _ = two
+    assert "is not a folder" in _refusal(tmp_path / "nothing")
+    (tmp_path / "file").write_text("x")
+    assert "is not a folder" in _refusal(tmp_path / "file")
+    (tmp_path / "plain").mkdir()
+    assert "not an fsmtool run folder" in _refusal(tmp_path / "plain")
+    opt = tmp_path / "opt"
+    opt.mkdir()
+    write_json(opt / MANIFEST, manifest("optimize", "walk", []))
+    assert "best.yaml" in _refusal(opt)
+    (good / "timeseries.npz").unlink()
+    assert "--no-report" in _refusal(good)
+
+
+def _npz_with(path: Path, arrays: dict, raw: dict | None = None) -> None:
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as archive:
+        for key, value in arrays.items():
+            member = io.BytesIO()
+            np.lib.format.write_array(member, np.asarray(value), allow_pickle=True)
+            archive.writestr(f"{key}.npy", member.getvalue())
+        for key, data in (raw or {}).items():
+            archive.writestr(f"{key}.npy", data)
+    path.write_bytes(buffer.getvalue())
+
+
+def test_a_hostile_or_broken_timeseries_is_refused_before_it_is_loaded(two):
+    good, _ = two
+    npz = good / "timeseries.npz"
+    with np.load(npz) as data:
+        arrays = {k: data[k] for k in data.files}
+    _npz_with(npz, {**arrays, "time": np.array([object()] * 3, dtype=object)})
+    assert "Python objects" in _refusal(good)
+    # a header claiming 8 TB: refused from the header, never allocated
+    header = io.BytesIO()
+    np.lib.format.write_array_header_1_0(header, {"descr": "<f8", "fortran_order": False,
+                                                  "shape": (10 ** 12,)})
+    _npz_with(npz, {k: v for k, v in arrays.items() if k != "time"},
+              {"time": b"\x93NUMPY\x01\x00" + header.getvalue()[8:] + b"\0" * 64})
+    assert "unpack to more than" in _refusal(good)
+    _npz_with(npz, {k: v for k, v in arrays.items() if k != "phase_hip_world"})
+    assert "older fsmtool" in _refusal(good)
+    _npz_with(npz, {**arrays, "phase": arrays["phase"] + 5})
+    assert "indices outside" in _refusal(good)
+    _npz_with(npz, {**arrays, "angle": arrays["angle"][:, :3]})
+    assert "not that of a recording" in _refusal(good)
+    npz.write_bytes(b"PK not a zip")
+    assert "not a readable timeseries.npz" in _refusal(good)
+    (good / "metrics.json").write_text("{not json")
+    assert "is not JSON" in _refusal(good)
+
+
+def test_a_fifo_is_not_read(two):
+    good, _ = two
+    (good / "metrics.json").unlink()
+    os.mkfifo(good / "metrics.json")
+    assert "FIFO" in _refusal(good)  # and the test does not hang
+
+
+def _cli(cwd, *argv):
+    return subprocess.run([sys.executable, "-m", "fsmtool", "compare", *argv], capture_output=True, text=True,
+                          cwd=cwd, timeout=120)
+
+
+def test_cli_writes_the_folder_and_refuses_in_one_line(two, tmp_path):
+    a, b = two
+    proc = _cli(tmp_path, str(a), str(b), "--out", "cmp")
+    assert proc.returncode == 0, proc.stderr
+    assert "quick" in proc.stdout and "compare.html" in proc.stdout
+    listed = json.loads((tmp_path / "cmp" / MANIFEST).read_text())
+    assert listed["verb"] == "compare" and sorted(listed["files"]) == sorted(COMPARE_FILES)
+    again = _cli(tmp_path, str(a), str(b), "--out", "cmp")  # its own earlier output is replaced
+    assert again.returncode == 0, again.stderr
+    (tmp_path / "cmp" / "notes.txt").write_text("mine")
+    foreign = _cli(tmp_path, str(a), str(b), "--out", "cmp")
+    assert foreign.returncode == 2 and "did not write" in foreign.stderr
+    for argv, words in (((str(a),), "2 to 8 run folders"), ((str(a), str(tmp_path)), "not an fsmtool run")):
+        proc = _cli(tmp_path, *argv, "--out", "other")
+        assert proc.returncode == 2 and words in proc.stderr, proc.stderr
+        assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
