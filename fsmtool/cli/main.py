@@ -17,6 +17,7 @@ VERBS = {
     "models": ("fsmtool.cli.models", "list the bundled biped models"),
     "view": ("fsmtool.cli.view", "play a machine (in a scenario) in MuJoCo's interactive viewer"),
     "optimize": ("fsmtool.cli.optimize", "search a machine's PD gains (local search or CMA-ES)"),
+    "compare": ("fsmtool.cli.compare", "put simulate run folders side by side in compare.html"),
 }
 
 
