@@ -138,7 +138,7 @@ def test_a_space_starts_at_the_machine_and_keeps_every_bound():
     duration = next(i for i, p in enumerate(search.parameters) if p.path == "states.lift.duration")
     step = np.zeros(25)
     step[duration] = 1.0
-    assert space.describe(step)["states.lift.duration"] == pytest.approx(0.3 + 0.16 / LINEAR_SPAN, abs=1e-4)
+    assert space.describe(step)["states.lift.duration"] == pytest.approx(0.3 + 0.08 / LINEAR_SPAN, abs=1e-4)
 
 
 def run(fell=False, survived=10.0, speed=1.0, distance=10.0, velocity=50.0) -> dict:

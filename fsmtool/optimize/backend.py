@@ -86,8 +86,9 @@ class RayBackend:
             try:
                 if address:
                     ray.init(address=address, log_to_driver=False)
-                else:
-                    ray.init(num_cpus=num_cpus, include_dashboard=False, log_to_driver=False)
+                else:  # its workers import this very fsmtool, not another one installed
+                    ray.init(num_cpus=num_cpus, include_dashboard=False, log_to_driver=False,
+                             runtime_env={"env_vars": {"PYTHONPATH": _package_root()}})
             except (ConnectionError, RuntimeError, ValueError) as exc:
                 raise FsmtoolError(f"cannot start or reach Ray ({address or 'a local Ray'}): "
                                    f"{str(exc).splitlines()[0][:200]}") from None
@@ -124,6 +125,18 @@ def backend(name: str, address: str | None = None, num_cpus: int | None = None):
     if name == "ray":
         return RayBackend(address, num_cpus)
     raise UsageError(f"unknown backend {name!r}; available: {', '.join(BACKENDS)}")
+
+
+def _package_root() -> str:
+    """The folder this fsmtool is imported from, first on a local Ray worker's path."""
+    import os
+    from pathlib import Path
+
+    import fsmtool
+
+    root = str(Path(fsmtool.__file__).resolve().parents[1])
+    rest = os.environ.get("PYTHONPATH")
+    return f"{root}{os.pathsep}{rest}" if rest else root
 
 
 def _register_reducers() -> None:
