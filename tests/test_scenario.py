@@ -162,7 +162,7 @@ def test_an_unknown_push_body_is_a_model_error():
     from fsmtool.errors import ModelError
     from fsmtool.sim.world import World
 
-    with pytest.raises(ModelError, match="body 'head' not in model; available: .*torso"):
+    with pytest.raises(ModelError, match="body 'head' is not a part of the biped; available: torso, thigh_l"):
         World(Scenario(pushes=(Push(at=0, force=1, body="head"),)), load_body("biped2d"), 1.0)
 
 
