@@ -2,6 +2,9 @@
 
     python benchmarks/bench_interpreter.py [--repeat 3] [--json out.json]
 
+fsmtool runs on both control steps: the native C step (the default) and the numpy step
+(FSMTOOL_NATIVE=0), each configuration in its own subprocess with the variable set.
+
 Every configuration runs in its own subprocess (so that its peak memory is its own) on the same model
 and the same trajectory: the SIMBICON walk (machines/simbicon_walk.yaml). The raw references replay the
 torques fsmtool computed for that walk, open loop, so MuJoCo integrates the same motion with the same
@@ -26,6 +29,9 @@ MACHINE = ROOT / "machines" / "simbicon_walk.yaml"
 SINGLE_DURATION = 10.0  # [s] simulated, one simulation
 BATCH_DURATION = 2.0  # [s] simulated, per simulation of a batch
 BATCHES = (64, 256)
+RECORD_DURATION = 20.0  # [s] simulated, the recording comparison (a report run of the walk)
+CONTROL_DTS = (None, 0.001, 0.002)  # [s] None: every 0.5 ms physics step
+STEPS = ("native", "numpy")
 CHUNK = 200  # physics steps per rollout call: bounds the (n, steps, nu) control copy rollout makes
 
 
@@ -116,10 +122,26 @@ def raw_batch_step(n: int, nthread: int, control_dt=None):
     return result
 
 
+def fsmtool_recorded(record: bool):
+    """One simulate() of the walk at 0.5 ms control, with or without the report's time series."""
+    from fsmtool.load.machine import load_machine
+    from fsmtool.sim.simulate import simulate
+
+    machine = load_machine(MACHINE)
+    simulate(machine, duration=0.5, record=record)  # warm caches (model, imports)
+    holder = {}
+
+    def go():
+        holder["run"] = simulate(machine, duration=RECORD_DURATION, record=record)
+        return holder["run"].metrics["physics_steps"]
+
+    return _timed(go)
+
+
 def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
     """fsmtool's interpreter: n simulations of the walk, each with its own FSM, on nthread threads."""
-    from fsmtool.load.machine import load_machine
     from fsmtool.body import load_body
+    from fsmtool.load.machine import load_machine
     from fsmtool.sim.params import BatchParams
     from fsmtool.sim.program import compile_program
     from fsmtool.sim.run import RunOptions, run_batch
@@ -146,6 +168,7 @@ CONFIGS = {
     "raw_rollout": lambda a: raw_rollout(a["n"], a["nthread"], a["control_dt"]),
     "raw_batch_step": lambda a: raw_batch_step(a["n"], a["nthread"], a["control_dt"]),
     "fsmtool": lambda a: fsmtool_run(a["n"], a["nthread"], a["control_dt"], a["duration"]),
+    "recorded": lambda a: fsmtool_recorded(a["record"]),
 }
 
 
@@ -157,8 +180,9 @@ def _child(spec: str) -> None:
 
 
 def _run_child(spec: dict) -> dict:
+    env = {**os.environ, "FSMTOOL_NATIVE": "0" if spec.get("step") == "numpy" else "1"}
     out = subprocess.run([sys.executable, __file__, "--child", json.dumps(spec)], capture_output=True,
-                         text=True, check=True, cwd=ROOT)
+                         text=True, check=True, cwd=ROOT, env=env)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -219,46 +243,62 @@ def main() -> None:
         _child(args.child)
         return
     info = machine_info()
-    single, batched = {}, {}
-    for cdt in (None, 0.001, 0.002, 0.003, 0.004):
-        label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
-        single[f"raw mj_step, control {label} ms"] = {"kind": "raw_mj_step", "control_dt": cdt}
-        single[f"fsmtool n=1, control {label} ms"] = {
-            "kind": "fsmtool", "n": 1, "nthread": 1, "control_dt": cdt, "duration": SINGLE_DURATION}
+    single, batched, recorded = {}, {}, {}
+    label = lambda cdt: "0.5" if cdt is None else f"{cdt * 1e3:g}"  # noqa: E731
+    for cdt in CONTROL_DTS:
+        single[f"raw mj_step, control {label(cdt)} ms"] = {"kind": "raw_mj_step", "control_dt": cdt}
+        for step in STEPS:
+            single[f"fsmtool {step} n=1, control {label(cdt)} ms"] = {
+                "kind": "fsmtool", "step": step, "n": 1, "nthread": 1, "control_dt": cdt,
+                "duration": SINGLE_DURATION}
     for n in BATCHES:
-        for cdt in (None, 0.001, 0.002):
-            label = "0.5" if cdt is None else f"{cdt * 1e3:g}"
+        for cdt in CONTROL_DTS:
             common = {"n": n, "nthread": 2, "control_dt": cdt}
-            batched[f"raw rollout n={n} 2 threads, control {label} ms"] = {"kind": "raw_rollout", **common}
-            batched[f"raw Batch.step n={n} 2 threads, control {label} ms"] = {
+            batched[f"raw rollout n={n} 2 threads, control {label(cdt)} ms"] = {
+                "kind": "raw_rollout", **common}
+            batched[f"raw Batch.step n={n} 2 threads, control {label(cdt)} ms"] = {
                 "kind": "raw_batch_step", **common}
-            batched[f"fsmtool n={n} 2 threads, control {label} ms"] = {
-                "kind": "fsmtool", **common, "duration": BATCH_DURATION}
-    rows = {**measure_all(single, 2 * args.repeat), **measure_all(batched, args.repeat)}
+            for step in STEPS:
+                batched[f"fsmtool {step} n={n} 2 threads, control {label(cdt)} ms"] = {
+                    "kind": "fsmtool", "step": step, **common, "duration": BATCH_DURATION}
+    for step in STEPS:
+        for record in (False, True):
+            recorded[f"simulate {step}, {'recorded' if record else 'bare'}"] = {
+                "kind": "recorded", "step": step, "record": record}
+    rows = {**measure_all(single, 2 * args.repeat), **measure_all(batched, args.repeat),
+            **measure_all(recorded, 2 * args.repeat)}
     info["load_average_end"] = os.getloadavg()
 
     print(f"machine: {info['cpu']}, {info['cores']} cores; Python {info['python']}, numpy {info['numpy']}, "
           f"MuJoCo {info['mujoco']}; load average {info['load_average'][0]:.2f} -> "
           f"{info['load_average_end'][0]:.2f}")
-    print(f"{'configuration':48s} {'us/step':>8s} {'steps/s':>10s} {'cpu us':>7s} {'peak MB':>8s}")
+    print(f"{'configuration':52s} {'us/step':>8s} {'steps/s':>10s} {'cpu us':>7s} {'peak MB':>8s}")
     for name, row in rows.items():
-        print(f"{name:48s} {row['us_per_step']:8.2f} {row['steps_per_s']:10.0f} "
+        print(f"{name:52s} {row['us_per_step']:8.2f} {row['steps_per_s']:10.0f} "
               f"{row['cpu_us_per_step']:7.2f} {row['peak_rss_mb']:8.0f}")
     print("\nratios")
-    for cdt in ("0.5", "1", "2", "3", "4"):
-        single, raw = rows[f"fsmtool n=1, control {cdt} ms"], rows[f"raw mj_step, control {cdt} ms"]
-        print(f"  single, control {cdt} ms: {single['us_per_step'] / raw['us_per_step']:.2f}x raw mj_step by "
-              f"wall, {single['cpu_us_per_step'] / raw['cpu_us_per_step']:.2f}x by CPU time (raw replaying "
-              f"the same motion); walk {single['speed_mps']:.3f} m/s, fell {single['fell']}")
+    for cdt in map(label, CONTROL_DTS):
+        raw = rows[f"raw mj_step, control {cdt} ms"]
+        for step in STEPS:
+            one = rows[f"fsmtool {step} n=1, control {cdt} ms"]
+            print(f"  single {step}, control {cdt} ms: {one['us_per_step'] / raw['us_per_step']:.2f}x raw "
+                  f"mj_step by wall, {one['cpu_us_per_step'] / raw['cpu_us_per_step']:.2f}x by CPU time; "
+                  f"walk {one['speed_mps']:.3f} m/s, fell {one['fell']}")
     for n in BATCHES:
-        for cdt in ("0.5", "1", "2"):
-            ours = rows[f"fsmtool n={n} 2 threads, control {cdt} ms"]
+        for cdt in map(label, CONTROL_DTS):
             native = rows[f"raw rollout n={n} 2 threads, control {cdt} ms"]
             bare = rows[f"raw Batch.step n={n} 2 threads, control {cdt} ms"]
-            print(f"  batch n={n}, control {cdt} ms: {ours['steps_per_s'] / native['steps_per_s']:.0%} of "
-                  f"native rollout throughput by wall, {_dedicated(ours, native):.0%} on two dedicated cores "
-                  f"(from CPU times; a bare Batch.step loop: {_dedicated(bare, native):.0%}); "
-                  f"peak memory {ours['peak_rss_mb']:.0f} MB")
+            for step in STEPS:
+                ours = rows[f"fsmtool {step} n={n} 2 threads, control {cdt} ms"]
+                share = ours["steps_per_s"] / native["steps_per_s"]
+                print(f"  batch {step} n={n}, control {cdt} ms: {share:.0%} of native rollout by wall (bare "
+                      f"Batch.step loop {bare['steps_per_s'] / native['steps_per_s']:.0%}); "
+                      f"peak memory {ours['peak_rss_mb']:.0f} MB")
+    for step in STEPS:
+        bare, rec = rows[f"simulate {step}, bare"], rows[f"simulate {step}, recorded"]
+        print(f"  recording, {step}: simulate(record=True) {rec['wall_s']:.2f} s against "
+              f"{bare['wall_s']:.2f} s bare: {rec['wall_s'] / bare['wall_s']:.2f}x "
+              f"(CPU {rec['cpu_s'] / bare['cpu_s']:.2f}x)")
     if args.json:
         args.json.write_text(json.dumps({"machine": info, "rows": rows}, indent=1))
 

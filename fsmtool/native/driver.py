@@ -54,16 +54,19 @@ def run(program, params, biped, options: RunOptions, world=None) -> BatchResult 
         return None
     import mujoco
 
-    if mujoco.get_mjcb_control() is not None or not native.acquire():
+    if not native.acquire():  # another thread's run holds the callback
         return None
     try:
+        if mujoco.get_mjcb_control() is not None:  # someone else's controller: leave it be
+            return None
         try:
             return _Run(step, program, params, biped, options, world).go()
         except Fallback:
             return None
+        finally:  # removed on the way out, however the run ended
+            mujoco.set_mjcb_control(None)
+            step.release()
     finally:
-        mujoco.set_mjcb_control(None)
-        step.release()
         native.release()
 
 
@@ -80,7 +83,10 @@ class _Run:
         run.metrics.attach_screens(np.zeros((run.n, screens, run.layout.width)), np.zeros((run.n, screens)))
         nforward = 4 if int(run.model.opt.integrator) == _RK4 else 1
         self.tables = native_tables.build(run, self.state, token, nforward, CHUNK)
-        step.configure(*self.tables.packed())
+        try:
+            step.configure(*self.tables.packed())
+        except ValueError as exc:  # refused before any step: a bad index or a non-finite gain
+            raise FsmtoolError(f"the native step refuses this run: {exc}") from None
         self.callback = ctypes.CDLL(step.__file__).fsmtool_control
         mujoco.set_mjcb_control(self.callback)
 
