@@ -21,6 +21,7 @@ from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Machine
 from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.search import (
+    TERMS,
     Parameter,
     PathError,
     Scale,
@@ -174,7 +175,8 @@ def _parameter(spec, path: str, raw: dict, source: SourceMap, at: str, findings:
 
 def _terms(raw: dict, source: SourceMap, findings: list[Finding]) -> tuple[Term, ...]:
     out = []
-    for name, value in raw.items():
+    # only the schema's terms: an unknown key (a finding already) is ignored, whatever it holds
+    for name, value in ((k, v) for k, v in raw.items() if k in TERMS):
         entry = value if isinstance(value, dict) else {"weight": value}
         if name == "naturalness" and not naturalness_available():
             findings.append(error("term 'naturalness' needs fsmtool.analysis.gait (the gait analysis of "
