@@ -6,17 +6,28 @@ import difflib
 import math
 
 from fsmtool.body.played import sides_played
-from fsmtool.findings import Finding, error, locate
+from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
 
 # The torso target is a world-frame pitch with no joint of its own; beyond this the biped is falling.
 TORSO_RANGE = (-1.0, 1.0)  # [rad]
 
+# Plausibility (warnings): values the schema takes that look like another unit.
+# A timed state longer than this looks like milliseconds: the shipped states last 0.18-1 s and a held
+# pose is `exit: never`; `duration: 400` was meant as 0.4 s.
+PLAUSIBLE_DURATION = 10.0  # [s]
+# Under `units: degrees`, a gait (a state with a swing leg) whose every target is below this in size was
+# written in radians: the swing thigh alone moves tens of degrees, and 1.6 is about pi/2.
+RADIAN_SIZED = 1.6  # [deg, as written]
+
 _SIDE = {Stance.LEFT: ("l", "r"), Stance.RIGHT: ("r", "l")}  # stance -> (stance side, swing side)
 
 
-def check_machine(machine: Machine) -> list[Finding]:
-    """Every semantic finding of ``machine`` (located through its SourceMap when it has one)."""
+def check_machine(machine: Machine, units: str = "radians") -> list[Finding]:
+    """Every semantic finding of ``machine`` (located through its SourceMap when it has one).
+
+    ``units`` is the file's `units` (the Machine holds radians whatever the file said).
+    """
     findings: list[Finding] = []
     findings += _check_names(machine)
     findings += _check_graph(machine)
@@ -24,7 +35,41 @@ def check_machine(machine: Machine) -> list[Finding]:
     findings += _check_gains(machine)
     findings += _check_stances(machine)
     findings += _check_limits(machine)
+    findings += check_units(machine, units)
     return findings
+
+
+def check_units(machine: Machine, units: str = "radians") -> list[Finding]:
+    """Warnings for durations and angles that look like the wrong unit, each with the likely unit."""
+    return _durations_in_ms(machine) + (_radians_as_degrees(machine) if units == "degrees" else [])
+
+
+def _durations_in_ms(machine: Machine) -> list[Finding]:
+    out = []
+    for i, state in enumerate(machine.states):
+        seconds = state.duration
+        if state.exit is Exit.NEVER or not PLAUSIBLE_DURATION < seconds < math.inf:
+            continue
+        out.append(warning(f"state '{state.name}' lasts {seconds:g} s: that looks like milliseconds "
+                           f"(durations are in seconds); for {seconds:g} ms write "
+                           f"duration: {seconds / 1000:g}",
+                           "semantics.unit", _at(machine, f"/states/{i}/duration")))
+    return out
+
+
+def _radians_as_degrees(machine: Machine) -> list[Finding]:
+    """A gait in a degrees file whose every target is radian-sized: one warning, at the largest."""
+    written = [(abs(math.degrees(v)), math.degrees(v), i, role) for i, s in enumerate(machine.states)
+               for role, v in s.targets.items()]
+    if not any(s.stance is not Stance.BOTH for s in machine.states) or not written:
+        return []
+    size, value, i, role = max(written)
+    if not 0 < size < RADIAN_SIZED:
+        return []
+    return [warning(f"every key-pose target is under {RADIAN_SIZED:g} in size (largest: {role} {value:.4g} "
+                    f"in state '{machine.states[i].name}'): that looks like radians, but the file says "
+                    f"units: degrees, so this is {value:.4g} deg; for radians write units: radians",
+                    "semantics.unit", _at(machine, f"/states/{i}/targets/{role}"))]
 
 
 def _at(machine: Machine, pointer: str, *, key: bool = False):

@@ -28,6 +28,8 @@ def add_parser(parser) -> None:
                         help="write metrics.json only: no time series, plots or report.html")
     parser.add_argument("--progress", action="store_true",
                         help="always draw the progress bar on stderr (default: on a terminal, after 2 s)")
+    parser.add_argument("--no-feasibility", dest="feasibility", action="store_false",
+                        help="skip the feasibility check (casadi) whose findings are printed as warnings")
 
 
 def run(args) -> int:
@@ -46,6 +48,8 @@ def run(args) -> int:
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
     spec = _runnable(args.file)
+    if args.feasibility:
+        warn_feasibility(spec, "simulate")
     scenario = _scenario(args.scenario) if args.scenario is not None else None
     from fsmtool.report.bundle import REPORT_FILES
 
@@ -103,6 +107,26 @@ def _runnable(text: str):
     from fsmtool.spec import Composite, Machine
 
     return read_spec(text, (Machine, Composite))
+
+
+def warn_feasibility(spec, verb: str) -> None:
+    """Print on stderr, as warnings, the feasibility findings that make `fsmtool validate` refuse ``spec``."""
+    import dataclasses
+    import sys
+
+    from fsmtool.cli.validate import FEASIBILITY
+    from fsmtool.findings import Severity
+
+    checker = FEASIBILITY.get(type(spec).__name__)
+    findings = checker(spec) if checker else []
+    if not findings:
+        return
+    refused = any(f.severity is Severity.ERROR for f in findings)
+    print(f"fsmtool {verb}: warning: {'fsmtool validate refuses this file: ' if refused else ''}"
+          f"{len(findings)} feasibility finding{'s' * (len(findings) != 1)}; simulating anyway "
+          "(--no-feasibility skips this check):", file=sys.stderr)
+    for finding in findings:
+        print(dataclasses.replace(finding, severity=Severity.WARNING).render(), file=sys.stderr)
 
 
 def _scenario(text: str):

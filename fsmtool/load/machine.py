@@ -42,7 +42,7 @@ def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Fi
     data, patched = repaired
     machine = build_machine(data, source)
     typos = _misspelt_durations(findings)
-    semantic = [f for f in check_machine(machine)
+    semantic = [f for f in check_machine(machine, data.get("units", "radians"))
                 if f.location.json_path not in patched and f.location.json_path not in typos]
     return (None if patched else machine), sort_findings(findings + semantic)
 

@@ -1,0 +1,107 @@
+"""What a new user hit on the way (issue 11C): simulate warns about what validate refuses for feasibility,
+values in the wrong unit are flagged with the likely one, and `fsmtool new` writes a machine that
+validates wherever it is written."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from fsmtool.cli.main import main
+from fsmtool.findings import Severity
+from fsmtool.load import check_file
+
+ROOT = Path(__file__).resolve().parent.parent
+STAND = ROOT / "machines" / "stand.yaml"
+WALK = ROOT / "machines" / "walk.yaml"
+
+
+def _edited(tmp_path: Path, source: Path, old: str, new: str, name: str = "m.yaml") -> Path:
+    text = source.read_text(encoding="utf-8")
+    assert old in text
+    path = tmp_path / name
+    path.write_text(text.replace(old, new, 1), encoding="utf-8")
+    return path
+
+
+def _line_of(path: Path, needle: str) -> int:
+    return next(n for n, line in enumerate(path.read_text().splitlines(), 1) if needle in line)
+
+
+# -- simulate warns about feasibility ---------------------------------------------------------------------
+
+def test_simulate_warns_with_the_findings_validate_refuses_and_still_runs(tmp_path, capsys):
+    leaning = _edited(tmp_path, STAND, "stance_ankle: 0.02", "stance_ankle: 0.6")
+    assert main(["validate", str(leaning)]) == 1
+    refused = [line for line in capsys.readouterr().out.splitlines() if ": error: " in line]
+    assert refused and all("[feasibility." in line for line in refused)
+    rc = main(["simulate", str(leaning), "--duration", "0.2", "--no-report", "--out", str(tmp_path / "out")])
+    out, err = capsys.readouterr()
+    assert rc == 0 and (tmp_path / "out" / "metrics.json").is_file()
+    assert "fsmtool validate refuses this file" in err and "--no-feasibility" in err
+    # the very findings of validate, located the same, as warnings
+    assert [line.replace(": error: ", ": warning: ", 1) for line in refused] == err.splitlines()[1:]
+    assert re.match(re.escape(str(leaning)) + r":\d+:\d+: warning: .*falls forward", err.splitlines()[1])
+    assert "warning" not in out  # stdout keeps the summary (or --json) only
+
+
+def test_no_feasibility_skips_the_check_and_a_feasible_machine_prints_no_warning(tmp_path, capsys):
+    leaning = _edited(tmp_path, STAND, "stance_ankle: 0.02", "stance_ankle: 0.6")
+    assert main(["simulate", str(leaning), "--duration", "0.2", "--no-report", "--no-feasibility",
+                 "--out", str(tmp_path / "a")]) == 0
+    assert capsys.readouterr().err == ""
+    assert main(["simulate", str(STAND), "--duration", "0.2", "--no-report",
+                 "--out", str(tmp_path / "b")]) == 0
+    assert capsys.readouterr().err == ""
+
+
+# -- values in the wrong unit -------------------------------------------------------------------------------
+
+def _units_findings(path: Path):
+    _, findings = check_file(path)
+    return [f for f in findings if f.rule == "semantics.unit"]
+
+
+def test_a_duration_in_milliseconds_is_a_located_warning_with_the_seconds(tmp_path):
+    path = _edited(tmp_path, WALK, "duration: 0.3", "duration: 300")
+    (finding,) = _units_findings(path)
+    assert finding.severity is Severity.WARNING
+    assert (finding.location.line, finding.location.json_path) == (_line_of(path, "duration: 300"),
+                                                                   "/states/0/duration")
+    assert "300 s" in finding.message and "milliseconds" in finding.message
+    assert "duration: 0.3" in finding.message
+    assert main(["validate", "--no-feasibility", str(path)]) == 0  # a warning, not an error
+
+
+def test_radian_sized_targets_in_a_degrees_file_are_flagged_at_the_largest(tmp_path):
+    path = _edited(tmp_path, WALK, "units: radians", "units: degrees")
+    (finding,) = _units_findings(path)
+    assert finding.severity is Severity.WARNING
+    assert "looks like radians" in finding.message and "units: radians" in finding.message
+    largest = max(((i, r, abs(v)) for i, s in enumerate(_walk_targets()) for r, v in s.items()),
+                  key=lambda t: t[2])
+    assert finding.location.json_path == f"/states/{largest[0]}/targets/{largest[1]}"
+    assert finding.location.line is not None
+
+
+def _walk_targets():
+    from fsmtool.load import load_file
+
+    return [s.targets for s in load_file(WALK).states]
+
+
+def test_plausible_values_give_no_unit_warning(tmp_path):
+    assert _units_findings(WALK) == [] and _units_findings(STAND) == []
+    degrees = tmp_path / "deg.yaml"  # the walk converted to degrees, as an author would write it
+    text = WALK.read_text(encoding="utf-8").replace("units: radians", "units: degrees")
+    roles = "torso|swing_hip|swing_knee|swing_ankle|stance_knee|stance_ankle"
+    targets = re.compile(rf"^(\s+)({roles}): (-?[0-9.]+)", re.MULTILINE)
+    converted = targets.sub(lambda m: f"{m[1]}{m[2]}: {float(m[3]) * 57.29578:.2f}", text)
+    assert converted != text
+    degrees.write_text(converted, encoding="utf-8")
+    _, findings = check_file(degrees)
+    assert not [f for f in findings if f.severity is Severity.ERROR], findings
+    assert _units_findings(degrees) == []
+    # a held pose never uses its duration, and a stand's small angles are plausible in either unit
+    stand = _edited(tmp_path, STAND, "units: radians", "units: degrees", "stand.yaml")
+    assert _units_findings(stand) == []
