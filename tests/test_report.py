@@ -46,13 +46,15 @@ def report(tmp_path_factory):
 
 
 def test_every_report_file_is_written(report):
-    out, _, written = report
-    expected = {"metrics.json", "timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif"}
-    assert {p.name for p in written} == expected | {"fsmtool-run.json"}
-    assert set(json.loads((out / "fsmtool-run.json").read_text())["files"]) == expected
     from fsmtool.report.bundle import REPORT_FILES
 
-    assert set(REPORT_FILES) == expected  # the names by which a folder is known as fsmtool's to replace
+    out, _, written = report
+    # a run with --video writes these, and nothing but files by which a folder is known as fsmtool's
+    expected = {"metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
+                "report.gif"}
+    names = {p.name for p in written} - {"fsmtool-run.json"}
+    assert expected <= names <= set(REPORT_FILES)
+    assert set(json.loads((out / "fsmtool-run.json").read_text())["files"]) == names
     for name in expected - {"metrics.json"}:
         assert (out / name).stat().st_size > 1000, name
 
@@ -162,8 +164,11 @@ def test_simulate_cli_writes_the_report_and_keeps_stdout_json(tmp_path):
         "kind": "push", "index": 1, "t": 2.0, "force_n": 100.0, "duration_s": 0.1, "body": "torso",
         "up_2s_later": None}
     assert "simulating [" in proc.stderr and "2.5/2.5 s" in proc.stderr
-    assert {p.name for p in (tmp_path / "o").iterdir()} == {"metrics.json", "timeseries.npz",
-                                                            "report.html", *PLOTS, "fsmtool-run.json"}
+    from fsmtool.report.bundle import REPORT_FILES
+
+    names = {p.name for p in (tmp_path / "o").iterdir()} - {"fsmtool-run.json"}
+    assert {"metrics.json", "timeseries.npz", "timeseries.csv", "report.html", *PLOTS} <= names
+    assert names <= set(REPORT_FILES) - {"report.mp4", "report.gif"}
 
 
 def test_simulate_cli_rejects_a_machine_as_scenario(tmp_path):

@@ -24,6 +24,8 @@ def add_parser(parser) -> None:
                         help="scenario YAML: terrain, friction, pushes, balls (see docs/scenarios.md)")
     parser.add_argument("--video", action="store_true",
                         help="also render report.mp4 and report.gif offscreen (camera following the biped)")
+    parser.add_argument("--video-size", metavar="WxH",
+                        help="size of report.mp4 in pixels, even numbers (default 480x360; the GIF is half)")
     parser.add_argument("--no-report", action="store_true",
                         help="write metrics.json only: no time series, plots or report.html")
     parser.add_argument("--progress", action="store_true",
@@ -40,6 +42,9 @@ def run(args) -> int:
     duration = seconds(args.duration, "--duration")
     control_dt = seconds(args.control_dt, "--control-dt", low=0.0, high=MAX_CONTROL_DT)
     seed(args.seed)
+    size = video_size(args.video_size) if args.video_size is not None else None
+    if size is not None and not args.video:
+        raise UsageError("--video-size sets the video's size; it needs --video")
     if args.video:
         if args.no_report:
             raise UsageError("--video makes a report; it cannot go with --no-report")
@@ -58,7 +63,7 @@ def run(args) -> int:
     try:
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging)
+            written = _write(args, result, folder.staging, size)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
         folder.discard()
@@ -78,26 +83,27 @@ def _simulate(args, spec, scenario, duration, control_dt):
         result = simulate(spec, duration=duration, control_dt=control_dt, seed=args.seed, scenario=scenario,
                           record=not args.no_report, frame_rate=VIDEO_FPS if args.video else None,
                           progress=bar)
-        bar(result.metrics["duration_s"], result.metrics["duration_s"])
+        bar(result.metrics["simulated_s"], result.metrics["duration_s"])  # a fall ends the bar early
     finally:
         bar.close()
     return result
 
 
-def _write(args, result, staging: Path) -> list[str]:
+def _write(args, result, staging: Path, size=None) -> list[str]:
     """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
 
-    written = [write_json(staging / "metrics.json", result.metrics)]
-    if not args.no_report:
+    written = []
+    if not args.no_report:  # before metrics.json: the report adds the gait figures to the metrics
         from fsmtool.report.bundle import write_report
 
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
-            written += write_report(result, staging, video=args.video, progress=frames)
+            written += write_report(result, staging, video=args.video, progress=frames, video_size=size)
         finally:
             frames.close()
+    written.insert(0, write_json(staging / "metrics.json", result.metrics))
     return [p.name for p in written]
 
 
@@ -137,12 +143,36 @@ def _scenario(text: str):
     return read_spec(text, (Scenario,), role="scenario file")
 
 
+def video_size(text: str) -> tuple[int, int]:
+    """(width, height) [px] of ``--video-size WxH``; UsageError naming the value unless it is in bounds."""
+    from fsmtool.errors import RenderError
+    from fsmtool.report.video import check_size
+
+    parts = text.lower().split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() and len(p.strip()) <= 5 for p in parts):
+        raise UsageError(f"--video-size {text!r}: expected WIDTHxHEIGHT in pixels, e.g. 640x480")
+    width, height = (int(p) for p in parts)
+    try:
+        check_size(width, height)
+    except RenderError as exc:
+        raise UsageError(f"--video-size {text!r}: {exc}") from None
+    return width, height
+
+
 def summary(metrics: dict, out: Path, report: bool = False) -> str:
-    """A few human lines: did it stand, how far and fast, how it moved."""
-    status = (f"FELL at {metrics['fall_time_s']:.2f} s ({metrics['fall_reason']})"
-              if metrics["fell"] else "no fall")
+    """A few human lines: did it stand (and for how long), how far and fast, how it moved."""
+    from fsmtool.sim.explain import LIMIT_SHARE_WARN
+
+    if metrics["fell"]:
+        fall = metrics.get("fall") or {}
+        where = f", in {fall['state']} (stance {fall['stance']})" if fall.get("state") else ""
+        head = (f"{metrics['machine']}: FELL at {metrics['fall_time_s']:.2f} s of "
+                f"{metrics['duration_s']:.1f} s asked ({metrics['fall_reason']}){where}; "
+                f"{metrics['simulated_s']:.2f} s simulated")
+    else:
+        head = f"{metrics['machine']}: {metrics['simulated_s']:.1f} s simulated, no fall"
     lines = [
-        f"{metrics['machine']}: {metrics['duration_s']:.1f} s simulated, {status}",
+        head,
         f"  distance {metrics['distance_m']:.2f} m, mean speed {metrics['mean_speed_mps']:.2f} m/s, "
         f"{metrics['steps']} steps, flight {100 * metrics['flight_fraction']:.0f}% of the time",
         f"  sum |joint velocity| {metrics['sum_abs_joint_velocity']:.1f} rad, "
@@ -157,6 +187,11 @@ def summary(metrics: dict, out: Path, report: bool = False) -> str:
             event["up_2s_later"]]
         what = f"push {event['force_n']:+.0f} N" if event["kind"] == "push" else f"ball {event['mass_kg']} kg"
         lines.append(f"  {event['t']:6.2f} s  {what:<14} {up}")
+    high = {j: s for j, s in (metrics.get("torque_at_limit") or {}).items() if s > LIMIT_SHARE_WARN}
+    if high:
+        listed = ", ".join(f"{joint} {100 * share:.0f}%" for joint, share in high.items())
+        lines.append(f"  warning: at the torque limit more than {100 * LIMIT_SHARE_WARN:.0f}% of the "
+                     f"time: {listed}")
     lines.append(f"  metrics: {out / 'metrics.json'}")
     if report:
         lines.append(f"  report: {out / 'report.html'}")

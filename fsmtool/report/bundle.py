@@ -4,40 +4,50 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from fsmtool.analysis.series import phase_tables
+from fsmtool.report.cycles import GAIT_FILES, gait_section, write_gait
 from fsmtool.report.html import write_html
 from fsmtool.report.plots import state_labels, write_plots
-from fsmtool.report.timeseries import write_timeseries
+from fsmtool.report.timeseries import write_csv, write_timeseries
 
 # Every file a run of `fsmtool simulate` may write (metrics.json is the caller's): the names by which an
 # output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py).
 PLOTS = ("joints.png", "com.png", "torso.png", "contacts.png", "torques.png")
-REPORT_FILES = ("metrics.json", "timeseries.npz", *PLOTS, "report.html", "report.mp4", "report.gif")
+REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
+                "report.gif", *GAIT_FILES)
 
 
-def write_report(run, out: Path, *, video: bool = False, progress=None) -> list[Path]:
-    """Write timeseries.npz, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
+def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None) -> list[Path]:
+    """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.simulate.SimulationRun (and, for a video, one run with a
-    frame_rate); ``progress(done, total)`` follows the video's frames. metrics.json is the caller's.
+    frame_rate); ``progress(done, total)`` follows the video's frames; ``video_size`` is (width, height)
+    [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
+    written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
     """
-    labels = state_labels(run.program)
-    written = [write_timeseries(out / "timeseries.npz", run.timeseries, labels, run.program.channels)]
-    events = run.metrics.get("perturbations")
-    plots = write_plots(run.timeseries, labels, out, channels=run.program.channels,
-                        torque_low=run.biped.torque_low, torque_high=run.biped.torque_high, events=events)
+    program, metrics, ts = run.program, run.metrics, run.timeseries
+    labels = state_labels(program)
+    stances = [p.stance for p in program.phases]
+    recorded = {**ts, **phase_tables(program)}  # with what gait analysis needs to read it back
+    written = [write_timeseries(out / "timeseries.npz", recorded, labels, program.channels),
+               write_csv(out / "timeseries.csv", ts, labels, stances, program.channels)]
+    plots = write_plots(ts, labels, out, channels=program.channels, torque_low=run.biped.torque_low,
+                        torque_high=run.biped.torque_high, phases=program.phases,
+                        events=metrics.get("perturbations"), fall=metrics.get("fall"),
+                        end=metrics.get("simulated_s"), at_limit=metrics.get("torque_at_limit"))
     written += plots
+    metrics["gait"], gait_figures = write_gait(run, out)
+    written += gait_figures
     mp4 = gif = None
     if video:
-        import numpy as np
+        from fsmtool.report.video import HEIGHT, WIDTH, write_run_video
 
-        from fsmtool.report.video import frame_labels, write_video
-
-        world = run.world
-        states = np.asarray(world.frames)
-        names = [f"{label}, stance {p.stance}" for label, p in zip(labels, run.program.phases, strict=True)]
-        write_video(world.model, states, frame_labels(world.frame_times, run.timeseries, names),
-                    out / "report.mp4", out / "report.gif", camera=world.camera, progress=progress)
+        video_size = video_size or (WIDTH, HEIGHT)
+        write_run_video(run, labels, out / "report.mp4", out / "report.gif", size=video_size,
+                        progress=progress)
         mp4, gif = "report.mp4", "report.gif"
         written += [out / mp4, out / gif]
-    written.append(write_html(out / "report.html", run.metrics, [p.name for p in plots], mp4, gif))
+    written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
+                              program=program, video_size=video_size,
+                              extra=[gait_section(metrics["gait"], [p.name for p in gait_figures])]))
     return written

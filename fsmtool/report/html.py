@@ -1,25 +1,37 @@
-"""report.html: one self-contained page (inline style, relative links) with the summary, plots and video."""
+"""report.html: one self-contained page (inline style, relative links) with the summary, plots and video.
+
+The page is a list of sections, each built by one function from metrics.json's dict (see ``sections``);
+a further section (HTML) can be given to write_html and goes after the plots.
+"""
 
 from __future__ import annotations
 
 import html
 from pathlib import Path
 
+from fsmtool.report import tables
 from fsmtool.report.files import atomic
+from fsmtool.report.tables import esc
+from fsmtool.report.video import HEIGHT, WIDTH
 
 STYLE = """body{font-family:system-ui,sans-serif;max-width:1040px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}
 th{background:#f2f2f2}img,video{max-width:100%;border:1px solid #ddd;margin:0.5em 0}
-.fell{color:#b00;font-weight:bold}.ok{color:#070;font-weight:bold}"""
+.fell{color:#b00;font-weight:bold}.ok{color:#070;font-weight:bold}
+.outcome{font-size:1.2em;padding:0.5em 0.8em;border-left:6px solid #070;background:#f3faf3}
+.outcome.down{border-color:#c00000;background:#fdf1f1}
+.swatch{display:inline-block;width:0.9em;height:0.9em;margin-right:0.4em;vertical-align:middle;
+border:1px solid #888}"""
 SUMMARY_KEYS = (
-    ("machine", "machine", ""), ("scenario", "scenario", ""), ("duration_s", "simulated", "s"),
-    ("distance_m", "distance", "m"), ("mean_speed_mps", "mean speed", "m/s"), ("steps", "foot strikes", ""),
-    ("flight_fraction", "flight fraction", ""), ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"),
-    ("timestep_s", "physics timestep", "s"), ("physics_steps", "physics steps", ""),
-    ("wall_s", "wall time", "s"),
+    ("machine", "machine", ""), ("scenario", "scenario", ""), ("simulated_s", "simulated", "s"),
+    ("duration_s", "asked for", "s"), ("distance_m", "distance", "m"),
+    ("mean_speed_mps", "mean speed", "m/s"),
+    ("steps", "foot strikes", ""), ("flight_fraction", "flight fraction", ""),
+    ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"), ("timestep_s", "physics timestep", "s"),
+    ("physics_steps", "physics steps", ""), ("wall_s", "wall time", "s"),
 )
 PLOT_TITLES = {
-    "joints.png": "Joint angles against their targets (FSM states shaded)",
+    "joints.png": "Joint angles against their targets (FSM states shaded, the stance leg along the top)",
     "com.png": "Centre of mass: forward speed and height (dashed: perturbations)",
     "torso.png": "Torso pitch",
     "contacts.png": "Foot contacts",
@@ -33,9 +45,23 @@ def _value(value) -> str:
     return html.escape(str(value))
 
 
-def _summary(metrics: dict) -> str:
+def outcome(metrics: dict) -> str:
+    """The headline: fell (when, which way, in which state) or stood the whole time asked for."""
+    asked = metrics.get("duration_s")
+    if metrics.get("fell"):
+        fall = metrics.get("fall") or {}
+        what = fall.get("summary") or metrics.get("fall_reason")
+        state = (f" in state {esc(fall['state'])}, stance {esc(fall['stance'])}" if fall.get("state")
+                 else "")
+        return (f'<p class="outcome down"><span class="fell">FELL at {metrics["fall_time_s"]:.2f} s</span> '
+                f'of {asked:g} s asked: {esc(what)}{state}. Only {metrics["simulated_s"]:.2f} s were '
+                f'simulated; every figure below is over that time.</p>')
+    return f'<p class="outcome"><span class="ok">no fall</span>: ran the whole {asked:g} s asked for.</p>'
+
+
+def summary(metrics: dict) -> str:
     status = (f'<span class="fell">FELL at {metrics["fall_time_s"]:.2f} s: '
-              f'{html.escape(str(metrics["fall_reason"]))}</span>' if metrics.get("fell")
+              f'{esc(metrics["fall_reason"])}</span>' if metrics.get("fell")
               else '<span class="ok">no fall</span>')
     rows = [f"<tr><th>outcome</th><td>{status}</td></tr>"]
     for key, label, unit in SUMMARY_KEYS:
@@ -44,52 +70,52 @@ def _summary(metrics: dict) -> str:
     return "<table>" + "".join(rows) + "</table>"
 
 
-def _perturbations(events: list[dict]) -> str:
-    if not events:
+def video_section(video: str | None, gif: str | None, size=None) -> str:
+    if not video:
         return ""
-    rows = ["<tr><th>time [s]</th><th>what</th><th>up 2 s later</th></tr>"]
-    for e in events:
-        what = (f"push {e['force_n']:+.0f} N for {e['duration_s']} s on {html.escape(e['body'])}"
-                if e["kind"] == "push" else
-                f"ball {e['mass_kg']} kg at {e['speed_mps']} m/s from the {e['from']}, "
-                f"{e['height_m']} m high")
-        up = {True: '<span class="ok">yes</span>', False: '<span class="fell">no</span>',
-              None: "run ended first"}[e["up_2s_later"]]
-        rows.append(f"<tr><td>{e['t']:.2f}</td><td>{what}</td><td>{up}</td></tr>")
-    return "<h2>Perturbations</h2><table>" + "".join(rows) + "</table>"
+    width, height = size or (WIDTH, HEIGHT)
+    shown = min(width, 960)  # [px] on the page; the file keeps its size
+    part = (f'<h2>Video</h2><video src="{video}" controls autoplay muted loop playsinline '
+            f'width="{shown}" height="{round(height * shown / width)}"></video>')
+    if gif:
+        part += f'<p>Quick look: <a href="{gif}">{gif}</a></p>'
+    return part
 
 
-def _timeline(metrics: dict, limit: int = 40) -> str:
-    timeline = metrics.get("timeline") or []
-    rows = ["<tr><th>t [s]</th><th>state</th><th>stance</th></tr>"]
-    for entry in timeline[:limit]:
-        rows.append(f"<tr><td>{entry['t']:.3f}</td><td>{html.escape(str(entry['state']))}</td>"
-                    f"<td>{html.escape(str(entry['stance']))}</td></tr>")
-    more = (f"<p>... {len(timeline) - limit} more state changes in metrics.json</p>"
-            if len(timeline) > limit else "")
-    return "<details><summary>State timeline</summary><table>" + "".join(rows) + "</table>" + more + \
-        "</details>"
-
-
-def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = None,
-               gif: str | None = None) -> Path:
-    """Write report.html beside its files; ``plots``, ``video`` and ``gif`` are names in the same folder."""
-    title = f"fsmtool report: {metrics.get('machine', '')}"
-    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}"
-             f"</title><style>{STYLE}</style></head><body>", f"<h1>{html.escape(title)}</h1>",
-             _summary(metrics), _perturbations(metrics.get("perturbations") or [])]
-    if video:
-        parts.append(f'<h2>Video</h2><video src="{video}" controls autoplay muted loop playsinline '
-                     f'width="480" height="360"></video>')
-        if gif:
-            parts.append(f'<p>Quick look: <a href="{gif}">{gif}</a></p>')
-    parts.append("<h2>Plots</h2>")
+def plots_section(plots: list[str]) -> str:
+    parts = ["<h2>Plots</h2>"]
     for name in plots:
         caption = PLOT_TITLES.get(name, name)
         parts.append(f'<h3>{html.escape(caption)}</h3><img src="{name}" alt="{html.escape(caption)}">')
-    parts.append(_timeline(metrics))
-    parts.append('<p>Files: <a href="metrics.json">metrics.json</a>, '
-                 '<a href="timeseries.npz">timeseries.npz</a></p>')
+    return "\n".join(parts)
+
+
+def files_section() -> str:
+    return ('<p>Files: <a href="metrics.json">metrics.json</a>, <a href="timeseries.npz">timeseries.npz</a>, '
+            '<a href="timeseries.csv">timeseries.csv</a></p>')
+
+
+def sections(metrics: dict, plots: list[str], video=None, gif=None, *, program=None, video_size=None,
+             extra=()) -> list[str]:
+    """The page's sections in order; ``extra`` (HTML) goes after the plots."""
+    return [outcome(metrics), summary(metrics), tables.fall_section(metrics),
+            tables.segments_section(metrics), tables.perturbations_section(metrics.get("perturbations")),
+            tables.torque_section(metrics),
+            video_section(video, gif, video_size), plots_section(plots), *extra,
+            tables.timeline_section(metrics, program), files_section()]
+
+
+def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = None,
+               gif: str | None = None, *, program=None, video_size=None, extra=()) -> Path:
+    """Write report.html beside its files; ``plots``, ``video`` and ``gif`` are names in the same folder.
+
+    ``program`` (the run's) gives the timeline the plots' state colours; ``extra``: further sections.
+    """
+    title = f"fsmtool report: {metrics.get('machine', '')}"
+    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}"
+             f"</title><style>{STYLE}</style></head><body>", f"<h1>{html.escape(title)}</h1>",
+             *(s for s in sections(metrics, plots, video, gif, program=program, video_size=video_size,
+                                   extra=extra) if s)]
     parts.append("</body></html>\n")
     with atomic(path) as tmp:
         tmp.write_text("\n".join(parts), encoding="utf-8")

@@ -11,7 +11,10 @@ import numpy as np
 from fsmtool.errors import RenderError
 from fsmtool.report.files import atomic
 
-WIDTH, HEIGHT = 480, 360  # [px] of the MP4
+WIDTH, HEIGHT = 480, 360  # [px] of the MP4 by default
+# [px] the sizes --video-size accepts: even (yuv420p halves the colour planes), at least a thumbnail, at
+# most full HD (a software-rendered frame costs about its pixel count)
+MIN_SIZE, MAX_SIZE = (64, 48), (1920, 1080)
 FPS = 30  # [1/s]
 GIF_EVERY = 3  # every third frame (10 fps) at half size keeps the GIF small
 HEADLESS_BACKENDS = ("egl", "osmesa")
@@ -89,50 +92,67 @@ def _font():
         return ImageFont.load_default()
 
 
-def _label(image: np.ndarray, text: str) -> np.ndarray:
-    """The frame with ``text`` (time and FSM state) written white on black in its top-left corner."""
+def _label(image: np.ndarray, text: str, alert: str | None = None) -> np.ndarray:
+    """The frame with ``text`` (time and FSM state) white on black in its top-left corner, and ``alert``
+    (the fall) white on the fall's red below it."""
     from PIL import Image, ImageDraw
+
+    from fsmtool.report.colours import FALL, rgba
 
     picture = Image.fromarray(image)
     draw = ImageDraw.Draw(picture)
     left, top, right, bottom = draw.textbbox((6, 4), text, font=_font())
     draw.rectangle((0, 0, right + 6, bottom + 4), fill=(0, 0, 0))
     draw.text((6, 4), text, fill=(255, 255, 255), font=_font())
+    if alert:
+        red = tuple(int(255 * c) for c in rgba(FALL)[:3])
+        _, _, right, low = draw.textbbox((6, bottom + 8), alert, font=_font())
+        draw.rectangle((0, bottom + 4, right + 6, low + 4), fill=red)
+        draw.text((6, bottom + 8), alert, fill=(255, 255, 255), font=_font())
     return np.asarray(picture)
 
 
-def render_frames(model, states: np.ndarray, labels: list[str], *, camera: str, width: int = WIDTH,
-                  height: int = HEIGHT):
-    """Yield one labelled RGB frame (height, width, 3) per row of ``states`` (qpos of ``model``)."""
+def render_frames(model, states: np.ndarray, labels: list, *, camera: str, width: int = WIDTH,
+                  height: int = HEIGHT, decorate=None):
+    """Yield one labelled RGB frame (height, width, 3) per row of ``states`` (qpos of ``model``).
+
+    A label is a text or a (text, alert) pair; ``decorate(i, scene, data)`` may add geoms to frame i's scene.
+    """
     import mujoco
 
     renderer = _renderer(model, width, height)
     data = mujoco.MjData(model)
     try:
-        for qpos, text in zip(states, labels, strict=True):
+        for i, (qpos, label) in enumerate(zip(states, labels, strict=True)):
+            text, alert = (label, None) if isinstance(label, str) else label
             data.qpos[:] = qpos
             mujoco.mj_forward(model, data)
             renderer.update_scene(data, camera=camera)
-            yield _label(renderer.render(), text)
+            if decorate is not None:
+                decorate(i, renderer.scene, data)
+            yield _label(renderer.render(), text, alert)
     finally:
         renderer.close()
 
 
-def write_video(model, states: np.ndarray, labels: list[str], mp4: Path, gif: Path | None = None,
-                *, camera: str, fps: int = FPS, progress=None) -> int:
+def write_video(model, states: np.ndarray, labels: list, mp4: Path, gif: Path | None = None,
+                *, camera: str, fps: int = FPS, progress=None, size: tuple[int, int] = (WIDTH, HEIGHT),
+                decorate=None) -> int:
     """Render ``states`` to ``mp4`` (and a 10 fps half-size ``gif``), each written whole or not at all.
 
-    ``progress(done, total)`` is called after every frame. Returns the number of MP4 frames.
+    ``size`` is (width, height) [px]; ``progress(done, total)`` is called after every frame;
+    ``decorate`` as in render_frames. Returns the number of MP4 frames.
     """
     import imageio.v2 as imageio
 
     small, count = [], 0
     with atomic(mp4) as mp4_tmp:
-        # macro_block_size 8: 480x360 needs no resize; yuv420p plays in every browser
+        # macro_block_size 2: any even size (check_size) needs no resize; yuv420p plays in every browser
         with imageio.get_writer(mp4_tmp, format="FFMPEG", fps=fps, codec="libx264", quality=7,
-                                macro_block_size=8, pixelformat="yuv420p", ffmpeg_log_level="error",
+                                macro_block_size=2, pixelformat="yuv420p", ffmpeg_log_level="error",
                                 output_params=["-preset", "veryfast"]) as writer:
-            for i, frame in enumerate(render_frames(model, states, labels, camera=camera)):
+            for i, frame in enumerate(render_frames(model, states, labels, camera=camera, width=size[0],
+                                                    height=size[1], decorate=decorate)):
                 writer.append_data(frame)
                 count += 1
                 if progress is not None:
@@ -145,14 +165,51 @@ def write_video(model, states: np.ndarray, labels: list[str], mp4: Path, gif: Pa
     return count
 
 
-def frame_labels(frame_times, timeseries: dict, state_names: list[str]) -> list[str]:
-    """"t = 1.23 s  state" for each frame, the state looked up in the recorded phases."""
+def frame_labels(frame_times, timeseries: dict, state_names: list[str], fall: dict | None = None,
+                 after_fall: int | None = None) -> list:
+    """"t = 1.23 s  state" for each frame, the state looked up in the recorded phases.
+
+    From the fall on (``fall``: metrics.json's) a frame's label is a (text, alert) pair, the alert
+    "FELL at 3.42 s: torso pitched forward"; frames from index ``after_fall`` on (World.play_after_fall)
+    say they are after the fall instead of naming a state.
+    """
     times = np.asarray(timeseries["time"]) if timeseries else np.zeros(0)
+    alert = f"FELL at {fall['time_s']:.2f} s: {fall['summary']}" if fall else None
     out = []
-    for t in frame_times:
+    for k, t in enumerate(frame_times):
         text = f"t = {t:5.2f} s"
-        if times.size:
+        if after_fall is not None and k >= after_fall:
+            text += "  after the fall (motors off)"
+        elif times.size:
             i = min(int(np.searchsorted(times, t + 1e-9)) - 1, times.size - 1)
             text += "  " + state_names[int(timeseries["phase"][max(i, 0)])]
-        out.append(text)
+        out.append((text, alert) if alert and t >= fall["time_s"] - 1e-9 else text)
     return out
+
+
+def check_size(width: int, height: int) -> None:
+    """RenderError unless (width, height) [px] is even and within MIN_SIZE..MAX_SIZE."""
+    for name, value, low, high in (("width", width, MIN_SIZE[0], MAX_SIZE[0]),
+                                   ("height", height, MIN_SIZE[1], MAX_SIZE[1])):
+        if not low <= value <= high or value % 2:
+            raise RenderError(f"video {name} {value} px: an even number from {low} to {high} is needed")
+
+
+def write_run_video(run, labels: list[str], mp4: Path, gif: Path | None, *, size=(WIDTH, HEIGHT),
+                    progress=None) -> int:
+    """The video of a recorded ``run`` kept with a frame rate: legs coloured, pushes as arrows, the fall
+    labelled, the second after a fall included (fsmtool.sim.world.World.play_after_fall)."""
+    from fsmtool.report.scene import add_push_arrows, render_model
+
+    check_size(*size)
+    world, metrics = run.world, run.metrics
+    names = [f"{label}, stance {p.stance}" for label, p in zip(labels, run.program.phases, strict=True)]
+    text = frame_labels(world.frame_times, run.timeseries, names, metrics.get("fall"), world.after_fall)
+    times = list(world.frame_times)
+
+    def decorate(i, scene, data):
+        add_push_arrows(scene, data, world.pushes_at(times[i]))
+
+    model = render_model(world.model, run.biped, *size)
+    return write_video(model, np.asarray(world.frames), text, mp4, gif, camera=world.camera,
+                       progress=progress, size=size, decorate=decorate)

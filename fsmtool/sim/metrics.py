@@ -14,6 +14,7 @@ import numpy as np
 
 from fsmtool.body.bind import hip_lever_bound
 from fsmtool.body.biped import Biped
+from fsmtool.sim.explain import at_fall, diverged_details, fall_details
 from fsmtool.sim.feedback import Layout, live_columns
 from fsmtool.sim.program import Program
 
@@ -43,9 +44,20 @@ class SimResult:
     physics_steps: int
     timeline: list[dict] = field(default_factory=list)
     segments: list[dict] = field(default_factory=list)
+    fall: dict | None = None  # the fall explained (fall_details), None unless it fell
+
+    @property
+    def simulated_s(self) -> float:
+        """[s] the time actually simulated: up to the fall, else the whole duration asked for."""
+        return self.fall_time_s if self.fell else self.duration_s
 
     def to_dict(self) -> dict:
-        return dict(self.__dict__)
+        out = {}
+        for key, value in self.__dict__.items():
+            out[key] = value
+            if key == "duration_s":
+                out["simulated_s"] = self.simulated_s
+        return out
 
 
 def fall_hip_height(biped: Biped) -> float:
@@ -87,6 +99,7 @@ class MetricsAccumulator:
         self.fall_hip = fall_hip_height(biped)
         self.fall_time = np.full(n, np.nan)
         self.fall_reason: list[str | None] = [None] * n
+        self.fall_info: list[dict | None] = [None] * n
         self.flight = np.zeros((n, n_seg), int)  # control steps with both feet off, per segment
         self.samples = np.zeros((n, n_seg), int)  # control steps per segment
         self.strikes = np.zeros(n, int)
@@ -222,17 +235,20 @@ class MetricsAccumulator:
             pitch = biped.torso_pitch(x)
             nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
             if not np.isfinite(x[:layout.sensor]).all():
-                reason = "diverged: non-finite state"
-            elif nonfoot.any():
-                body = biped.nonfoot_names[int(np.argmax(nonfoot))]
-                reason = f"{body} touched the ground"
-            elif hip_height < self.fall_hip:
-                reason = f"hips {hip_height:.2f} m above the lower ankle (< {self.fall_hip} m)"
-            elif abs(pitch) > FALL_TORSO_PITCH:
-                reason = f"torso pitched {pitch:.2f} rad (|pitch| > {FALL_TORSO_PITCH} rad)"
+                reason, info = "diverged: non-finite state", diverged_details()
             else:
-                continue
-            self.fall_time[i], self.fall_reason[i] = now, reason
+                if nonfoot.any():
+                    cause = "body-contact"
+                elif hip_height < self.fall_hip:
+                    cause = "hips-low"
+                elif abs(pitch) > FALL_TORSO_PITCH:
+                    cause = "torso-pitch"
+                else:
+                    continue
+                bodies = [name for name, on in zip(biped.nonfoot_names, nonfoot, strict=True) if on]
+                reason, info = fall_details(cause, pitch, float(hip_height), bodies, self.fall_hip,
+                                            FALL_TORSO_PITCH)
+            self.fall_time[i], self.fall_reason[i], self.fall_info[i] = now, reason, info
             fell.append(i)
         return np.array(fell, np.intp)
 
@@ -240,6 +256,7 @@ class MetricsAccumulator:
         for i, message in zip(sims, messages, strict=True):
             self.fall_time[int(i)] = now
             self.fall_reason[int(i)] = f"diverged: {message.strip() or 'MuJoCo error'}"
+            self.fall_info[int(i)] = diverged_details()
 
     def stop(self, step: int, sims: np.ndarray, obs: np.ndarray) -> None:
         """Simulations ``sims`` stop after control step ``step``: freeze their figures."""
@@ -294,5 +311,7 @@ class MetricsAccumulator:
                 physics_steps=int(control_steps * self.k),
                 timeline=self.timeline[i],
                 segments=segments,
+                fall=at_fall(self.fall_info[i], elapsed, self.timeline[i]) if fell else None,
             ))
         return results
+

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.body import Biped, body_of
+from fsmtool.sim.explain import torque_limits
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program, compile_program
 from fsmtool.sim.run import RunOptions, run_batch
@@ -77,6 +78,11 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
         metrics["perturbations"] = world.outcomes(0, result.fall_time_s, result.duration_s)
     # time is one column for the batch; every other series has a simulation axis after the step axis
     timeseries = {k: v[:, 0] if k != "time" else v for k, v in batch.timeseries.items()} if record else {}
+    if record:
+        metrics["torque_at_limit"] = torque_limits(timeseries["torque"], biped.torque_low, biped.torque_high,
+                                                   program.channels[1:])
+    if result.fell and world is not None and getattr(world, "frames", None):
+        world.play_after_fall()  # the video's second after the fall; the metrics end at the fall
     return SimulationRun(_plain(metrics), program, biped, timeseries, world)
 
 

@@ -20,6 +20,7 @@ THROW_DISTANCE = 1.5  # [m] a ball starts this far from where it meets the torso
 CHECK_AFTER = 2.0  # [s] a perturbation is survived when the biped is still up this long after it
 # Balls touch the biped (contype 2, conaffinity 1) and the ground (contype 1, conaffinity 2): 3 & 3.
 BALL_CONTYPE = BALL_CONAFFINITY = 3
+AFTER_FALL = 1.0  # [s] of motion the video keeps after a fall, motors off (play_after_fall)
 
 
 @dataclass(frozen=True)
@@ -126,18 +127,17 @@ class World:
         self._throws = sorted(((b.at - THROW_DISTANCE / b.speed, i) for i, b in enumerate(scenario.balls)))
         self.frames: list[np.ndarray] = []
         self.frame_times: list[float] = []
+        self.after_fall: int | None = None  # index of the first frame played after the fall, if any
 
     def _push_table(self) -> list[tuple[float, float, int, float, int]]:
         """(start, end, body id, force, push index) of every push occurrence, by start."""
-        import mujoco
-
         table = []
+        parts = self.biped.part_bodies  # a scenario names body parts, whatever the model calls them
         for index, push in enumerate(self.scenario.pushes):
-            body = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, push.body)
-            if body < 0:
-                names = [self.model.body(b).name for b in range(1, self.model.nbody)]
-                raise ModelError(f"push {index + 1}: body {push.body!r} not in model; available: "
-                                 + ", ".join(names))
+            body = parts.get(push.body)
+            if body is None:
+                raise ModelError(f"push {index + 1}: body {push.body!r} is not a part of the biped; "
+                                 "available: " + ", ".join(parts))
             for start, force in push.times(self.duration):
                 table.append((start, start + push.duration, body, force, index))
         return sorted(table)
@@ -151,6 +151,7 @@ class World:
         self._next_frame = 0.0
         self._next_progress = 0.0
         self.frames, self.frame_times = [], []  # a World may run more than once
+        self.after_fall, self._sims = None, sims
         if self.scenario.start_noise > 0:
             self._perturb_start(sims, seed)
 
@@ -181,7 +182,7 @@ class World:
             changed = True
             self._record(active, {"kind": "push", "index": push[4] + 1, "t": round(push[0], 6),
                                   "force_n": push[3], "duration_s": round(push[1] - push[0], 6),
-                                  "body": self.model.body(push[2]).name})
+                                  "body": self.scenario.pushes[push[4]].body})
         if changed:
             self.xfrc[:] = 0.0
             for _, _, body, force, _ in self._on:
@@ -211,6 +212,39 @@ class World:
         if self.progress is not None:
             times.append(self._next_progress)
         return min(times) if times else None
+
+    def play_after_fall(self, seconds: float = AFTER_FALL) -> int:
+        """Frames of simulation 0 for ``seconds`` more after it fell, motors off and pushes over.
+
+        The interpreter stops stepping a fallen simulation; this goes on from its state at the fall in an
+        MjData of its own, at the frame rate, so the video shows where the fall leads. The run's metrics
+        and time series end at the fall and are not touched. Returns the number of frames added (none
+        after a diverged state); ``after_fall`` is the index of the first.
+        """
+        import mujoco
+
+        data = self._sims.get_data(0)
+        if not (self.frame_rate and np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+            return 0
+        data.ctrl[:] = 0.0  # passive: the controller gave up at the fall
+        data.xfrc_applied[:] = 0.0
+        start, timestep = float(data.time), float(self.model.opt.timestep)
+        self.after_fall = len(self.frames)
+        at = max(self._next_frame, start)  # [s] the next frame on the run's frame grid
+        while at <= start + seconds + 1e-9:
+            steps = max(0, math.ceil((at - float(data.time)) / timestep - 1e-6))
+            if steps:
+                mujoco.mj_step(self.model, data, steps)
+            if not np.isfinite(data.qpos).all():
+                break
+            self.frames.append(data.qpos.copy())
+            self.frame_times.append(at)
+            at += 1.0 / self.frame_rate
+        return len(self.frames) - self.after_fall
+
+    def pushes_at(self, now: float) -> list[tuple[int, float]]:
+        """(body id, force [N] along x) of every push acting at time ``now``: the video draws them."""
+        return [(body, force) for start, end, body, force, _ in self._pushes if start <= now + 1e-9 < end]
 
     def _throw(self, index: int, active: np.ndarray) -> None:
         """Place ball ``index`` and give it the velocity that meets the torso at the ball's time."""

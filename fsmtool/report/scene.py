@@ -1,0 +1,71 @@
+"""What the video draws that the physics does not: each leg in its colour, pushes as arrows while they act.
+
+The colours are set on a copy of the model made for rendering; the simulated model is never changed.
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from fsmtool.report.colours import LEG, rgba
+
+ARROW_M_PER_N = 1 / 600  # [m/N] arrow length per newton of push: a 300 N push is 0.5 m long
+ARROW_LENGTH = (0.2, 1.5)  # [m] shortest and longest arrow, so that any push is visible and on screen
+ARROW_WIDTH = 0.06  # [m]
+ARROW_RGBA = (0.85, 0.1, 0.1, 1.0)
+SIDES = ("left", "right")  # the order of Biped.foot_bodies
+
+
+def leg_bodies(model, biped) -> dict[str, list[int]]:
+    """Body ids of each leg: from its foot up to, not including, the body the root joints move."""
+    out = {}
+    for side, foot in zip(SIDES, biped.foot_bodies, strict=True):
+        chain, body = [], int(foot)
+        while body > 0 and body != biped.root_body:
+            chain.append(body)
+            body = int(model.body_parentid[body])
+        out[side] = chain
+    return out
+
+
+def render_model(model, biped, width: int, height: int):
+    """A copy of ``model`` for rendering: legs in their colours (LEG), an offscreen buffer of the size."""
+    shown = copy.copy(model)  # MjModel's copy is deep: its arrays are the copy's own
+    for side, bodies in leg_bodies(shown, biped).items():
+        geoms = np.flatnonzero(np.isin(shown.geom_bodyid, bodies))
+        shown.geom_matid[geoms] = -1  # a material's colour would win over the geom's
+        shown.geom_rgba[geoms] = rgba(LEG[side])
+    shown.vis.global_.offwidth = max(int(shown.vis.global_.offwidth), width)
+    shown.vis.global_.offheight = max(int(shown.vis.global_.offheight), height)
+    return shown
+
+
+def arrow_ends(point: np.ndarray, force: float) -> tuple[np.ndarray, np.ndarray]:
+    """Tail and head [m] of the arrow of a push of ``force`` [N] along x at ``point``: it ends there."""
+    length = float(np.clip(abs(force) * ARROW_M_PER_N, *ARROW_LENGTH))
+    head = np.asarray(point, float)
+    tail = head - np.array([np.sign(force) * length, 0.0, 0.0])
+    return tail, head
+
+
+def add_push_arrows(scene, data, pushes) -> int:
+    """Append an arrow to ``scene`` per (body id, force) in ``pushes``, at the body's centre of mass.
+
+    Returns the number drawn (fewer when the scene has no room left).
+    """
+    import mujoco
+
+    drawn = 0
+    for body, force in pushes:
+        if scene.ngeom >= scene.maxgeom or force == 0:
+            continue
+        tail, head = arrow_ends(data.xipos[body], force)
+        geom = scene.geoms[scene.ngeom]
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_ARROW, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
+                            np.array(ARROW_RGBA, np.float32))
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_ARROW, ARROW_WIDTH, tail, head)
+        scene.ngeom += 1
+        drawn += 1
+    return drawn
