@@ -9,6 +9,7 @@ import yaml
 from yaml import events
 
 from fsmtool.findings import Finding, Location, error, quote
+from fsmtool.load.indentation import indentation_problem
 from fsmtool.load.reading import read_limited
 from fsmtool.load.scalars import MAX_INT_DIGITS, decode, escape_pointer, is_integer, resolve_plain
 from fsmtool.spec.source import Position, SourceMap
@@ -265,11 +266,7 @@ def parse_yaml(text: str, file: str = "<string>") -> tuple[object, SourceMap, li
     except _Stop:
         pass
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        message = exc.problem or exc.context or "invalid YAML"
-        if exc.context and exc.problem and exc.context_mark is not None:
-            message += f" ({exc.context} at line {exc.context_mark.line + 1})"
-        pos = _pos(mark) if mark is not None else Position(1, 1)
+        message, pos = indentation_problem(text, exc) or _marked(exc)
         builder.fail(f"YAML syntax: {message}", "yaml.syntax", pos)
     except yaml.reader.ReaderError as exc:
         char = chr(exc.character) if isinstance(exc.character, int) else str(exc.character)
@@ -282,6 +279,15 @@ def parse_yaml(text: str, file: str = "<string>") -> tuple[object, SourceMap, li
     source = SourceMap(path=file, keys=keys, values=values)
     data = None if builder.fatal else builder.root
     return data, source, sorted(builder.findings, key=_order)
+
+
+def _marked(exc: yaml.MarkedYAMLError) -> tuple[str, Position]:
+    """PyYAML's own words for a syntax error, and where."""
+    mark = exc.problem_mark or exc.context_mark
+    message = exc.problem or exc.context or "invalid YAML"
+    if exc.context and exc.problem and exc.context_mark is not None:
+        message += f" ({exc.context} at line {exc.context_mark.line + 1})"
+    return message, _pos(mark) if mark is not None else Position(1, 1)
 
 
 def _order(finding: Finding):

@@ -5,4 +5,5 @@ timeout: 20
 findings:
   - {rule: feasibility.transition-too-fast, line: "machine.yaml:11"}
   - {rule: feasibility.pd-settling, line: "machine.yaml:16"}
-stdout: ["1 file checked: 1 error, 1 warning"]
+  - {rule: semantics.unit, line: "machine.yaml:14"}  # 3600 s looks like milliseconds: a warning
+stdout: ["1 file checked: 1 error, 2 warnings"]
