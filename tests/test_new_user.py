@@ -105,3 +105,73 @@ def test_plausible_values_give_no_unit_warning(tmp_path):
     # a held pose never uses its duration, and a stand's small angles are plausible in either unit
     stand = _edited(tmp_path, STAND, "units: radians", "units: degrees", "stand.yaml")
     assert _units_findings(stand) == []
+
+
+# -- fsmtool new -------------------------------------------------------------------------------------------
+
+def _schema_line(path: Path) -> str:
+    first = path.read_text(encoding="utf-8").splitlines()[0]
+    assert first.startswith("# yaml-language-server: $schema="), first
+    return first.split("$schema=", 1)[1]
+
+
+def test_new_writes_a_valid_machine_named_as_asked(tmp_path, monkeypatch, capsys):
+    from fsmtool.load import load_file
+
+    monkeypatch.chdir(tmp_path)
+    assert main(["new", "my_walk"]) == 0
+    written = tmp_path / "my_walk.yaml"
+    assert "my_walk.yaml" in capsys.readouterr().out
+    machine = load_file(written)
+    assert machine.name == "my_walk"
+    assert [s.targets for s in machine.states] == _walk_targets()  # the walk's key poses, unchanged
+    assert main(["validate", "--no-feasibility", str(written)]) == 0
+
+
+def test_new_outside_the_checkout_points_at_the_installed_schema(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["new", "s", "--from", "stand", "--out", "nowhere/s.yaml"]) == 2  # no such folder
+    (tmp_path / "sub").mkdir()
+    assert main(["new", "s", "--from", "stand", "--out", "sub"]) == 0  # a folder: NAME.yaml in it
+    schema = Path(_schema_line(tmp_path / "sub" / "s.yaml"))
+    assert schema.is_absolute() and schema.name == "machine.schema.json"
+    assert schema.resolve() == (ROOT / "schemas" / "machine.schema.json").resolve()
+
+
+def test_new_inside_the_checkout_has_a_relative_schema_path_that_resolves(tmp_path):
+    import tempfile
+
+    target = (ROOT / "schemas" / "machine.schema.json").resolve()
+    with tempfile.TemporaryDirectory(dir=ROOT, prefix=".fsmtool-new-test-") as folder:
+        for where in (Path(folder), Path(folder) / "deeper"):
+            where.mkdir(exist_ok=True)
+            out = where / "w.yaml"
+            assert main(["new", "w", "--from", "run", "--out", str(out)]) == 0
+            reference = _schema_line(out)
+            assert not Path(reference).is_absolute() and reference.startswith("../")
+            assert (out.parent / reference).resolve() == target
+            assert main(["validate", "--no-feasibility", str(out)]) == 0
+
+
+def test_new_refuses_to_overwrite_and_bad_names_and_unknown_templates(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    existing = tmp_path / "mine.yaml"
+    existing.write_text("keep me\n")
+    assert main(["new", "mine"]) == 2
+    assert "exists" in capsys.readouterr().err and existing.read_text() == "keep me\n"
+    for name in ("../up", "a b", ".hidden", "x" * 65, "a..b"):
+        assert main(["new", name]) == 2, name
+        assert "machine name" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == [existing]
+    assert main(["new", "x", "--from", "sprint"]) == 2
+    err = capsys.readouterr().err
+    assert "no shipped machine 'sprint'" in err and "walk" in err and "walk_run" not in err  # no composite
+
+
+def test_new_quotes_a_name_yaml_would_read_as_a_number(tmp_path, monkeypatch):
+    from fsmtool.load import load_file
+
+    monkeypatch.chdir(tmp_path)
+    for name in ("true", "123", "1e3"):
+        assert main(["new", name, "--from", "stand"]) == 0
+        assert load_file(tmp_path / f"{name}.yaml").name == name

@@ -12,6 +12,7 @@ from fsmtool.errors import FsmtoolError, MachineError
 
 # Verb modules are imported lazily by name so that `fsmtool validate` never pays for mujoco or casadi.
 VERBS = {
+    "new": ("fsmtool.cli.new", "write a new machine file from a shipped one (walk, stand, run, ...)"),
     "validate": ("fsmtool.cli.validate", "check machine, composite and scenario files"),
     "simulate": ("fsmtool.cli.simulate", "run a machine on the biped and write metrics"),
     "models": ("fsmtool.cli.models", "list the bundled biped models"),

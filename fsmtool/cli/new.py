@@ -1,0 +1,117 @@
+"""``fsmtool new NAME``: a machine from a shipped one, its `$schema` line right for where it is written."""
+
+from __future__ import annotations
+
+import os
+import re
+from importlib import resources
+from pathlib import Path
+
+from fsmtool.errors import FsmtoolError, UsageError
+
+DEFAULT_TEMPLATE = "walk"
+SCHEMA = "machine.schema.json"
+# The editor's schema line every shipped machine starts with (yaml-language-server reads it).
+# Shipped machine files that are no starting point: a search's deliberately detuned start.
+_NOT_TEMPLATES = ("searches",)
+_SCHEMA_LINE = re.compile(r"^# yaml-language-server: \$schema=.*$", re.MULTILINE)
+
+
+def _package_dir(name: str) -> Path:
+    return Path(str(resources.files("fsmtool").joinpath(name)))
+
+
+def templates() -> dict[str, Path]:
+    """Shipped machine files by name ('walk', 'dm_walker/walk'): machines only, not composites or others."""
+    from fsmtool.load.kinds import kind_of
+    from fsmtool.load.yamlsafe import read_yaml
+
+    root = _package_dir("machines")
+    found = {}
+    for path in sorted([*root.glob("*.yaml"), *root.glob("*/*.yaml")]):
+        data, _, _ = read_yaml(path)
+        if isinstance(data, dict) and kind_of(data) == "machine" and path.parent.name not in _NOT_TEMPLATES:
+            found[path.relative_to(root).with_suffix("").as_posix()] = path
+    return found
+
+
+def add_parser(parser) -> None:
+    names = ", ".join(templates())
+    parser.add_argument("name", help="the machine's name: letters, digits, '_', '.', '-' (names runs/NAME)")
+    parser.add_argument("--from", dest="template", default=DEFAULT_TEMPLATE, metavar="TEMPLATE",
+                        help=f"the shipped machine to start from (default {DEFAULT_TEMPLATE}): {names}")
+    parser.add_argument("--out", metavar="FILE",
+                        help="the file to write (default NAME.yaml here; a folder: NAME.yaml in it); never "
+                             "overwritten")
+
+
+def schema_reference(out: Path) -> str:
+    """The `$schema` path for a machine written at ``out``: relative inside the checkout, else absolute."""
+    schema = _package_dir("schemas") / SCHEMA
+    real = schema.resolve()
+    checkout = real.parent.parent  # an editable install reads schemas/ at the top of the checkout
+    folder = out.resolve().parent
+    if (checkout / "pyproject.toml").is_file() and folder.is_relative_to(checkout):
+        return Path(os.path.relpath(real, folder)).as_posix()
+    return schema.as_posix()
+
+
+def machine_text(name: str, label: str, template: Path, out: Path) -> str:
+    """The template's text with the name, the `$schema` line for ``out`` and where it comes from."""
+    from fsmtool.load.scalars import resolve_plain
+    from fsmtool.load.yamlsafe import parse_yaml
+
+    text = template.read_text(encoding="utf-8")
+    _, source, _ = parse_yaml(text, str(template))
+    position = source.keys.get("/name")
+    if position is None or position.column != 1:
+        raise FsmtoolError(f"template {template} has no top-level name line")  # a shipped file: never
+    lines = text.split("\n")
+    # a name YAML would read as a number or a boolean ('123', 'true') is quoted; names need no escaping
+    lines[position.line - 1] = f"name: {name}" if isinstance(resolve_plain(name), str) else f"name: '{name}'"
+    text = "\n".join(lines)
+    header = (f"# yaml-language-server: $schema={schema_reference(out)}\n"
+              f"# {name}: written by `fsmtool new` from fsmtool's {label}; edit its key poses,\n"
+              "# durations and gains (docs/authoring.md).")
+    text, count = _SCHEMA_LINE.subn(lambda _: header, text, count=1)
+    return text if count else header + "\n" + text
+
+
+def _target(name: str, out: str | None) -> Path:
+    path = Path(out) if out else Path(f"{name}.yaml")
+    if path.is_dir():
+        path = path / f"{name}.yaml"
+    if path.exists() or path.is_symlink():
+        raise UsageError(f"'{path}' exists; fsmtool new never overwrites a file (choose another --out)")
+    if not path.parent.is_dir():
+        raise UsageError(f"no such folder '{path.parent}' for '{path.name}'")
+    return path
+
+
+def run(args) -> int:
+    from fsmtool.findings import Severity, quote
+    from fsmtool.load import check_data, parse_yaml
+    from fsmtool.spec.limits import NAME_PATTERN
+
+    if not re.match(NAME_PATTERN, args.name):
+        raise UsageError(f"machine name {quote(args.name)}: a name is 1-64 letters, digits, '_', '.' or '-', "
+                         "starting with a letter or digit, without '..' (it names the folder runs/NAME)")
+    shipped = templates()
+    if args.template not in shipped:
+        raise UsageError(f"no shipped machine {quote(args.template)}; choose one of: {', '.join(shipped)}")
+    out = _target(args.name, args.out)
+    text = machine_text(args.name, args.template, shipped[args.template], out)
+    errors = [f for f in check_data(*parse_yaml(text, str(out))[:2])[1] if f.severity is Severity.ERROR]
+    if errors:  # the template and the name were checked: this would be a bug of fsmtool's
+        raise FsmtoolError(f"the machine written from {args.template} would be invalid: {errors[0].render()}")
+    try:  # O_EXCL: a file that appeared since the check is not overwritten either
+        fd = os.open(out, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    except FileExistsError:
+        raise UsageError(f"'{out}' exists; fsmtool new never overwrites a file") from None
+    except OSError as exc:
+        raise UsageError(f"cannot write '{out}': {exc.strerror}") from None
+    with os.fdopen(fd, "w", encoding="utf-8") as handle:
+        handle.write(text)
+    print(f"wrote {out} (machine '{args.name}' from {args.template}); next: fsmtool validate {out} && "
+          f"fsmtool simulate {out}")
+    return 0
