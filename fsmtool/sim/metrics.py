@@ -121,7 +121,9 @@ class MetricsAccumulator:
         """Start from the state in ``obs`` with contacts ``feet`` (n, 2)."""
         self.com_x0 = self._com_x(obs).copy()
         self.prev_feet = feet.copy()
-        self.lift_step = np.zeros((self.n, 2), int)  # step at which each foot last left the ground
+        # step at which each foot last left the ground; a foot that starts in the air (a model whose feet
+        # start above the floor) never left it in a step, so its first landing is no strike
+        self.lift_step = np.where(feet, 0, np.iinfo(np.int64).max // 2).astype(int)
         self.air_start = np.zeros(self.n, int)  # step at which both feet last left the ground
         self.seg_start = np.zeros(self.n, int)  # step at which the current segment started
         self.segment = np.zeros(self.n, int)
