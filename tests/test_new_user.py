@@ -175,3 +175,14 @@ def test_new_quotes_a_name_yaml_would_read_as_a_number(tmp_path, monkeypatch):
     for name in ("true", "123", "1e3"):
         assert main(["new", name, "--from", "stand"]) == 0
         assert load_file(tmp_path / f"{name}.yaml").name == name
+
+
+def test_the_readme_set_up_keeps_its_two_commands_and_ci_runs_the_test_one():
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    main_job = "python -m pip install -e . && fsmtool simulate machines/walk_run.yaml --out runs/walk_run"
+    tests = 'python -m pip install -e ".[test]" && python -m pytest -n 2'
+    assert main_job in readme and tests in readme
+    assert tests in ci.splitlines()
+    set_up = readme.split("## Set-up", 1)[1].split("\n## ", 1)[0]
+    assert "python3 -m venv .venv && . .venv/bin/activate" in set_up and "| the test suite" in set_up
