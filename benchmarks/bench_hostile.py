@@ -7,7 +7,6 @@ and prints the wall time of each and the slowest. Run it on an idle machine:
 
 from __future__ import annotations
 
-import shutil
 import sys
 import tempfile
 import time
@@ -18,7 +17,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-from test_hostile import CASES, DEPTH, _run, _setup  # noqa: E402
+from test_hostile import CASES, _run, _setup, place  # noqa: E402
 
 BOUND = 5.0  # [s] issue 9: every case answers under this on 2 cores
 
@@ -26,10 +25,7 @@ BOUND = 5.0  # [s] issue 9: every case answers under this on 2 cores
 def time_case(case: Path) -> float:
     spec = yaml.safe_load((case / "case.yaml").read_text(encoding="utf-8"))
     with tempfile.TemporaryDirectory() as tmp:
-        sandbox, home = Path(tmp) / "sandbox", Path(tmp) / "home"
-        cwd = sandbox.joinpath(*DEPTH, case.name)
-        shutil.copytree(case, cwd, symlinks=True, ignore=shutil.ignore_patterns("case.yaml"))
-        home.mkdir()
+        _, cwd, home = place(case, Path(tmp))
         undo: list = []
         try:
             _setup(spec.get("setup"), cwd, undo)

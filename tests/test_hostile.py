@@ -130,14 +130,20 @@ def test_every_defect_has_a_case():
     assert {int(case.name[:2]) for case in CASES} >= set(range(1, 15))
 
 
+def place(case: Path, tmp: Path) -> tuple[Path, Path, Path]:
+    """(sandbox, the case's folder in it, an empty home) under ``tmp``: where a case runs."""
+    sandbox, home = tmp / "sandbox", tmp / "home"
+    cwd = sandbox.joinpath(*DEPTH, case.name)
+    shutil.copytree(case, cwd, symlinks=True, ignore=shutil.ignore_patterns("case.yaml"))
+    home.mkdir()
+    return sandbox, cwd, home
+
+
 @pytest.mark.parametrize(("case", "spec"), list(_params()))
 def test_hostile_case(case: Path, spec: dict, tmp_path: Path):
     unknown = set(spec) - KEYS
     assert not unknown, f"{case.name}/case.yaml: unknown keys {sorted(unknown)}"
-    sandbox, home = tmp_path / "sandbox", tmp_path / "home"
-    cwd = sandbox.joinpath(*DEPTH, case.name)
-    shutil.copytree(case, cwd, symlinks=True, ignore=shutil.ignore_patterns("case.yaml"))
-    home.mkdir()
+    sandbox, cwd, home = place(case, tmp_path)
     undo: list = []
     try:
         _setup(spec.get("setup"), cwd, undo)
