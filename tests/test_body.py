@@ -172,9 +172,9 @@ def test_nothing_above_the_body_layer_names_channels_or_joints():
 
 @pytest.mark.slow
 @pytest.mark.physics
-def test_shipped_runs_are_bit_for_bit_what_they_were():
-    """Every shipped machine, composite and scenario run gives exactly the metrics recorded before the
-    body layer existed (tests/golden/metrics.json, written by tests/golden/make_metrics.py)."""
+def test_shipped_runs_are_what_they_were():
+    """Every shipped machine, composite and scenario run gives the metrics recorded before the body layer
+    existed (tests/golden/metrics.json, written by tests/golden/make_metrics.py), on the default step."""
     import sys
 
     sys.path.insert(0, str(ROOT / "tests" / "golden"))
@@ -185,6 +185,26 @@ def test_shipped_runs_are_bit_for_bit_what_they_were():
     assert sorted(now) == sorted(golden)
     for label in golden:  # every figure recorded then is unchanged; figures added since are not compared
         assert _same_figures({k: now[label].get(k) for k in golden[label]}, golden[label]), label
+
+
+@pytest.mark.slow
+@pytest.mark.physics
+def test_the_numpy_step_gives_the_recorded_figures_bit_for_bit(monkeypatch):
+    """The numpy step (the interpreter as it was, on the body layer) gives every figure recorded before the
+    body layer existed exactly, to the last bit; only the native step sums in another order (above)."""
+    import sys
+
+    from fsmtool import native
+
+    monkeypatch.setenv(native.ENV, "0")
+    assert native.status()[0] is False
+    sys.path.insert(0, str(ROOT / "tests" / "golden"))
+    from make_metrics import measure
+
+    golden = json.loads((ROOT / "tests" / "golden" / "metrics.json").read_text(encoding="utf-8"))
+    now = json.loads(json.dumps(measure(), sort_keys=True))
+    for label in golden:
+        assert {k: now[label].get(k) for k in golden[label]} == golden[label], label
 
 
 def _same_figures(now, then) -> bool:
