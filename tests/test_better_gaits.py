@@ -54,13 +54,13 @@ def test_rough_walk_crosses_the_step_down_course():
     metrics = run("walk_rough", "step-down-course")
     _up(metrics)
     assert metrics["distance_m"] > COURSE_END + 2.0  # past the last slope and on
-    assert metrics["mean_speed_mps"] > 0.9, metrics["mean_speed_mps"]  # measured 1.1
+    assert metrics["mean_speed_mps"] > 1.1, metrics["mean_speed_mps"]  # measured 1.34
 
 
 def test_rough_walk_walks_forward_on_flat_ground():
     metrics = run("walk_rough", None)
     _up(metrics)
-    assert metrics["mean_speed_mps"] > 1.0, metrics["mean_speed_mps"]  # measured 1.2
+    assert metrics["mean_speed_mps"] > 1.2, metrics["mean_speed_mps"]  # measured 1.34 (walk.yaml 1.24)
 
 
 def test_rough_walk_survives_alternating_600_newton_pushes_every_2_s():
@@ -68,7 +68,7 @@ def test_rough_walk_survives_alternating_600_newton_pushes_every_2_s():
     assert len(metrics["perturbations"]) == 9
     _up(metrics)
     assert all(e["up_2s_later"] for e in metrics["perturbations"])
-    assert metrics["distance_m"] > 0.5 * 1.0 * DURATION  # half of a 1 m/s walk, as for the shipped walk
+    assert metrics["distance_m"] > 20.0  # measured 26.1 m (walk.yaml 23.5 m)
 
 
 def test_rough_walk_survives_a_3_kg_ball_at_8_m_s_into_the_torso():
