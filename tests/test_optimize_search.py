@@ -180,12 +180,14 @@ def test_best_yaml_keeps_comments_and_layout_with_the_values_edited(tmp_path):
     original = WALK.read_text().splitlines()
     lines = text.splitlines()
     assert lines[0] == "# found"
-    comments = [line for line in original if line.lstrip().startswith("#")]
+    comments = [line for line in original if line.lstrip().startswith("#") and "$schema=" not in line]
     assert all(c in lines for c in comments)  # every comment line kept
     assert len(lines) == len(original) + 1 - 3  # the 4-line folded description now on one line
     assert "\n  knee: {kp: 300.5, kd: 33.8}  # near the paper's 300" in text
     assert "    duration: 0.25       # [s] sets the rhythm" in text
-    assert lines[1:10] == original[:9]  # the header comments and the version, untouched
+    assert lines[2:10] == original[1:9]  # the header comments and the version, untouched
+    schema = Path(lines[1].split("$schema=", 1)[1])  # the editor's schema line, right for best.yaml's place
+    assert (schema if schema.is_absolute() else tmp_path / schema).is_file()
     (tmp_path / "best.yaml").write_text(text)
     best = load_file(tmp_path / "best.yaml")
     assert best.name == "walk-optimized" and best.description == "measured"

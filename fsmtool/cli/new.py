@@ -8,13 +8,11 @@ from importlib import resources
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.load.header import SCHEMA_LINE, schema_line
 
 DEFAULT_TEMPLATE = "walk"
-SCHEMA = "machine.schema.json"
-# The editor's schema line every shipped machine starts with (yaml-language-server reads it).
 # Shipped machine files that are no starting point: a search's deliberately detuned start.
 _NOT_TEMPLATES = ("searches",)
-_SCHEMA_LINE = re.compile(r"^# yaml-language-server: \$schema=.*$", re.MULTILINE)
 
 
 def _package_dir(name: str) -> Path:
@@ -45,17 +43,6 @@ def add_parser(parser) -> None:
                              "overwritten")
 
 
-def schema_reference(out: Path) -> str:
-    """The `$schema` path for a machine written at ``out``: relative inside the checkout, else absolute."""
-    schema = _package_dir("schemas") / SCHEMA
-    real = schema.resolve()
-    checkout = real.parent.parent  # an editable install reads schemas/ at the top of the checkout
-    folder = out.resolve().parent
-    if (checkout / "pyproject.toml").is_file() and folder.is_relative_to(checkout):
-        return Path(os.path.relpath(real, folder)).as_posix()
-    return schema.as_posix()
-
-
 def machine_text(name: str, label: str, template: Path, out: Path) -> str:
     """The template's text with the name, the `$schema` line for ``out`` and where it comes from."""
     from fsmtool.load.scalars import resolve_plain
@@ -70,10 +57,10 @@ def machine_text(name: str, label: str, template: Path, out: Path) -> str:
     # a name YAML would read as a number or a boolean ('123', 'true') is quoted; names need no escaping
     lines[position.line - 1] = f"name: {name}" if isinstance(resolve_plain(name), str) else f"name: '{name}'"
     text = "\n".join(lines)
-    header = (f"# yaml-language-server: $schema={schema_reference(out)}\n"
+    header = (f"{schema_line(out)}\n"
               f"# {name}: written by `fsmtool new` from fsmtool's {label}; edit its key poses,\n"
               "# durations and gains (docs/authoring.md).")
-    text, count = _SCHEMA_LINE.subn(lambda _: header, text, count=1)
+    text, count = SCHEMA_LINE.subn(lambda _: header, text, count=1)
     return text if count else header + "\n" + text
 
 

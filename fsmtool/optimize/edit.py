@@ -14,6 +14,7 @@ import os
 from dataclasses import replace
 from pathlib import Path
 
+from fsmtool.load.header import retarget
 from fsmtool.load.model import model_data
 from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Machine
@@ -35,7 +36,8 @@ def best_text(path: str | Path, before, after, changes: dict[str, float], *, nam
     text = _read(path)
     edited = _edit(text, before, changes, name, description, Path(path), Path(out)) if text else None
     if edited is not None and _reads_as(edited, expected, Path(out) / "best.yaml"):
-        return header + edited
+        kind = "composite.schema.json" if isinstance(expected, Composite) else "machine.schema.json"
+        return header + retarget(edited, Path(out) / "best.yaml", kind)
     if isinstance(expected, Composite):
         return header + _dump_composite(expected, Path(path).parent, Path(out))
     from fsmtool.load import dump_machine
