@@ -145,8 +145,8 @@ def _no_simulation(monkeypatch):
     monkeypatch.setattr(fsmtool.sim.simulate, "simulate", refuse)
 
 
-def test_an_unwritable_place_is_found_before_simulating(tmp_path, monkeypatch, capsys):
-    _no_simulation(monkeypatch)
+def _read_only_below(tmp_path, monkeypatch) -> None:
+    """Folders below ``tmp_path`` cannot be created, as on a read-only mount (EROFS)."""
     real_mkdir = os.mkdir
 
     def read_only(path, *args, **kwargs):
@@ -155,6 +155,11 @@ def test_an_unwritable_place_is_found_before_simulating(tmp_path, monkeypatch, c
         return real_mkdir(path, *args, **kwargs)
 
     monkeypatch.setattr(os, "mkdir", read_only)
+
+
+def test_an_unwritable_place_is_found_before_simulating(tmp_path, monkeypatch, capsys):
+    _no_simulation(monkeypatch)
+    _read_only_below(tmp_path, monkeypatch)
     assert simulate(tmp_path / "run") == 2
     err = capsys.readouterr().err
     assert f"cannot create output folder '{tmp_path / 'run'}': Read-only file system" in err
@@ -264,14 +269,7 @@ def test_a_search_in_an_unwritable_place_is_refused_before_simulating(tmp_path, 
 
     # (fsmtool.optimize.search the attribute is the function; the module is imported by name)
     monkeypatch.setattr(importlib.import_module("fsmtool.optimize.search"), "simulate_points", refuse)
-    real_mkdir = os.mkdir
-
-    def read_only(path, *args, **kwargs):
-        if str(path).startswith(str(tmp_path)):
-            raise OSError(errno.EROFS, os.strerror(errno.EROFS), str(path))
-        return real_mkdir(path, *args, **kwargs)
-
-    monkeypatch.setattr(os, "mkdir", read_only)
+    _read_only_below(tmp_path, monkeypatch)
     assert optimize(tmp_path / "opt", 1) == 2
     err = capsys.readouterr().err
     assert "Read-only file system" in err and "Traceback" not in err and len(err.splitlines()) == 1

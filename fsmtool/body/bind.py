@@ -19,6 +19,9 @@ from fsmtool.errors import ModelError
 from fsmtool.spec.model import JointRef, LegRef, ModelBinding, ModelRef, Physics, model_label
 
 KEEP_PHYSICS = Physics()  # the model's own timestep and integrator
+# mjData.userdata slots every compiled model reserves for the native control step (fsmtool/native: the
+# simulation's index and the run's token); the body layer compiles, so it reserves them
+USERDATA_SLOTS = 2
 
 
 def bundled_binding(name: str) -> ModelBinding:
@@ -48,6 +51,7 @@ class Body:
             raise ModelError(f"model {self.label!r}: {problems[0][1]}")
         self.needs = _needs(compiled, self.binding)
         self._found = assemble.find_sensors(compiled, self.needs)
+        self._plain = compiled  # the model as its MJCF has it: where the missing sensors go
         self.model = self.compile(self.spec())
         self.biped = self.bind(self.model)
 
@@ -61,16 +65,13 @@ class Body:
         to it."""
         spec = self._base_spec()
         if any(v is None for v in self._found.values()):
-            compiled = assemble.compile_spec(spec, str(self.path))
-            assemble.add_missing(spec, compiled, self.needs, self._found)
+            assemble.add_missing(spec, self._plain, self.needs, self._found)
         self.camera = assemble.ensure_view(spec, self.needs.root)
         return spec
 
     def compile(self, spec):
-        from fsmtool.native import USERDATA
-
         # userdata slots for the native control step (fsmtool/native): no effect on the physics
-        spec.nuserdata = max(int(spec.nuserdata), USERDATA)
+        spec.nuserdata = max(int(spec.nuserdata), USERDATA_SLOTS)
         return assemble.compile_spec(spec, str(self.path))
 
     def bind(self, model) -> Biped:

@@ -30,8 +30,3 @@ def channel(kind: str, side: int) -> int:
 
 def channel_name(kind: str, side: int) -> str:
     return CHANNELS[channel(kind, side)]
-
-
-def other(side: str) -> str:
-    """The other leg's side letter."""
-    return "r" if side == "l" else "l"

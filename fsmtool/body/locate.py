@@ -14,7 +14,7 @@ from pathlib import Path, PurePosixPath
 from fsmtool.errors import ModelError
 from fsmtool.findings import quote
 from fsmtool.spec.limits import MAX_MJCF_BYTES
-from fsmtool.spec.model import ModelBinding, ModelRef, model_label
+from fsmtool.spec.model import ModelBinding, ModelRef
 
 # Optional extras that provide the example models' packages, for the message when one is missing.
 EXTRAS = {"dm_control": "fsmtool[models]", "gymnasium": "fsmtool[models]"}
@@ -101,11 +101,3 @@ def model_file(model: ModelRef) -> Path:
     if isinstance(model, str):
         return bundled_path(model)
     return binding_path(model)
-
-
-def describe(model: ModelRef) -> str:
-    """A model for messages: its label and, for a binding, where its MJCF comes from."""
-    if isinstance(model, str):
-        return f"'{model}'"
-    origin = f"package {model.package}" if model.package else model.base
-    return f"'{model_label(model)}' ({model.mjcf} in {origin})"

@@ -99,13 +99,6 @@ def role_channels(role: str, stance: Stance) -> tuple[int, ...]:
     return (channel(kind, st if leg == "stance" else sw),)
 
 
-def sides_played(machine: Machine, state: State) -> list[Stance]:
-    """The stances a state's targets are applied with: as written, and mirrored in a symmetric machine."""
-    if state.stance is Stance.BOTH:
-        return [Stance.BOTH]
-    return [state.stance, state.stance.mirrored()] if machine.symmetric else [state.stance]
-
-
 def joint_pose(state: State, stance: Stance) -> dict[str, float]:
     """Channel angles [rad] of a state's key pose under ``stance``, keyed by channel name.
 

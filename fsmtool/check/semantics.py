@@ -5,7 +5,6 @@ from __future__ import annotations
 import difflib
 import math
 
-from fsmtool.body.played import sides_played
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
 
@@ -251,8 +250,8 @@ def _check_limits(machine: Machine) -> list[Finding]:
     out: list[Finding] = []
     for i, state in enumerate(machine.states):
         torso = state.targets.get("torso", 0.0)
-        played = sides_played(machine, state)
-        sides = [("l", "r"), ("r", "l")] if len(played) > 1 or state.stance is Stance.BOTH else \
+        # as played: both sides where the state is mirrored (symmetric) or both legs carry
+        sides = [("l", "r"), ("r", "l")] if machine.symmetric or state.stance is Stance.BOTH else \
             [_SIDE[state.stance]]
         for role, value in state.targets.items():
             pointer = f"/states/{i}/targets/{role}"

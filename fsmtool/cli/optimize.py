@@ -189,10 +189,7 @@ def _search(args, machine, space, config, out: Path, search: dict, start) -> int
                 show.generation(generation, config.generations)
                 state = generation.state
         except KeyboardInterrupt:
-            show.close()
-            print(f"interrupted: progress is saved in {out / CHECKPOINT}; continue with --resume",
-                  file=sys.stderr)
-            return 130
+            return interrupted(show, out)
         show.close()
         result = {"baseline": baseline, "best": state.best_score, "best_gains": space.describe(state.best_x),
                   "changes": _gain_changes(space, state.best_x),
@@ -261,6 +258,13 @@ class Progress:
 
     def close(self) -> None:
         self.bar.close()
+
+
+def interrupted(show: Progress, out: Path) -> int:
+    """Ctrl-C in a search: the last checkpoint holds every finished generation; say how to go on."""
+    show.close()
+    print(f"interrupted: progress is saved in {out / CHECKPOINT}; continue with --resume", file=sys.stderr)
+    return 130
 
 
 def _clock(seconds: float) -> str:

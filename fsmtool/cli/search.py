@@ -79,7 +79,7 @@ def _resume(path: Path, search, files, keys, runner):
 
 
 def _loop(args, runner, out: Path, files, keys, run) -> int:
-    from fsmtool.cli.optimize import Progress
+    from fsmtool.cli.optimize import Progress, interrupted
     from fsmtool.cli.outputs import MANIFEST, manifest, write_errors
     from fsmtool.optimize.record import checkpoint_data, history_csv
     from fsmtool.report.files import write_atomic, write_json
@@ -107,10 +107,7 @@ def _loop(args, runner, out: Path, files, keys, run) -> int:
                 save(run)
                 show.generation(generation, search.generations)
         except KeyboardInterrupt:
-            show.close()
-            print(f"interrupted: progress is saved in {out / CHECKPOINT}; continue with --resume",
-                  file=sys.stderr)
-            return 130
+            return interrupted(show, out)
         show.close()
         result = _result(runner, run)
         write_json(out / "result.json", result)

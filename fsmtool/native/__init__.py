@@ -11,7 +11,6 @@ import threading
 import warnings
 
 ENV = "FSMTOOL_NATIVE"  # "0": always the numpy step (CI runs the suite both ways)
-USERDATA = 2  # mjData.userdata slots the native step needs: the simulation's index and the run's token
 
 _lock = threading.Lock()  # mjcb_control is process-global: one run owns it at a time
 _warned = False

@@ -24,6 +24,7 @@ import time as wallclock
 import numpy as np
 
 from fsmtool import native
+from fsmtool.body.bind import USERDATA_SLOTS
 from fsmtool.errors import FsmtoolError
 from fsmtool.native import tables as native_tables
 from fsmtool.sim import fsm
@@ -39,8 +40,8 @@ class Fallback(Exception):
 
 def unsupported(model) -> str | None:
     """Why the native step cannot run ``model``, or None."""
-    if int(model.nuserdata) < native.USERDATA:
-        return f"the model has {model.nuserdata} userdata slots, the native step needs {native.USERDATA}"
+    if int(model.nuserdata) < USERDATA_SLOTS:
+        return f"the model has {model.nuserdata} userdata slots, the native step needs {USERDATA_SLOTS}"
     if (np.asarray(model.sensor_needstage) > 2).any():
         return "the model has acceleration-stage sensors"
     return None
