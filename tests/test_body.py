@@ -14,6 +14,7 @@ import pytest
 from tests_binding import biped2d_at
 
 from fsmtool.body import load_body
+from fsmtool.body.limits import channel_limits
 from fsmtool.body.locate import bundled_path
 from fsmtool.body.problems import model_problems
 from fsmtool.errors import ModelError
@@ -70,6 +71,9 @@ def test_flipped_hinge_axes_take_the_same_targets(tmp_path):
 
     binding = biped2d_at(_copy(tmp_path, flip))
     assert list(load_body(binding).biped.channel_sign) == [1, -1, -1, -1, -1, -1, -1]
+    # the model's mirrored ranges read, through the sign, as biped2d's (what validate holds targets to)
+    ranges = {ch: (lo, hi) for ch, (_, lo, hi) in channel_limits(binding, Physics()).items()}
+    assert ranges == {ch: (lo, hi) for ch, (_, lo, hi) in channel_limits("biped2d", Physics()).items()}
     _close(_walk_on(binding), _walk_on("biped2d"))
 
 
@@ -90,6 +94,8 @@ def test_offset_and_gear_are_undone(tmp_path):
     legs = tuple(replace(leg, knee=JointRef(leg.knee.joint, offset=0.3)) for leg in base.legs)
     binding = replace(base, legs=legs)
     biped = load_body(binding).biped
+    knee = channel_limits(binding, Physics())["knee_l"]
+    assert knee[0] == "knee_l" and knee[1:] == pytest.approx((-2.6, 0.0), abs=1e-12)  # after the offset
     assert biped.ctrl_per_torque[2:4].tolist() == [0.25, 0.25]
     assert biped.torque_low[2:4].tolist() == [-500, -500] and biped.torque_high[2:4].tolist() == [500, 500]
     _close(_walk_on(binding), _walk_on("biped2d"))
@@ -246,3 +252,15 @@ def test_scenarios_push_body_parts_whatever_the_model_calls_them():
     assert world.model.body(body_id).name == "left_thigh" and force == 50.0
     assert load_body("biped2d").biped.part_bodies == {
         name: load_body("biped2d").model.body(name).id for name in BODY_PARTS}
+
+
+def test_a_target_beyond_a_bound_joint_names_the_models_joint():
+    """validate holds targets to the bound model's ranges and names its joint beside the channel."""
+    pytest.importorskip("dm_control")
+    from fsmtool.check.semantics import check_machine
+
+    stand = load_file(ROOT / "machines" / "dm_walker" / "stand.yaml")
+    bent = replace(stand, states=(replace(stand.states[0], targets={**stand.states[0].targets,
+                                                                     "stance_knee": 0.5}),))
+    messages = [f.message for f in check_machine(bent) if f.rule == "semantics.joint-limit"]
+    assert messages and "joint 'left_knee' (knee_l)" in messages[0] and "[-2.61799, 0] rad" in messages[0]
