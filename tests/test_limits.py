@@ -48,6 +48,7 @@ NUMBERS = {
         "/definitions/push/properties/duration": TIME,
         "/definitions/push/properties/every": TIME,
         "/definitions/push/properties/until": (0, L.MAX_DURATION),
+        "/definitions/push/properties/angle": (-L.MAX_PUSH_ANGLE_DEG, L.MAX_PUSH_ANGLE_DEG),
         "/definitions/ball/properties/at": (0, L.MAX_DURATION),
         "/definitions/ball/properties/mass": (L.MIN_BALL_MASS, L.MAX_BALL_MASS),
         "/definitions/ball/properties/speed": (L.MIN_BALL_SPEED, L.MAX_BALL_SPEED),

@@ -13,6 +13,7 @@ import pytest
 
 from fsmtool import native
 from fsmtool.body import body_of
+from fsmtool.body.planarity import is_planar
 from fsmtool.errors import FsmtoolError
 from fsmtool.load import load_file
 from fsmtool.sim.params import BatchParams
@@ -105,6 +106,8 @@ def _machine_for(scenario: Path) -> Path:
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_every_shipped_scenario_runs_alike_on_both_steps(monkeypatch, path):
     spec, scenario = load_file(_machine_for(path)), load_file(path)
+    if any(push.lateral for push in scenario.pushes) and is_planar(body_of(spec).model):
+        pytest.skip(f"{path.name} pushes sideways: for 3D models; {_machine_for(path).name}'s is planar")
 
     def run():
         result = simulate(spec, scenario=scenario, record=True, frame_rate=30.0)

@@ -60,12 +60,19 @@ def run(args) -> int:
 
     out = Path(args.out) if args.out else default_out(spec.name)
     folder = RunFolder(out, REPORT_FILES)  # before the run: an unusable folder is found first
+    helper = None
     try:
+        if not args.no_report:  # started now: it loads matplotlib on the other core while this simulates
+            from fsmtool.report.worker import worker
+
+            helper = worker()
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging, size)
+            written = _write(args, result, folder.staging, size, helper)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
+        if helper is not None:
+            helper.close()
         folder.discard()
     if args.json:
         print(json.dumps(result.metrics, indent=2))
@@ -89,8 +96,9 @@ def _simulate(args, spec, scenario, duration, control_dt):
     return result
 
 
-def _write(args, result, staging: Path, size=None) -> list[str]:
-    """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
+def _write(args, result, staging: Path, size=None, helper=None) -> list[str]:
+    """Write metrics.json and (unless --no-report) the report into ``staging``, part of it by ``helper``
+    (fsmtool.report.worker); the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
 
@@ -100,7 +108,8 @@ def _write(args, result, staging: Path, size=None) -> list[str]:
 
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
-            written += write_report(result, staging, video=args.video, progress=frames, video_size=size)
+            written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
+                                    worker=helper)
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))
@@ -186,6 +195,10 @@ def summary(metrics: dict, out: Path, report: bool = False) -> str:
         up = {True: "up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[
             event["up_2s_later"]]
         what = f"push {event['force_n']:+.0f} N" if event["kind"] == "push" else f"ball {event['mass_kg']} kg"
+        if "angle_deg" in event:  # a push not forward
+            from fsmtool.spec.scenario import direction_words
+
+            what += f" {direction_words(event['angle_deg'])}"
         lines.append(f"  {event['t']:6.2f} s  {what:<14} {up}")
     high = {j: s for j, s in (metrics.get("torque_at_limit") or {}).items() if s > LIMIT_SHARE_WARN}
     if high:

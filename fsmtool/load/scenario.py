@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fsmtool.findings import Finding, error, locate
 from fsmtool.load.schema import sort_findings, validate_against_schema
-from fsmtool.spec.scenario import Ball, BallSide, Push, Scenario, Terrain, TerrainKind
+from fsmtool.spec.scenario import PUSH_DIRECTIONS, Ball, BallSide, Push, Scenario, Terrain, TerrainKind
 from fsmtool.spec.source import SourceMap
 
 SCHEMA = "scenario"
@@ -46,14 +46,26 @@ def _semantics(data: dict, source: SourceMap) -> list[Finding]:
             findings.append(error(f"push {i + 1}: 'every' {every:g} s is shorter than its duration "
                                   f"{duration:g} s; repeats would overlap", "scenario.push-overlap",
                                   locate(source, f"/pushes/{i}/every")))
+        if "direction" in raw and "angle" in raw:
+            findings.append(error(f"push {i + 1} gives both 'direction' ({raw['direction']}) and 'angle' "
+                                  f"({raw['angle']:g} deg); give one", "scenario.push-direction",
+                                  locate(source, f"/pushes/{i}/angle", at_key=True)))
     return findings
+
+
+def _push_angle(raw: dict) -> float:
+    """[deg] a push's direction: its 'angle', its named 'direction', else forward (0)."""
+    if "angle" in raw:
+        return float(raw["angle"])
+    return PUSH_DIRECTIONS[raw.get("direction", "forward")]
 
 
 def build_scenario(data: dict, source: SourceMap | None = None) -> Scenario:
     """A Scenario from schema-valid data."""
     pushes = tuple(Push(at=float(p["at"]), force=float(p["force"]), duration=float(p.get("duration", 0.1)),
                         body=p.get("body", "torso"), every=p.get("every"), until=p.get("until"),
-                        alternate=bool(p.get("alternate", False))) for p in data.get("pushes") or [])
+                        alternate=bool(p.get("alternate", False)), angle=_push_angle(p))
+                   for p in data.get("pushes") or [])
     balls = tuple(Ball(at=float(b["at"]), mass=float(b.get("mass", 3.0)), speed=float(b.get("speed", 8.0)),
                        height=float(b.get("height", 1.2)), side=BallSide(b.get("from", "front")),
                        radius=float(b.get("radius", 0.1))) for b in data.get("balls") or [])

@@ -10,6 +10,7 @@ import copy
 import numpy as np
 
 from fsmtool.report.colours import LEG, rgba
+from fsmtool.spec.scenario import heading
 
 ARROW_M_PER_N = 1 / 600  # [m/N] arrow length per newton of push: a 300 N push is 0.5 m long
 ARROW_LENGTH = (0.2, 1.5)  # [m] shortest and longest arrow, so that any push is visible and on screen
@@ -42,26 +43,28 @@ def render_model(model, biped, width: int, height: int):
     return shown
 
 
-def arrow_ends(point: np.ndarray, force: float) -> tuple[np.ndarray, np.ndarray]:
-    """Tail and head [m] of the arrow of a push of ``force`` [N] along x at ``point``: it ends there."""
+def arrow_ends(point: np.ndarray, force: float, angle: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Tail and head [m] of the arrow of a push of ``force`` [N] at ``point``: it ends there, pointing
+    along the push's horizontal direction ``angle`` [deg] (0: +x); the camera projects it onto the view."""
     length = float(np.clip(abs(force) * ARROW_M_PER_N, *ARROW_LENGTH))
+    along_x, along_y = heading(angle)
     head = np.asarray(point, float)
-    tail = head - np.array([np.sign(force) * length, 0.0, 0.0])
+    tail = head - np.sign(force) * length * np.array([along_x, along_y, 0.0])
     return tail, head
 
 
 def add_push_arrows(scene, data, pushes) -> int:
-    """Append an arrow to ``scene`` per (body id, force) in ``pushes``, at the body's centre of mass.
+    """Append an arrow to ``scene`` per (body id, force, angle) in ``pushes``, at the body's centre of mass.
 
     Returns the number drawn (fewer when the scene has no room left).
     """
     import mujoco
 
     drawn = 0
-    for body, force in pushes:
+    for body, force, angle in pushes:
         if scene.ngeom >= scene.maxgeom or force == 0:
             continue
-        tail, head = arrow_ends(data.xipos[body], force)
+        tail, head = arrow_ends(data.xipos[body], force, angle)
         geom = scene.geoms[scene.ngeom]
         mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_ARROW, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
                             np.array(ARROW_RGBA, np.float32))

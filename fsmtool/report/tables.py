@@ -9,6 +9,7 @@ import html
 
 from fsmtool.report.colours import STANCE_MARK, state_colours, state_key
 from fsmtool.sim.explain import LIMIT_SHARE_WARN
+from fsmtool.spec.scenario import direction_words
 
 TIMELINE_ROWS = 40  # state changes listed on the page; metrics.json has them all
 
@@ -78,7 +79,7 @@ def perturbations_section(events: list[dict] | None) -> str:
         return ""
     rows = []
     for e in events:
-        what = (f"push {e['force_n']:+.0f} N for {e['duration_s']} s on {esc(e['body'])}"
+        what = (f"push {e['force_n']:+.0f} N{_towards(e)} for {e['duration_s']} s on {esc(e['body'])}"
                 if e["kind"] == "push" else
                 f"ball {e['mass_kg']} kg at {e['speed_mps']} m/s from the {e['from']}, "
                 f"{e['height_m']} m high")
@@ -86,6 +87,11 @@ def perturbations_section(events: list[dict] | None) -> str:
               None: "run ended first"}[e["up_2s_later"]]
         rows.append([f"{e['t']:.2f}", what, up])
     return "<h2>Perturbations</h2>" + table(["time [s]", "what", "up 2 s later"], rows)
+
+
+def _towards(event: dict) -> str:
+    """' left', ' 30 deg': a push's direction when it is not forward (recorded only then)."""
+    return f" {direction_words(event['angle_deg'])}" if "angle_deg" in event else ""
 
 
 def timeline_colours(metrics: dict, program=None) -> dict[str, str]:

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fsmtool.errors import ModelError
-from fsmtool.spec.scenario import BallSide, Scenario, TerrainKind
+from fsmtool.errors import MachineError, ModelError
+from fsmtool.spec.scenario import BallSide, Scenario, TerrainKind, heading
 
 START_X = -200.0  # [m] where the ground begins, well behind the biped and the parked balls
 RUN_OUT = 150.0  # [m] how far the last terrain piece reaches beyond the last feature
@@ -118,6 +118,7 @@ class World:
     def __init__(self, scenario: Scenario, body, duration: float, *,
                  frame_rate: float | None = None, progress=None) -> None:
         self.scenario, self.duration = scenario, duration
+        _check_fits(scenario, body)
         self.pieces = ground_profile(scenario)
         self.model = build_model(scenario, body)
         self.biped = body.bind(self.model)
@@ -180,13 +181,19 @@ class World:
             self._on.append(push)
             self._next_push += 1
             changed = True
-            self._record(active, {"kind": "push", "index": push[4] + 1, "t": round(push[0], 6),
-                                  "force_n": push[3], "duration_s": round(push[1] - push[0], 6),
-                                  "body": self.scenario.pushes[push[4]].body})
+            spec = self.scenario.pushes[push[4]]
+            event = {"kind": "push", "index": push[4] + 1, "t": round(push[0], 6), "force_n": push[3],
+                     "duration_s": round(push[1] - push[0], 6), "body": spec.body}
+            if spec.angle != 0.0:  # forward pushes are recorded as they were before pushes had a side
+                event["angle_deg"] = spec.angle
+            self._record(active, event)
         if changed:
             self.xfrc[:] = 0.0
-            for _, _, body, force, _ in self._on:
-                self.xfrc[:, body, 0] += force
+            for _, _, body, force, index in self._on:  # (F cos a, F sin a, 0)
+                along_x, along_y = heading(self.scenario.pushes[index].angle)
+                self.xfrc[:, body, 0] += force * along_x
+                if along_y:
+                    self.xfrc[:, body, 1] += force * along_y
         while self._next_throw < len(self._throws) and self._throws[self._next_throw][0] <= now + eps:
             self._throw(self._throws[self._next_throw][1], active)
             self._next_throw += 1
@@ -242,9 +249,10 @@ class World:
             at += 1.0 / self.frame_rate
         return len(self.frames) - self.after_fall
 
-    def pushes_at(self, now: float) -> list[tuple[int, float]]:
-        """(body id, force [N] along x) of every push acting at time ``now``: the video draws them."""
-        return [(body, force) for start, end, body, force, _ in self._pushes if start <= now + 1e-9 < end]
+    def pushes_at(self, now: float) -> list[tuple[int, float, float]]:
+        """(body id, force [N], angle [deg]) of every push acting at time ``now``: the video draws them."""
+        return [(body, force, self.scenario.pushes[index].angle)
+                for start, end, body, force, index in self._pushes if start <= now + 1e-9 < end]
 
     def _throw(self, index: int, active: np.ndarray) -> None:
         """Place ball ``index`` and give it the velocity that meets the torso at the ball's time."""
@@ -272,6 +280,19 @@ class World:
     def _record(self, active: np.ndarray, event: dict) -> None:
         for sim in np.flatnonzero(active):
             self.events[sim].append(dict(event))
+
+
+def _check_fits(scenario: Scenario, body) -> None:
+    """MachineError with located findings when the scenario asks what the body cannot do (a planar
+    model pushed sideways)."""
+    if not any(push.lateral for push in scenario.pushes):
+        return  # only a sideways push depends on the model
+    from fsmtool.body.planarity import is_planar
+    from fsmtool.check.scenario import check_scenario_fits
+
+    findings = check_scenario_fits(scenario, body.label, is_planar(body.model))
+    if findings:
+        raise MachineError(findings)
 
 
 def survived(events: list[dict], fall_time: float | None, end_time: float) -> list[dict]:

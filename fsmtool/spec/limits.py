@@ -51,6 +51,9 @@ MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's wal
 # A push: 10 kN is more than ten times the biped's weight (88 kg); more is a launch, not a push.
 MAX_PUSH_FORCE = 10_000.0  # [N]
 MAX_PUSHES = 100  # push entries in a scenario (each may repeat)
+# A push's horizontal direction, counter-clockwise from forward seen from above: a full turn either way
+# (-90 and 270 are both the right); more turns say nothing more and only hide a typo.
+MAX_PUSH_ANGLE_DEG = 360.0  # [deg]
 # Occurrences of one push at most: an hour of repeats at the shortest period; Push.times never lists more.
 MAX_PUSH_REPEATS = round(MAX_DURATION / MIN_TIME)
 MAX_TERRAIN = 100  # terrain changes in a scenario

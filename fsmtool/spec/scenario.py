@@ -25,17 +25,46 @@ class BallSide(enum.Enum):
     BACK = "back"  # thrown forwards, from behind
 
 
+# A push's named directions as angles [deg], counter-clockwise from forward (+x) seen from above: the
+# walker walks towards +x, so its left is +y.
+PUSH_DIRECTIONS = {"forward": 0.0, "left": 90.0, "backward": 180.0, "right": -90.0}
+# Exact (cos, sin) of the quarter turns, so that a push along an axis has exact zeros across it
+# (math.sin(math.pi) is 1.2e-16, not 0: a backward push would lean sideways by that much).
+_QUARTERS = {0: (1.0, 0.0), 1: (0.0, 1.0), 2: (-1.0, 0.0), 3: (0.0, -1.0)}
+
+
+def heading(angle: float) -> tuple[float, float]:
+    """(cos, sin) of ``angle`` [deg]: the horizontal unit vector (x, y) of a push, exact on the axes."""
+    if math.isfinite(angle) and angle % 90 == 0:
+        return _QUARTERS[int(angle // 90) % 4]
+    return math.cos(math.radians(angle)), math.sin(math.radians(angle))
+
+
+def direction_words(angle: float) -> str:
+    """How reports name a push's direction: 'left' for 90 (or -270) deg, else '30 deg'."""
+    for name, named in PUSH_DIRECTIONS.items():
+        if heading(named) == heading(angle):
+            return name
+    return f"{angle:g} deg"
+
+
 @dataclass(frozen=True)
 class Push:
     """A horizontal force on a body for ``duration``, at ``at`` and, with ``every``, repeatedly."""
 
     at: float  # [s] first push
-    force: float  # [N] along +x (forward); negative pushes backwards
+    force: float  # [N] along ``angle`` (forward by default); negative pushes the opposite way
     duration: float = 0.1  # [s]
     body: str = "torso"
     every: float | None = None  # [s] period of the repeats; None: once
     until: float | None = None  # [s] no repeat starts after this; None: to the end of the run
     alternate: bool = False  # flip the force's sign on every repeat
+    angle: float = 0.0  # [deg] horizontal direction, counter-clockwise from forward (+x): 90 is left (+y)
+
+    @property
+    def lateral(self) -> bool:
+        """Whether the force has a component across the walking direction (along y)."""
+        return heading(self.angle)[1] != 0.0
 
     def times(self, end: float) -> list[tuple[float, float]]:
         """(start [s], force [N]) of every occurrence that starts before ``end`` (and MAX_DURATION).

@@ -1,0 +1,10 @@
+# yaml-language-server: $schema=../../schemas/scenario.schema.json
+kind: scenario
+version: 1
+name: side_pushes
+description: >-
+  For a 3D walker (issue 14's walk3d): +-150 N for 0.2 s on the torso every 3 s from 3 s, alternating
+  towards the left (+y) and the right. A planar model cannot move sideways: it refuses this file.
+duration: 30
+pushes:
+  - {at: 3.0, every: 3.0, force: 150, duration: 0.2, body: torso, direction: left, alternate: true}

@@ -1,0 +1,5 @@
+kind: scenario
+version: 1
+name: push-angle-nan
+pushes:
+  - {at: 0.2, force: 100, angle: .nan}
