@@ -1,5 +1,6 @@
-"""optimize's checkpoint (issue 9, defects 1 and 11): plain JSON of a schema, bounded, never code; a
-resume is the same search or is refused, naming each setting that differs."""
+"""optimize's checkpoint of a quick run (issue 9, defects 1 and 11; issue 12): plain JSON of the search
+checkpoint's schema, bounded, never code, every evaluation recorded; a resume is the same search or is
+refused, naming each setting that differs; a checkpoint of the earlier format is refused in one line."""
 
 from __future__ import annotations
 
@@ -15,7 +16,8 @@ import numpy as np
 import pytest
 
 from fsmtool.cli.main import main
-from fsmtool.optimize.checkpoint import MAX_CHECKPOINT_BYTES, read_checkpoint
+from fsmtool.optimize.record import MAX_SEARCH_CHECKPOINT_BYTES
+from fsmtool.optimize.record import read_search_checkpoint as read_checkpoint
 from fsmtool.spec import limits as L
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -58,11 +60,15 @@ def test_a_checkpoint_is_plain_json_of_its_schema(searched):
     from fsmtool.load.schema import load_schema
 
     data = json.loads((searched / "checkpoint.json").read_text())
-    jsonschema.Draft202012Validator(load_schema("checkpoint")).validate(data)
+    jsonschema.Draft202012Validator(load_schema("search-checkpoint")).validate(data)
     assert read_checkpoint(searched / "checkpoint.json") == data
     # CMA-ES is resumable from plain numbers: the costs told (one list per generation) and the mean
     assert [len(c) for c in data["state"]["cma"]["costs"]] == [2]
     assert all(isinstance(v, float) for v in data["state"]["cma"]["mean"])
+    # every evaluation (the baseline and two candidates) is a record: history.csv survives a resume
+    assert [r["evaluation"] for r in data["records"]] == [1, 2, 3]
+    assert data["flags"] == {"gain_range": 4.0, "min_speed": None, "scenario": None}
+    assert data["files"] == [{"path": STAND, "sha256": data["files"][0]["sha256"]}]
 
 
 def test_no_module_of_fsmtool_loads_pickles_or_code():
@@ -123,19 +129,23 @@ def _shift_mean(data):
     (_set("state.best_cost", "0.5"), "'state.best_cost': expected a number, got string '0.5'"),
     (_set("settings.duration", "0.2"), "'settings.duration': expected a number"),
     (_set("state.generation", -1), "'state.generation' must be >= 0; got -1"),
-    (_set("state.generation", 5), "'state.history' has 1 generations, 'state.generation' is 5"),
+    (_set("state.generation", 5), "5 generations and 3 evaluations, but 1 in 'state.history'"),
+    (_set("state.evaluations", 4), "1 generations and 4 evaluations, but 1 in 'state.history' and 3 in"),
+    (_set("records.1.values", "x"), "'values' of records[1]: expected a list, got string 'x'"),
+    (_set("flags.gain_range", 1e9), "'flags.gain_range' must be <= 100"),
     (_set("state.cma.costs", "garbage"), "'state.cma.costs': expected a list, got string 'garbage'"),
     (_set("state.cma.costs.0", [1.0]), "'cma.costs[0]' has 1 costs, the population is 2"),
     (_set("state.cma.costs.0", [1.0, "x"]), "expected a number, got string 'x'"),
     (_shift_mean, "'cma' does not replay to its saved mean and step size"),
-    (_set("state.best_x", [0.0]), "'state.best_x' has 1 gains"),
+    (_set("state.best_x", [0.0]), "'state.best_x' has 1 values"),
     (_set("state.extra", 1), "unknown key 'extra' in 'state'"),
-    (_set("kind", "machine"), "must be checkpoint"),
+    (_set("kind", "machine"), "must be search-checkpoint"),
+    (_set("kind", "checkpoint"), "is of an earlier fsmtool (kind 'checkpoint')"),
 ])
 def test_a_checkpoint_of_the_wrong_shape_is_one_clear_error(folder, capsys, change, message):
     written = edit(folder, change)
     result = (folder / "result.json").read_bytes()
-    assert optimize(folder, 2, "--resume") == 1
+    assert optimize(folder, 2, "--resume") in (1, 2)  # 2: the earlier format, a usage to change
     err = capsys.readouterr().err
     assert message in err, err
     assert "Traceback" not in err
@@ -149,7 +159,7 @@ def test_an_oversized_or_special_checkpoint_is_refused_unread(tmp_path):
 
     big = tmp_path / "big.json"
     with open(big, "wb") as handle:
-        handle.truncate(MAX_CHECKPOINT_BYTES + 1)  # sparse: no disk used
+        handle.truncate(MAX_SEARCH_CHECKPOINT_BYTES + 1)  # sparse: no disk used
     with pytest.raises(FsmtoolError, match="larger than"):
         read_checkpoint(big)
     os.mkfifo(tmp_path / "fifo.json")  # no writer: a read would block for ever
@@ -163,33 +173,51 @@ def test_an_oversized_or_special_checkpoint_is_refused_unread(tmp_path):
 
 
 def test_the_largest_search_fits_the_size_limit():
-    """MAX_GENERATIONS x MAX_POPULATION costs of the longest float text, as the CLI indents them."""
+    """The largest checkpoint a search within the limits writes, as the CLI indents it, is read back:
+    MAX_EVALUATIONS records of MAX_PARAMETERS values and every term, CMA-ES's told costs, the history of
+    MAX_GENERATIONS and a held-out check of MAX_SCENARIOS runs every generation, every number of the
+    longest float text."""
+    from fsmtool.spec.search import TERMS
+
     cost = 1.2345678901234567e+100
+    run = {"fell": False, "survived_s": cost, "duration_s": cost, "distance_m": cost, "mean_speed_mps": cost,
+           "sum_abs_joint_velocity": cost, "naturalness": cost, "cost": cost}
+    evaluation = {"cost": cost, "terms": dict.fromkeys(TERMS, cost),
+                  "runs": {f"scenarios/held-out-{i:02d}.yaml": run for i in range(L.MAX_SCENARIOS)}}
 
-    def size(generations: int) -> int:
-        entry = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_GENERATIONS * L.MAX_POPULATION,
-                 "best_cost": cost, "generation_best": cost, "generation_median": cost, "sigma": cost}
-        state = {"cma": {"costs": [[cost] * L.MAX_POPULATION] * generations, "mean": [cost] * 200},
-                 "history": [entry] * generations, "best_x": [cost] * 200}
-        return len(json.dumps({"state": state}, indent=2))
+    def size(generations: int, population: int) -> int:
+        record = {"evaluation": L.MAX_EVALUATIONS, "generation": L.MAX_GENERATIONS, "cost": cost,
+                  "terms": dict.fromkeys(TERMS, cost), "falls": L.MAX_SCENARIOS,
+                  "values": [cost] * L.MAX_PARAMETERS}
+        entry = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_EVALUATIONS, "best_cost": cost,
+                 "generation_best": cost, "generation_median": cost, "sigma": cost}
+        check = {"generation": L.MAX_GENERATIONS, "evaluations": L.MAX_EVALUATIONS,
+                 "x": [cost] * L.MAX_PARAMETERS, "evaluation": evaluation}
+        state = {"cma": {"costs": [[cost] * population] * generations, "mean": [cost] * L.MAX_PARAMETERS},
+                 "history": [entry] * generations, "best_x": [cost] * L.MAX_PARAMETERS}
+        return len(json.dumps({"state": state, "records": [record] * (generations * population),
+                               "heldout": [check] * generations}, indent=2))
 
-    # the text grows by the same amount each generation: measure ten, extrapolate to the limit
-    largest = size(10) + (size(20) - size(10)) * (L.MAX_GENERATIONS - 10) // 10
-    assert largest < 10e6 < MAX_CHECKPOINT_BYTES
+    # the text grows by the same amount per generation: measure ten, extrapolate to the limit
+    n = L.MAX_EVALUATIONS // L.MAX_GENERATIONS  # the population of the longest search
+    largest = size(10, n) + (size(20, n) - size(10, n)) * (L.MAX_GENERATIONS - 10) // 10
+    assert largest < 0.8 * MAX_SEARCH_CHECKPOINT_BYTES
 
 
 def test_the_schema_bounds_the_settings_by_the_limits_module():
     from fsmtool.load.schema import load_schema
 
-    settings = load_schema("checkpoint")["properties"]["settings"]["properties"]
+    schema = load_schema("search-checkpoint")["properties"]
+    settings = schema["settings"]["properties"]
     assert settings["population"]["maximum"] == L.MAX_POPULATION
     assert settings["duration"]["maximum"] == L.MAX_DURATION
     assert settings["sigma"]["maximum"] == L.MAX_SIGMA
-    assert settings["gain_range"]["maximum"] == L.MAX_GAIN_RANGE
-    assert settings["min_speed"]["maximum"] == L.MAX_SPEED
     assert settings["seed"]["maximum"] == L.MAX_SEED
-    state = load_schema("checkpoint")["properties"]["state"]["properties"]
-    assert state["generation"]["maximum"] == L.MAX_GENERATIONS
+    flags = schema["flags"]["properties"]
+    assert flags["gain_range"]["maximum"] == L.MAX_GAIN_RANGE
+    assert flags["min_speed"]["maximum"] == L.MAX_SPEED
+    assert schema["state"]["properties"]["generation"]["maximum"] == L.MAX_GENERATIONS
+    assert schema["state"]["properties"]["evaluations"]["maximum"] == L.MAX_EVALUATIONS + 1
 
 
 SCENARIO = str(ROOT / "machines" / "scenarios" / "stand-pushes.yaml")
@@ -240,5 +268,7 @@ def test_a_resumed_search_repeats_an_uninterrupted_one_byte_for_byte(folder, tmp
     np.random.seed(12345)  # whatever else draws from numpy's global generator does not matter
     np.random.standard_normal(17)
     assert optimize(folder, 2, "--resume") == 0
-    for name in ("checkpoint.json", "best.yaml", "result.json"):
+    for name in ("checkpoint.json", "best.yaml", "result.json", "history.csv", "report.html"):
         assert (folder / name).read_bytes() == (straight / name).read_bytes(), name
+    rows = (folder / "history.csv").read_text().splitlines()
+    assert [row.split(",")[0] for row in rows[1:]] == ["1", "2", "3", "4", "5"]  # none lost, none twice

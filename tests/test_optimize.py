@@ -9,9 +9,11 @@ import numpy as np
 import pytest
 
 from fsmtool.cli.main import main
+from fsmtool.errors import UsageError
 from fsmtool.load import load_file
-from fsmtool.optimize import GainSpace, Objective, Score, SearchConfig, SearchState, search, start_state
-from fsmtool.sim.metrics import SimResult
+from fsmtool.optimize import ParamSpace, SearchConfig, SearchState, search
+from fsmtool.optimize.objective import Evaluation
+from fsmtool.optimize.quick import gain_parameters
 from fsmtool.spec import Exit, Gains, Machine, Stance, State
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -22,44 +24,24 @@ def machine() -> Machine:
                    gains={"torso": Gains(1000, 100), "knee": Gains(300, 30)})
 
 
-def result(**overrides) -> SimResult:
-    values = dict(duration_s=10.0, fell=False, fall_time_s=None, fall_reason=None, distance_m=10.0,
-                  mean_speed_mps=1.0, flight_fraction=0.0, steps=20, sum_abs_joint_velocity=50.0,
-                  physics_steps=20000)
-    return SimResult(**(values | overrides))
+def space_of(spec: Machine, gain_range: float = 4.0) -> ParamSpace:
+    return ParamSpace.of(spec, gain_parameters(spec, gain_range))
 
 
-def test_space_starts_at_the_machine_and_stays_within_the_range():
-    space = GainSpace.of(machine(), gain_range=4.0)
-    assert [f"{k}.{p}" for k, p in space.keys] == ["torso.kp", "torso.kd", "knee.kp", "knee.kd"]
+def test_a_quick_runs_space_is_every_default_gain_within_the_range():
+    space = space_of(machine(), gain_range=4.0)
+    assert space.keys == ["gains.torso.kp", "gains.torso.kd", "gains.knee.kp", "gains.knee.kd"]
     assert space.machine_at(np.zeros(4)).gains == machine().gains
     far = space.machine_at(np.array([10.0, -10.0, 0.0, 0.0]))
     assert far.gains["torso"] == Gains(4000.0, 25.0)
     assert far.states == machine().states
+    assert space_of(machine(), gain_range=2.0).machine_at(np.full(4, 10.0)).gains["knee"] == Gains(600, 60)
 
 
 def test_zero_gain_cannot_be_searched():
-    with pytest.raises(Exception, match="knee.kd"):
-        GainSpace.of(Machine(name="m", states=machine().states,
-                             gains={"torso": Gains(10, 1), "knee": Gains(10, 0)}))
-
-
-def test_objective_guards_dominate_effort():
-    objective = Objective(duration=10.0, min_speed=0.9)
-    steady = objective.score(result())
-    assert steady.cost == pytest.approx(5.0)  # 50 rad over 10 s
-    fallen = objective.score(result(fell=True, fall_time_s=5.0, sum_abs_joint_velocity=1.0))
-    assert fallen.cost > steady.cost + 400  # half the run lost: 500 of penalty
-    slow = objective.score(result(mean_speed_mps=0.4, distance_m=4.0))
-    assert slow.cost == pytest.approx(5.0 + 200 * 0.5)
-    stand = Objective(duration=10.0, min_speed=None)
-    assert stand.score(result(distance_m=0.05)).cost == pytest.approx(5.0)
-    assert stand.score(result(distance_m=0.6)).cost == pytest.approx(5.0 + 200 * 0.5)
-
-
-def test_baseline_sets_the_speed_to_keep():
-    assert Objective.for_baseline(10, result(mean_speed_mps=1.2)).min_speed == pytest.approx(1.08)
-    assert Objective.for_baseline(10, result(mean_speed_mps=0.0, distance_m=0.0)).min_speed is None
+    with pytest.raises(UsageError, match="a factor of 0 stays 0.*gains.knee.kd"):
+        gain_parameters(Machine(name="m", states=machine().states,
+                                gains={"torso": Gains(10, 1), "knee": Gains(10, 0)}))
 
 
 OPTIMUM = np.array([0.5, -0.3, 0.2, 0.8])
@@ -67,15 +49,24 @@ OPTIMUM = np.array([0.5, -0.3, 0.2, 0.8])
 
 def bowl(space, points, objective, config, biped):
     """A stand-in for the simulation: quadratic cost with a known minimum."""
-    return [Score(float(((p - OPTIMUM) ** 2).sum()), 0.0, False, 0.0, 0.0) for p in points]
+    return [Evaluation(float(((p - OPTIMUM) ** 2).sum()), {}, {}) for p in points]
+
+
+def start(space, config) -> SearchState:
+    first = bowl(space, np.zeros((1, 4)), None, config, None)[0]
+    return SearchState(best_x=[0.0] * 4, best_cost=first.cost, best_score=first.to_dict(), sigma=config.sigma,
+                       evaluations=1)
+
+
+def run(space, config, state):
+    return search(space, None, config, None, state, evaluator=bowl, score_class=Evaluation)
 
 
 @pytest.mark.parametrize("method", ["local", "cma"])
 def test_both_methods_improve_on_the_start(method):
-    space = GainSpace.of(machine())
+    space = space_of(machine())
     config = SearchConfig(method=method, generations=25, population=8, seed=3)
-    start = start_state(space, bowl(space, np.zeros((1, 4)), None, config, None)[0], config)
-    generations = list(search(space, None, config, None, start, evaluator=bowl))
+    generations = list(run(space, config, start(space, config)))
     assert len(generations) == 25
     best = generations[-1].state
     assert best.best_cost < 0.2 * float((OPTIMUM ** 2).sum())
@@ -85,18 +76,14 @@ def test_both_methods_improve_on_the_start(method):
 
 @pytest.mark.parametrize("method", ["local", "cma"])
 def test_resuming_from_a_json_checkpoint_continues_exactly(method):
-    space = GainSpace.of(machine())
+    space = space_of(machine())
     config = SearchConfig(method=method, generations=8, population=6, seed=1)
-    first = bowl(space, np.zeros((1, 4)), None, config, None)[0]
-    straight = list(search(space, None, config, None, start_state(space, first, config),
-                           evaluator=bowl))[-1].state
-    interrupted = start_state(space, first, config)
-    for generation in search(space, None, config, None, interrupted, evaluator=bowl):
+    straight = list(run(space, config, start(space, config)))[-1].state
+    for generation in run(space, config, start(space, config)):
         if generation.index == 3:
             saved = json.loads(json.dumps(generation.state.to_dict()))
             break
-    resumed = list(search(space, None, config, None, SearchState.from_dict(saved),
-                          evaluator=bowl))[-1].state
+    resumed = list(run(space, config, SearchState.from_dict(saved)))[-1].state
     assert resumed.best_x == straight.best_x
     assert resumed.history == straight.history
 
@@ -117,7 +104,8 @@ def test_cli_search_checkpoints_and_resumes(tmp_path, capsys):
     assert main(args[:3] + ["2"] + args[4:] + ["--resume"]) == 0
     assert json.loads((out / "checkpoint.json").read_text())["state"]["generation"] == 2
     result = json.loads((out / "result.json").read_text())
-    assert result["best"]["cost"] <= result["baseline"]["cost"]
+    assert result["best"]["training"]["cost"] <= result["baseline"]["training"]["cost"]
+    assert result["evaluations"] == 9 and result["flags"]["gain_range"] == 4.0
 
 
 @pytest.mark.parametrize(("flag", "value", "message"), [
@@ -149,7 +137,7 @@ def test_candidates_are_scored_in_the_scenario_given(tmp_path):
     from fsmtool.spec.scenario import Push, Scenario
 
     stand = load_file(ROOT / "machines" / "stand.yaml")
-    space = GainSpace.of(stand)
+    space = space_of(stand)
     start = np.zeros((2, space.dimension))
     flat = SearchConfig(duration=1.5, population=2)
     shoved = SearchConfig(duration=1.5, population=2,
@@ -166,6 +154,8 @@ def test_resume_refuses_another_scenario(tmp_path, capsys):
             "--duration", "1", "--out", str(tmp_path / "o")]
     assert main(base + ["--scenario", str(scenario)]) == 0
     saved = json.loads((tmp_path / "o" / "checkpoint.json").read_text())
-    assert saved["settings"]["scenario"]["path"] == str(scenario)
+    assert saved["flags"]["scenario"]["path"] == str(scenario)
+    result = json.loads((tmp_path / "o" / "result.json").read_text())
+    assert [s["label"] for s in result["scenarios"]["training"]] == [str(scenario)]
     assert main(base + ["--resume"]) == 2
     assert f"--scenario {scenario} (this run: not given)" in capsys.readouterr().err

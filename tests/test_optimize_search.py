@@ -261,8 +261,9 @@ def test_a_search_checkpoint_of_the_wrong_shape_names_the_key(tmp_path):
     with pytest.raises(MachineError) as caught:
         read_search_checkpoint(path)
     assert any("missing required key 'records'" in f.message for f in caught.value.findings)
-    path.write_text(json.dumps({"kind": "checkpoint"}))
-    with pytest.raises(UsageError, match="of a search of a machine file"):
+    path.write_text(json.dumps({"kind": "checkpoint", "version": 1}))  # before quick runs kept records
+    with pytest.raises(UsageError, match=r"is of an earlier fsmtool \(kind 'checkpoint'\), which kept no "
+                       "record of each evaluation: it cannot be resumed"):
         read_search_checkpoint(path)
 
 

@@ -218,13 +218,15 @@ def optimize(out: Path, generations: int, *extra: str) -> int:
 @pytest.mark.physics
 def test_a_search_folder_holds_one_search_and_a_resume_keeps_its_checkpoint(tmp_path):
     out = tmp_path / "opt"
+    searched = {"checkpoint.json", "best.yaml", "result.json", "history.csv", "progress.png", "report.html",
+                MANIFEST}
     assert optimize(out, 1) == 0
-    assert names(out) == {"checkpoint.json", "best.yaml", "result.json", MANIFEST}
+    assert names(out) == searched
     assert json.loads((out / MANIFEST).read_text())["complete"] is True
     for name in (".checkpoint.tmp.json", ".best.tmp.yaml"):
         (out / name).write_text("left by a killed write")
     assert optimize(out, 2, "--resume") == 0
-    assert names(out) == {"checkpoint.json", "best.yaml", "result.json", MANIFEST}
+    assert names(out) == searched
     assert json.loads((out / "result.json").read_text())["generations"] == 2
 
 
@@ -239,7 +241,7 @@ def test_a_search_is_not_started_in_another_verbs_folder(tmp_path, capsys):
 
 @pytest.mark.physics
 def test_a_killed_search_leaves_its_checkpoint_marked_incomplete(tmp_path):
-    from fsmtool.optimize.checkpoint import read_checkpoint
+    from fsmtool.optimize.record import read_search_checkpoint as read_checkpoint
 
     out = tmp_path / "opt"
     proc = _cli("optimize", STAND, "--population", "2", "--duration", "0.2", "--generations", "1000",
@@ -267,8 +269,7 @@ def test_a_search_in_an_unwritable_place_is_refused_before_simulating(tmp_path, 
     def refuse(*args, **kwargs):
         raise AssertionError("simulated although the folder cannot be written")
 
-    # (fsmtool.optimize.search the attribute is the function; the module is imported by name)
-    monkeypatch.setattr(importlib.import_module("fsmtool.optimize.search"), "simulate_points", refuse)
+    monkeypatch.setattr(importlib.import_module("fsmtool.optimize.backend"), "run_batch_task", refuse)
     _read_only_below(tmp_path, monkeypatch)
     assert optimize(tmp_path / "opt", 1) == 2
     err = capsys.readouterr().err

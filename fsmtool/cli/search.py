@@ -1,4 +1,5 @@
-"""``fsmtool optimize SEARCH.yaml``: a search file's search, checkpointed after every generation."""
+"""The search behind ``fsmtool optimize``: a Search (from a search file or a quick run's flags) run
+through the engine, checkpointed after every generation, with every output written."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.optimize.checkpoint import CHECKPOINT
+from fsmtool.optimize.objective import ASK_TARGET
 
 OUTPUTS = (CHECKPOINT, "best.yaml", "result.json", "history.csv", "progress.png", "report.html")
 KEPT = (CHECKPOINT, "best.yaml", "history.csv", "progress.png")  # what a resume keeps
@@ -16,12 +18,8 @@ FILE_ONLY = {"gain_range": "--gain-range", "min_speed": "--min-speed", "scenario
 
 
 def run_search_file(args, search, given: dict) -> int:
-    """The search of ``search`` with the flags in ``given`` overriding its settings."""
-    from fsmtool.cli.outputs import claim_in_place, default_out, manifest
-    from fsmtool.optimize.backend import backend, require_ray
-    from fsmtool.optimize.engine import SearchRun
+    """The search of search file ``args.file`` with the flags in ``given`` overriding its settings."""
     from fsmtool.optimize.record import files_read
-    from fsmtool.spec import limits
 
     for key, flag in FILE_ONLY.items():
         if getattr(args, key) is not None:
@@ -29,9 +27,21 @@ def run_search_file(args, search, given: dict) -> int:
     if "duration" in given:
         given["duration"] = args.duration
     search = replace(search, **given)
+    return run_search(args, search, files_read(search, args.file),
+                      machine_file=Path(args.file).parent / search.machine_path)
+
+
+def run_search(args, search, files: list[dict], *, machine_file, flags: dict | None = None,
+               target: float | None = None, ask: str = ASK_TARGET) -> int:
+    """Run ``search`` into ``args.out`` (or resume it): ``flags`` and ``target`` [m/s] for a quick run."""
+    from fsmtool.cli.outputs import claim_in_place, default_out, manifest
+    from fsmtool.optimize.backend import backend, require_ray
+    from fsmtool.optimize.engine import SearchRun
+    from fsmtool.spec import limits
+
     if search.generations * search.population > limits.MAX_EVALUATIONS:
         raise UsageError(f"--generations x --population is {search.generations * search.population} "
-                         f"evaluations; a search file's search makes at most {limits.MAX_EVALUATIONS}")
+                         f"evaluations; a search makes at most {limits.MAX_EVALUATIONS}")
     if search.method == "cma":
         from fsmtool.optimize.search import require_cma
 
@@ -39,37 +49,39 @@ def run_search_file(args, search, given: dict) -> int:
     if args.backend == "ray":
         require_ray()
     out = Path(args.out) if args.out else default_out(search.name, "-optimize")
-    files = files_read(search, args.file)
-    runner = SearchRun(search, None)
+    runner = SearchRun(search, None, target=target, ask=ask)
     if runner.space.dimension == 0:
         raise UsageError(f"'{args.file}' names nothing to search: give 'parameters'")
     keys = runner.space.keys
     if args.resume:
-        start = _resume(out / CHECKPOINT, search, files, keys, runner)
+        start = _resume(out / CHECKPOINT, search, files, keys, runner, flags)
     elif (out / CHECKPOINT).exists():
         raise UsageError(f"'{out / CHECKPOINT}' exists: pass --resume to continue that search, or "
                          "choose another --out")
     else:
         start = None
+    # The folder is the search's: result.json, report.html (written at the end) and stale temporaries
+    # go, what a resume continues stays; before any simulation, so a bad folder is found first.
     claim_in_place(out, OUTPUTS, keep=KEPT if args.resume else (),
                    record=manifest("optimize", search.name, [], complete=False))
     runner.backend = backend(args.backend, args.address)
     try:
-        return _loop(args, runner, out, files, keys, start)
+        return _loop(args, runner, out, (files, keys, flags), machine_file, start)
     finally:
         runner.backend.close()
 
 
-def _resume(path: Path, search, files, keys, runner):
+def _resume(path: Path, search, files, keys, runner, flags):
     from fsmtool.optimize.record import mismatches, read_search_checkpoint, run_state_of
     from fsmtool.optimize.search import restore
 
     saved = read_search_checkpoint(path)
-    differ = mismatches(saved, search, files, keys)
+    differ = mismatches(saved, search, files, keys, flags)
     if differ:
+        what = "machine and options" if flags is not None else "files and options"
         raise UsageError(f"checkpoint '{path}' is of another search: it was made with {'; '.join(differ)}. "
-                         "Resume with the same files and options (only --generations may change), or "
-                         "start a new search in another --out")
+                         f"Resume with the same {what} (only --generations may change), or start a new "
+                         "search in another --out")
     run = run_state_of(saved, path)
     try:
         restore(runner.space, runner.config, run.search)
@@ -78,14 +90,13 @@ def _resume(path: Path, search, files, keys, runner):
     return run
 
 
-def _loop(args, runner, out: Path, files, keys, run) -> int:
-    from fsmtool.cli.optimize import Progress, interrupted
+def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
     from fsmtool.cli.outputs import MANIFEST, manifest, write_errors
     from fsmtool.optimize.record import checkpoint_data, history_csv
     from fsmtool.report.files import write_atomic, write_json
     from fsmtool.report.search import write_progress, write_report
 
-    search = runner.search
+    search, (files, keys, flags) = runner.search, made
     with write_errors(out):
         if run is None:
             run = runner.start()
@@ -94,9 +105,9 @@ def _loop(args, runner, out: Path, files, keys, run) -> int:
               file=sys.stderr)
 
         def save(run) -> None:
-            write_json(out / CHECKPOINT, checkpoint_data(search, files, keys, run))
+            write_json(out / CHECKPOINT, checkpoint_data(search, files, keys, run, flags))
             write_atomic(out / "history.csv", history_csv(keys, run.terms, run.records))
-            _write_best(args, runner, run, out)
+            _write_best(runner, run, out, machine_file, flags)
             write_progress(out / "progress.png", run.records, run.heldout)
 
         save(run)
@@ -109,7 +120,7 @@ def _loop(args, runner, out: Path, files, keys, run) -> int:
         except KeyboardInterrupt:
             return interrupted(show, out)
         show.close()
-        result = _result(runner, run)
+        result = _result(runner, run, flags)
         write_json(out / "result.json", result)
         write_report(out / "report.html", result)
         write_json(out / MANIFEST, manifest("optimize", search.name, OUTPUTS,
@@ -119,25 +130,65 @@ def _loop(args, runner, out: Path, files, keys, run) -> int:
     return 0
 
 
-def _result(runner, run) -> dict:
+def _result(runner, run, flags) -> dict:
     from fsmtool.optimize.edit import optimized_name
     from fsmtool.optimize.summary import result_of
 
-    return result_of(runner, run, optimized_name(runner.search.machine.name))
+    return result_of(runner, run, optimized_name(runner.search.machine.name), flags)
 
 
-def _write_best(args, runner, run, out: Path) -> None:
+def _write_best(runner, run, out: Path, machine_file, flags) -> None:
     from fsmtool.optimize.edit import best_text, optimized_name
     from fsmtool.optimize.summary import description_of
     from fsmtool.report.files import write_atomic
 
     search, state = runner.search, run.search
-    result = _result(runner, run)
+    result = _result(runner, run, flags)
     changes = {c["parameter"]: c["after"] for c in result["changes"]}
-    header = (f"# Found by fsmtool optimize, search '{search.name}': generation {state.generation}, "
+    what = f"from machine '{search.machine.name}'" if flags is not None else f"search '{search.name}'"
+    header = (f"# Found by fsmtool optimize, {what}: generation {state.generation}, "
               f"{state.evaluations} evaluations, training cost {state.best_cost:.4g}\n")
-    machine_file = Path(args.file).parent / search.machine_path
     text = best_text(machine_file, search.machine, runner.space.machine_at(state.best_x), changes,
                      name=optimized_name(search.machine.name),
                      description=description_of(search.machine.description, result), out=out, header=header)
     write_atomic(out / "best.yaml", text)
+
+
+class Progress:
+    """A progress bar with the best so far and the time left on a terminal; one line a generation else."""
+
+    def __init__(self, total: int, done: int) -> None:
+        import time
+
+        from fsmtool.cli.progress import ProgressBar
+
+        self.bar = ProgressBar("search", unit="evaluations")
+        self.total, self.first, self.started, self.clock = total, done, time.perf_counter(), time.perf_counter
+
+    def generation(self, generation, generations: int) -> None:
+        state = generation.state
+        if self.bar.enabled:
+            elapsed, done = self.clock() - self.started, state.evaluations - self.first
+            left = elapsed / done * (self.total - state.evaluations) if done else 0.0
+            self.bar.label = f"best {state.best_cost:9.3f}  {_clock(left)} left"
+            self.bar.delay = 0.0
+            self.bar(state.evaluations, self.total)
+            return
+        mark = "*" if generation.improved else " "
+        print(f"{mark} generation {generation.index:3d}/{generations}  best {state.best_cost:9.2f}  this "
+              f"{generation.costs.min():9.2f}  sigma {state.sigma:.3f}", file=sys.stderr)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def interrupted(show: Progress, out: Path) -> int:
+    """Ctrl-C in a search: the last checkpoint holds every finished generation; say how to go on."""
+    show.close()
+    print(f"interrupted: progress is saved in {out / CHECKPOINT}; continue with --resume", file=sys.stderr)
+    return 130
+
+
+def _clock(seconds: float) -> str:
+    seconds = int(round(seconds))
+    return f"{seconds // 3600:d}:{seconds // 60 % 60:02d}:{seconds % 60:02d}"

@@ -1,9 +1,6 @@
-"""Gain search: objectives, the course project's random local search and CMA-ES, with checkpoints."""
+"""The search: parameters by path, objectives as terms, local search and CMA-ES, resumable checkpoints."""
 
-from fsmtool.optimize.objective import Objective, Score
-from fsmtool.optimize.search import Generation, SearchConfig, SearchState, search, start_state
-from fsmtool.optimize.space import GainSpace
+from fsmtool.optimize.search import Generation, SearchConfig, SearchState, search
+from fsmtool.optimize.space import ParamSpace
 
-__all__ = [
-    "GainSpace", "Generation", "Objective", "Score", "SearchConfig", "SearchState", "search", "start_state",
-]
+__all__ = ["Generation", "ParamSpace", "SearchConfig", "SearchState", "search"]

@@ -15,12 +15,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.optimize.backend import BatchTask
-from fsmtool.optimize.objective import Evaluation, default_terms, evaluate_terms
+from fsmtool.optimize.objective import ASK_TARGET, Evaluation, default_terms, evaluate_terms
 from fsmtool.optimize.search import SearchConfig, SearchState, search
 from fsmtool.optimize.space import ParamSpace
 from fsmtool.spec.composite import Composite
-from fsmtool.spec.machine import GAIN_KEYS, Exit
-from fsmtool.spec.search import Parameter, Scale, Search, Term
+from fsmtool.spec.machine import Exit
+from fsmtool.spec.search import Parameter, Search, Term
 
 
 @dataclass
@@ -35,20 +35,12 @@ class RunState:
 
 
 def parameters_of(search: Search) -> tuple[Parameter, ...]:
-    """The search's parameters; none given: every default gain within a factor of 4 (the CLI's search)."""
-    if search.parameters:
+    """The search's parameters; none given: every default gain within a factor of 4 (a quick run's)."""
+    if search.parameters or isinstance(search.machine, Composite):
         return search.parameters
-    from fsmtool.spec.search import value_at
+    from fsmtool.optimize.quick import gain_parameters
 
-    spec = search.machine
-    paths = [f"gains.{k}.{p}" for k in spec.gains for p in ("kp", "kd") if k in GAIN_KEYS] \
-        if not isinstance(spec, Composite) else []
-    out = []
-    for path in paths:
-        start = value_at(spec, path)
-        if start > 0:
-            out.append(Parameter(path, start, start / 4.0, start * 4.0, Scale.LOG))
-    return tuple(out)
+    return gain_parameters(search.machine)
 
 
 def is_gait(spec) -> bool:
@@ -71,8 +63,12 @@ def labels(refs) -> list[str]:
 class SearchRun:
     """One search: its space, config and backend; ``start()`` then ``generations(state)``."""
 
-    def __init__(self, search: Search, backend, control_dt: float | None = None, target: float | None = None):
-        self.search, self.backend, self.control_dt, self.target = search, backend, control_dt, target
+    def __init__(self, search: Search, backend, control_dt: float | None = None, target: float | None = None,
+                 ask: str = ASK_TARGET):
+        # target [m/s]: the default objective's speed target (a quick run's --min-speed); ask: how to give
+        # one, when the start falls and has none
+        self.search, self.backend, self.control_dt = search, backend, control_dt
+        self.target, self.ask = target, ask
         self.space = ParamSpace.of(search.machine, parameters_of(search))
         self.config = SearchConfig(search.method, search.generations, search.population, search.sigma,
                                    search.duration, search.seed, control_dt)
@@ -94,7 +90,8 @@ class SearchRun:
         """The start's score on both sets (the terms fixed from it when defaulted); evaluation 1."""
         zero = np.zeros((1, self.space.dimension))
         [runs] = self.run_set(zero, self.search.training)
-        terms = self.search.terms or default_terms(runs, is_gait(self.search.machine), self.target)
+        terms = self.search.terms or default_terms(runs, is_gait(self.search.machine), self.target,
+                                                        self.ask)
         training = evaluate_terms(terms, runs, self.search.duration)
         heldout = self.score_set(zero, self.search.heldout, terms)[0] if self.search.heldout else None
         state = SearchState(best_x=[0.0] * self.space.dimension, best_cost=training.cost,

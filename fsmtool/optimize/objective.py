@@ -1,4 +1,5 @@
-"""What a gain search minimises: the course project's effort measure, guarded against falls and stalls."""
+"""What a search minimises: named terms with weights (the course project's measure among them); by default
+the effort measure guarded against falls and stalls."""
 
 from __future__ import annotations
 
@@ -16,49 +17,7 @@ DRIFT_WEIGHT = 200.0  # [1/m] per metre of drift beyond the allowance, for machi
 DRIFT_ALLOWANCE = 0.1  # [m]
 
 
-@dataclass(frozen=True)
-class Score:
-    """A candidate's cost and the figures it came from."""
-
-    cost: float
-    effort_rate: float  # [rad/s] sum |joint velocity| per second survived
-    fell: bool
-    mean_speed_mps: float
-    distance_m: float
-
-
-@dataclass(frozen=True)
-class Objective:
-    """cost = effort rate + FALL_WEIGHT * share of the run lost to a fall + a speed or drift penalty.
-
-    ``min_speed`` [m/s] set: a gait must move forward at least that fast on average. None: the machine
-    should stay put (a stand), and drift beyond DRIFT_ALLOWANCE is penalised.
-    """
-
-    duration: float  # [s] of each evaluation run
-    min_speed: float | None = None  # [m/s]
-
-    def score(self, result: SimResult) -> Score:
-        survived = result.fall_time_s if result.fell else result.duration_s
-        survived = max(float(survived or 0.0), 1e-6)
-        effort = result.sum_abs_joint_velocity / survived
-        cost = effort + FALL_WEIGHT * (1.0 - min(survived / self.duration, 1.0))
-        if self.min_speed is not None:
-            cost += SPEED_WEIGHT * max(0.0, self.min_speed - result.mean_speed_mps)
-        else:
-            cost += DRIFT_WEIGHT * max(0.0, abs(result.distance_m) - DRIFT_ALLOWANCE)
-        if not np.isfinite(cost):
-            cost = FALL_WEIGHT * 10
-        return Score(float(cost), float(effort), result.fell, result.mean_speed_mps, result.distance_m)
-
-    @staticmethod
-    def for_baseline(duration: float, baseline: SimResult, speed_share: float = 0.9) -> Objective:
-        """Keep at least ``speed_share`` of the starting machine's speed; a machine that stays put stays."""
-        moving = baseline.mean_speed_mps > 0.2 and not baseline.fell
-        return Objective(duration, speed_share * baseline.mean_speed_mps if moving else None)
-
-
-# -- a search file's objective: named terms with weights ------------------------------------------------
+# -- the objective: named terms with weights ----------------------------------------------------------
 # What each term measures, per evaluation run, and its unit (docs/optimize.md).
 TERM_UNITS = {"seed": "rad", "fall": "-", "speed": "m/s", "distance": "m", "effort": "rad/s",
               "naturalness": "-"}
@@ -135,11 +94,16 @@ def evaluate_terms(terms, runs: dict[str, dict], duration: float) -> Evaluation:
                       {k: float(np.mean(v)) for k, v in values.items()}, per_scenario)
 
 
-def default_terms(baseline_runs: dict[str, dict], gait: bool, target: float | None = None) -> tuple:
-    """The command line's objective as terms: effort + 1000 fall + 200 speed (or drift) shortfall.
+# How a search file states a speed target (a quick run says --min-speed instead).
+ASK_TARGET = "state the speed to reach (objective: speed: {weight: 200, target: MPS} in a search file)"
+
+
+def default_terms(baseline_runs: dict[str, dict], gait: bool, target: float | None = None,
+                  ask: str = ASK_TARGET) -> tuple:
+    """The default objective as terms: effort + 1000 fall + 200 speed (or drift) shortfall.
 
     The speed target is ``target`` when given, else 90 % of the start's mean speed; from a start that
-    falls (its speed says nothing) a gait needs a stated target: FsmtoolError saying so.
+    falls (its speed says nothing) a gait needs a stated target: UsageError saying so, and ``ask`` how.
     """
     from fsmtool.errors import UsageError
     from fsmtool.spec.search import Term
@@ -151,8 +115,7 @@ def default_terms(baseline_runs: dict[str, dict], gait: bool, target: float | No
         return (*base, Term("speed", SPEED_WEIGHT, target=float(target)))
     if fell and gait:
         raise UsageError(f"the starting machine falls (its mean speed {speed:.2f} m/s is no floor to keep): "
-                         "state the speed to reach (objective: speed: {weight: 200, target: MPS} in a search "
-                         "file, or --min-speed MPS)")
+                         f"{ask}")
     if speed > STAND_SPEED and not fell:
         return (*base, Term("speed", SPEED_WEIGHT, target=SPEED_SHARE * speed))
     return (*base, Term("distance", DRIFT_WEIGHT, allowance=DRIFT_ALLOWANCE))

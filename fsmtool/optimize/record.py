@@ -1,8 +1,9 @@
-"""A search file's checkpoint: plain JSON of schemas/search-checkpoint.schema.json, and history.csv.
+"""A search's checkpoint: plain JSON of schemas/search-checkpoint.schema.json, and history.csv.
 
-Read back like the command line's checkpoint (checkpoint.py): untrusted, at most
-MAX_SEARCH_CHECKPOINT_BYTES, checked by its schema, and a resume is refused unless it is the same search:
-the same bytes of every file read and the same settings (only the generations may change).
+One format for a search file's search and a quick run of a machine file (whose flags it keeps as
+``flags``). Read back as untrusted (checkpoint.py): at most MAX_SEARCH_CHECKPOINT_BYTES, checked by its
+schema, and a resume is refused unless it is the same search: the same bytes of every file read and the
+same settings (only the generations may change).
 """
 
 from __future__ import annotations
@@ -11,27 +12,30 @@ import csv
 import io
 from pathlib import Path
 
-from fsmtool.errors import FsmtoolError, MachineError, UsageError
+from fsmtool.errors import FsmtoolError, MachineError
 from fsmtool.optimize.engine import RunState
 from fsmtool.optimize.search import SearchState
 from fsmtool.spec.source import SourceMap
 
-# MAX_EVALUATIONS records of MAX_PARAMETERS values (23 characters each, indented) are under 20 MB.
-MAX_SEARCH_CHECKPOINT_BYTES = 32 * 2**20  # [bytes]
+# The largest search within the limits (MAX_EVALUATIONS records of MAX_PARAMETERS values, a held-out
+# check of MAX_SCENARIOS runs every one of MAX_GENERATIONS generations, every number 23 characters,
+# indented) writes about 35 MiB; tests/test_checkpoint.py builds it.
+MAX_SEARCH_CHECKPOINT_BYTES = 64 * 2**20  # [bytes]
 FORMAT = {"kind": "search-checkpoint", "version": 1}
 SETTINGS = ("method", "generations", "population", "duration", "sigma", "seed", "holdout_every")
 FLAGS = {"method": "--method", "population": "--population", "duration": "--duration", "sigma": "--sigma",
          "seed": "--seed", "holdout_every": "holdout_every"}
 
 
-def files_read(search, search_path: str | Path) -> list[dict]:
-    """Every file the search depends on, with its digest: the search, the machine, segments, scenarios."""
+def files_read(search, search_path: str | Path | None) -> list[dict]:
+    """Every file the search depends on, with its digest: the search (None for a quick run, whose paths
+    are as given), the machine, segments, scenarios."""
     from fsmtool.optimize.checkpoint import file_digest
     from fsmtool.spec.composite import Composite
 
-    base = Path(search_path).parent
+    base = Path(search_path).parent if search_path is not None else Path()
     machine = base / search.machine_path
-    paths = [Path(search_path), machine]
+    paths = [Path(search_path), machine] if search_path is not None else [machine]
     if isinstance(search.machine, Composite):
         paths += [machine.parent / s.path for s in search.machine.segments]
     paths += [base / ref.path for ref in (*search.training, *search.heldout) if ref.path != "flat"]
@@ -47,9 +51,11 @@ def settings_of(search) -> dict:
     return {k: getattr(search, k) for k in SETTINGS}
 
 
-def checkpoint_data(search, files: list[dict], keys: list[str], run: RunState) -> dict:
-    return {**FORMAT, "search": search.name, "files": files, "settings": settings_of(search), "keys": keys,
-            "terms": run.terms, "baseline": run.baseline, "state": run.search.to_dict(),
+def checkpoint_data(search, files: list[dict], keys: list[str], run: RunState, flags: dict | None) -> dict:
+    """What DIR/checkpoint.json holds; ``flags`` (quick.flags_of) for a quick run of a machine file."""
+    quick = {"flags": flags} if flags is not None else {}
+    return {**FORMAT, "search": search.name, "files": files, "settings": settings_of(search), **quick,
+            "keys": keys, "terms": run.terms, "baseline": run.baseline, "state": run.search.to_dict(),
             "records": run.records, "heldout": run.heldout}
 
 
@@ -59,16 +65,36 @@ def read_search_checkpoint(path: Path) -> dict:
     from fsmtool.optimize.checkpoint import read_json
 
     raw = read_json(path, MAX_SEARCH_CHECKPOINT_BYTES)
-    if isinstance(raw, dict) and raw.get("kind") == "checkpoint":
-        raise UsageError(f"checkpoint '{path}' is of a search of a machine file, not of a search file")
     findings = validate_against_schema(raw, "search-checkpoint", SourceMap(path=str(path)))
     if findings:
         raise MachineError(findings)
     return raw
 
 
-def mismatches(saved: dict, search, files: list[dict], keys: list[str]) -> list[str]:
+def mismatches(saved: dict, search, files: list[dict], keys: list[str], flags: dict | None) -> list[str]:
     """How the checkpoint's search differs from this one, one phrase per difference."""
+    from fsmtool.optimize.checkpoint import shown
+    from fsmtool.optimize.quick import flag_mismatches
+
+    if ("flags" in saved) != (flags is not None):
+        then, now = (("a search file", "a machine file and flags") if flags is not None
+                     else ("a machine file and flags", "a search file"))
+        return [f"{then} (this run: {now})"]
+    if flags is not None:
+        out = flag_mismatches(saved, files, search.name, flags)
+    else:
+        out = _file_mismatches(saved, search, files)
+    if saved["keys"] != keys and not out:
+        out.append(f"parameters {', '.join(saved['keys'])} (this run: {', '.join(keys)})")
+    now = settings_of(search)
+    for name, flag in FLAGS.items():
+        if saved["settings"][name] != now[name]:
+            out.append(f"{flag} {shown(saved['settings'][name])} (this run: {shown(now[name])})")
+    return out
+
+
+def _file_mismatches(saved: dict, search, files: list[dict]) -> list[str]:
+    """A search file's search: the same search, every file read with the same bytes."""
     out = []
     if saved["search"] != search.name:
         out.append(f"search '{saved['search']}' (this run: '{search.name}')")
@@ -78,12 +104,6 @@ def mismatches(saved: dict, search, files: list[dict], keys: list[str]) -> list[
             out.append(f"no file '{f['path']}' (this run reads it)")
         elif old[f["path"]] != f["sha256"]:
             out.append(f"file '{f['path']}' as it was then (it has changed since)")
-    if saved["keys"] != keys and not out:
-        out.append(f"parameters {', '.join(saved['keys'])} (this run: {', '.join(keys)})")
-    now = settings_of(search)
-    for name, flag in FLAGS.items():
-        if saved["settings"][name] != now[name]:
-            out.append(f"{flag} {saved['settings'][name]} (this run: {now[name]})")
     return out
 
 
@@ -97,6 +117,9 @@ def run_state_of(saved: dict, path: Path) -> RunState:
         raise FsmtoolError(f"checkpoint '{path}': {state.generation} generations and {state.evaluations} "
                            f"evaluations, but {len(state.history)} in 'state.history' and "
                            f"{len(saved['records'])} in 'records'")
+    if saved["settings"]["method"] == "local" and state.cma:
+        raise FsmtoolError(f"checkpoint '{path}': 'state.cma' holds a CMA-ES state, 'settings.method' "
+                           "is local")
     return RunState(state, saved["terms"], saved["baseline"], saved["records"], saved["heldout"])
 
 

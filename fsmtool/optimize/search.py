@@ -1,4 +1,4 @@
-"""The search loop: batches of candidate gains evaluated together, one generation at a time.
+"""The search loop: batches of candidate points evaluated together, one generation at a time.
 
 `local` is the course project's method (random local search from the best known configuration, kept
 if it does better), with a step size that adapts to success; `cma` is CMA-ES (the `cma` package).
@@ -15,8 +15,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.errors import FsmtoolError, UsageError
-from fsmtool.optimize.objective import Objective, Score
-from fsmtool.optimize.space import GainSpace
 from fsmtool.spec.limits import MAX_DURATION, MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, MAX_SIGMA
 
 METHODS = ("local", "cma")
@@ -30,7 +28,7 @@ class SearchConfig:
     method: str = "local"
     generations: int = 20
     population: int = 16  # candidates per generation, simulated as one batch
-    sigma: float = 0.3  # initial step, in log-gain units (0.3: about +-35 %)
+    sigma: float = 0.3  # initial step, in search units (log-gain: 0.3 is about +-35 %)
     duration: float = 10.0  # [s] each evaluation run
     seed: int = 0
     control_dt: float | None = None  # [s]
@@ -74,7 +72,7 @@ class SearchState:
 
     @classmethod
     def from_dict(cls, raw: dict) -> SearchState:
-        """The state of a checkpoint's ``state`` (already checked against schemas/checkpoint.schema.json)."""
+        """The state of a checkpoint's ``state`` (already checked against its schema)."""
         return cls(**raw)
 
 
@@ -86,13 +84,13 @@ class Generation:
     costs: np.ndarray
     improved: bool
     state: SearchState
-    best_score: Score
+    best_score: object  # the score class's rebuilt best (engine: an Evaluation)
     points: np.ndarray | None = None  # (population, dimension) the candidates of this generation
     scores: list | None = None  # the score of each candidate
 
 
-def simulate_points(space: GainSpace, points: np.ndarray, config: SearchConfig, biped) -> list:
-    """Simulate every point of (n, dim) as one batch; the SimResult of each."""
+def simulate_points(space, points: np.ndarray, config: SearchConfig, biped) -> list:
+    """Simulate every point of (n, dim) of ``space`` as one batch; the SimResult of each (benchmarks)."""
     from fsmtool.sim.params import BatchParams
     from fsmtool.sim.program import compile_program
     from fsmtool.sim.run import RunOptions, run_batch
@@ -110,24 +108,13 @@ def simulate_points(space: GainSpace, points: np.ndarray, config: SearchConfig, 
     return run_batch(programs[0], BatchParams.stack(programs), biped, options, world=world).sims
 
 
-def evaluate(space: GainSpace, points: np.ndarray, objective: Objective, config: SearchConfig,
-             biped) -> list[Score]:
-    """Simulate every point of (n, dim) as one batch and score it."""
-    return [objective.score(sim) for sim in simulate_points(space, points, config, biped)]
-
-
-def start_state(space: GainSpace, baseline: Score, config: SearchConfig) -> SearchState:
-    """A fresh search from the machine's own gains, whose score is the one to beat."""
-    return SearchState(best_x=[0.0] * space.dimension, best_cost=baseline.cost,
-                       best_score=baseline.__dict__, sigma=config.sigma, evaluations=1)
-
-
-def search(space: GainSpace, objective: Objective, config: SearchConfig, biped,
-           state: SearchState | None = None, evaluator=evaluate, score_class=Score) -> Iterator[Generation]:
+def search(space, objective, config: SearchConfig, biped, state: SearchState | None = None, *, evaluator,
+           score_class) -> Iterator[Generation]:
     """Run generations until config.generations are done, yielding each (resuming from ``state``).
 
-    ``evaluator(space, points, objective, config, biped) -> list[Score]`` is the simulation by default;
-    a score has a ``cost`` and is kept as its ``to_dict()`` (or ``__dict__``), rebuilt by ``score_class``.
+    ``evaluator(space, points, objective, config, biped) -> list of scores`` scores a generation (the
+    engine's runs every candidate on every training scenario); a score has a ``cost`` and is kept as its
+    ``to_dict()`` (or ``__dict__``), rebuilt by ``score_class``.
     """
     state = state or SearchState(best_x=[0.0] * space.dimension, sigma=config.sigma)
     rng, es = restore(space, config, state)
@@ -168,11 +155,11 @@ def _plain(score) -> dict:
     return score.to_dict() if hasattr(score, "to_dict") else dict(score.__dict__)
 
 
-def restore(space: GainSpace, config: SearchConfig, state: SearchState):
+def restore(space, config: SearchConfig, state: SearchState):
     """(rng, CMA-ES or None) as ``state`` left them; FsmtoolError naming the part that does not fit."""
     if len(state.best_x) != space.dimension:
-        raise FsmtoolError(f"the search state has {len(state.best_x)} gains, the machine "
-                           f"{space.dimension}; it belongs to another machine")
+        raise FsmtoolError(f"the search state has {len(state.best_x)} values, the search "
+                           f"{space.dimension} parameters; it belongs to another search")
     rng = np.random.default_rng(config.seed)
     if state.rng:
         try:
@@ -182,7 +169,7 @@ def restore(space: GainSpace, config: SearchConfig, state: SearchState):
     return rng, _cma(space, config, state) if config.method == "cma" else None
 
 
-def _cma(space: GainSpace, config: SearchConfig, state: SearchState):
+def _cma(space, config: SearchConfig, state: SearchState):
     """A CMA-ES optimiser in the state ``state`` left it: built from the seed, its generations replayed."""
     told = state.cma.get("costs", [])
     if len(told) != state.generation:

@@ -25,7 +25,8 @@ def changes(run: SearchRun, best_x) -> list[dict]:
             for p in run.space.parameters if after[p.path] != p.start]
 
 
-def result_of(run: SearchRun, state: RunState, best_machine: str) -> dict:
+def result_of(run: SearchRun, state: RunState, best_machine: str, flags: dict | None = None) -> dict:
+    """result.json; ``flags`` (quick.flags_of) for a quick run of a machine file, None for a search file."""
     search, best = run.search, state.search
     last = state.heldout[-1] if state.heldout else None
     heldout = last["evaluation"] if last and last["x"] == best.best_x else None  # of this very best
@@ -36,7 +37,8 @@ def result_of(run: SearchRun, state: RunState, best_machine: str) -> dict:
             per_set[which] = [{"label": label, "baseline": base["runs"][label], "best": top["runs"][label]}
                               for label in labels(refs)]
     return {"search": search.name, "machine": search.machine.name, "best_machine": best_machine,
-            "method": search.method, "seed": search.seed, "evaluations": best.evaluations,
+            "flags": flags, "method": search.method, "seed": search.seed, "duration": search.duration,
+            "evaluations": best.evaluations,
             "generations": best.generation, "terms": state.terms,
             "baseline": {"training": figures_of(state.baseline["training"]),
                          "heldout": figures_of(state.baseline["heldout"])},
@@ -49,9 +51,10 @@ def result_of(run: SearchRun, state: RunState, best_machine: str) -> dict:
 def description_of(original: str, result: dict) -> str:
     """The original's first sentence, then what the search measured (old figures are not kept)."""
     first = original.split(". ")[0].strip().rstrip(".")
+    how = f"search '{result['search']}', " if result.get("flags") is None else ""
     parts = [f"{first}." if first else "",
-             f"Found by fsmtool optimize (search '{result['search']}', {result['method']}, "
-             f"{result['evaluations']} evaluations, seed {result['seed']}) from '{result['machine']}'."]
+             f"Found by fsmtool optimize ({how}{result['method']}, {result['evaluations']} evaluations of "
+             f"{result['duration']:g} s, seed {result['seed']}) from '{result['machine']}'."]
     for which in ("training", "heldout"):
         base, best = result["baseline"][which], result["best"][which]
         if base and best:
