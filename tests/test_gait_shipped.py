@@ -108,6 +108,6 @@ def test_compare_walk_against_simbicon_shows_faster_longer_strides_and_more_effo
         assert f"Most effort ({label}): <b>{more}</b>" in page
     cells = re.findall(r"<td[^>]*>", re.search(r"<tr><th>mean speed.*?</tr>", page).group(0))
     assert 'class="best"' in cells[0]  # the walk's column, first, is marked
-    for name in ("compare-cycles.png", "compare-time.png"):
+    for name in ("compare-cycles.svg", "compare-time.svg"):
         assert f'src="{name}"' in page and (tmp_path / "cmp" / name).stat().st_size > 20_000
     assert np.isfinite([walk["naturalness"], ref["naturalness"]]).all()

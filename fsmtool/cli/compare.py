@@ -17,7 +17,7 @@ def add_parser(parser) -> None:
 def run(args) -> int:
     from fsmtool.analysis.folder import read_run
     from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
-    from fsmtool.report.compare import COMPARE_FILES, MAX_RUNS, entries, write_compare
+    from fsmtool.report.compare import COMPARE_FILES, EARLIER_FILES, MAX_RUNS, entries, write_compare
 
     if not 2 <= len(args.runs) <= MAX_RUNS:
         raise UsageError(f"compare takes 2 to {MAX_RUNS} run folders, got {len(args.runs)}")
@@ -25,7 +25,7 @@ def run(args) -> int:
     items = entries(runs)
     name = "compare_" + "_".join(e.figures["machine"] for e in items[:2])
     out = Path(args.out) if args.out else default_out(name)
-    folder = RunFolder(out, COMPARE_FILES)
+    folder = RunFolder(out, COMPARE_FILES + EARLIER_FILES)
     try:
         with write_errors(out):
             written = write_compare(items, folder.staging)

@@ -11,17 +11,21 @@ import numpy as np
 
 from fsmtool.analysis.folder import RunFolder
 from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
-from fsmtool.analysis.normative import CLINICAL_NAME, clinical
+from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, normative
 from fsmtool.analysis.series import gait_series
 from fsmtool.body.channels import LEG_KINDS
-from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
+from fsmtool.report.cycles import ZOOM_WINDOW
 from fsmtool.report.files import atomic, write_json
 from fsmtool.report.html import STYLE
+from fsmtool.report.svg import Chart
 
-COMPARE_FILES = ("compare.html", "compare.json", "compare-cycles.png", "compare-time.png")
+COMPARE_FILES = ("compare.html", "compare.json", "compare-cycles.svg", "compare-time.svg")
+# what a compare folder held before its plots were SVG: such a folder is still an earlier compare's
+EARLIER_FILES = ("compare-cycles.png", "compare-time.png")
 MAX_RUNS = 8  # runs on one page: each needs a colour one can tell apart
-DPI = 100
-MAX_POINTS = 4000  # points of a time plot's line
+# matplotlib's tab10, the runs' colours in order
+TAB10 = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+         "#bcbd22", "#17becf")
 EXTRA_STYLE = """.best{background:#e3f3e3;font-weight:bold}.most{background:#fbe6cf;font-weight:bold}
 .tag{font-size:0.8em;font-weight:normal;color:#555}.headline li{margin:0.3em 0}"""
 # (key, label, unit, format, what the largest value is called, the class marking it)
@@ -147,78 +151,72 @@ def table(items: list[Entry]) -> str:
     return "<table>" + "".join(rows) + "</table>"
 
 
-def _save(fig, path: Path) -> Path:
-    with atomic(path) as tmp:
-        fig.savefig(tmp, dpi=DPI, format="png")
-    return path
+def _colours(n: int) -> list[str]:
+    return [TAB10[i % len(TAB10)] for i in range(n)]
 
 
-def _colours(n: int) -> list:
-    from matplotlib import colormaps
-
-    return [colormaps["tab10"](i) for i in range(n)]
+def _human(ax, kind: str) -> None:
+    """The human mean (dashed) and its +-1 SD band (grey), behind the runs' curves."""
+    mean, sd = human_band(kind, PERCENT)
+    ax.band(PERCENT, mean - sd, mean + sd, "#cccccc", opacity=1.0, label="human +-1 SD")
+    ax.line(PERCENT, mean, "#737373", dash="5,3", label="human mean")
+    ax.vline(normative()["toe_off_percent"], "#8c8c8c", width=0.8, dash="1,3")
 
 
 def cycles_plot(items: list[Entry], path: Path) -> Path:
     """Each run's (and segment's) mean hip, knee and ankle curve +-1 SD over the cycle, on the human bands."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(10, 10))
-    axes = fig.subplots(3, 1, sharex=True)
-    for k, (ax, kind) in enumerate(zip(axes, LEG_KINDS, strict=True)):
-        draw_human(ax, kind)
+    chart = Chart(1000, "mean joint curves +-1 SD over the gait cycle; grey: human walking (Winter 1991)")
+    for k, kind in enumerate(LEG_KINDS):
+        last = k == len(LEG_KINDS) - 1
+        ax = chart.add(250, xlim=(0.0, 100.0), ylabel=f"{CLINICAL_NAME[kind]}\n[deg]",
+                       xlabel="% of the gait cycle (touch-down to touch-down of the same foot; both legs "
+                              "pooled)" if last else "")
+        _human(ax, kind)
         for e, colour in zip(items, _colours(len(items)), strict=True):
             for g in (g for g in e.analysis.segments if g.cycles):
                 curves = clinical(kind, g.angle[:, :, k])
                 mean, sd = curves.mean(axis=0), curves.std(axis=0)
                 name = e.label if len(e.analysis.segments) == 1 else f"{e.label}: {g.machine}"
                 score = figures(g).get("naturalness")
-                ax.fill_between(PERCENT, mean - sd, mean + sd, color=colour, alpha=0.2, lw=0, zorder=2)
-                ax.plot(PERCENT, mean, color=colour, lw=2, zorder=3,
-                        label=f"{name} ({len(g.cycles)} cycles, naturalness {score:.2f})")
-        ax.set_ylabel(f"{CLINICAL_NAME[kind]}\n[deg]")
-        ax.set_xlim(0, 100)
-    axes[0].legend(loc="upper right", fontsize="x-small")
-    axes[-1].set_xlabel("% of the gait cycle (touch-down to touch-down of the same foot; both legs pooled)")
-    fig.suptitle("mean joint curves +-1 SD over the gait cycle; grey: human walking (Winter 1991)",
-                 fontsize="medium")
-    fig.subplots_adjust(top=0.94, bottom=0.07, left=0.1, right=0.97)
-    return _save(fig, path)
+                ax.band(PERCENT, mean - sd, mean + sd, colour, opacity=0.2)
+                ax.line(PERCENT, mean, colour, width=2,
+                        label=f"{name} ({len(g.cycles)} cycles, naturalness {score:.2f})" if k == 0 else None)
+        if k:
+            ax.legend.clear()  # one legend, on the first joint
+    return _save(chart, path)
 
 
 def time_plot(items: list[Entry], path: Path, window: float = ZOOM_WINDOW) -> Path:
     """Forward speed and height of the centre of mass over each whole run, then the left leg's joints over
     each run's last ``window`` seconds."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(10, 11))
-    axes = fig.subplots(5, 1)
+    chart = Chart(1000)
+    speed = chart.add(170, ylabel="COM forward\nspeed [m/s]")
+    height = chart.add(170, ylabel="COM height [m]", xlabel="time [s]")
+    joints = [chart.add(150, ylabel=f"left {CLINICAL_NAME[kind]}\n[deg]",
+                        xlabel=f"time before the end of each run [s] (its last {window:g} s)"
+                        if k == len(LEG_KINDS) - 1 else "") for k, kind in enumerate(LEG_KINDS)]
     for e, colour in zip(items, _colours(len(items)), strict=True):
         time = np.asarray(e.arrays["time"], float)
-        thin = slice(None, None, max(1, time.size // MAX_POINTS))
-        axes[0].plot(time[thin], e.arrays["com_vel"][thin, 0], color=colour, lw=1, label=e.label)
-        axes[1].plot(time[thin], e.arrays["com"][thin, 2], color=colour, lw=1)
+        speed.line(time, e.arrays["com_vel"][:, 0], colour, label=e.label)
+        height.line(time, e.arrays["com"][:, 2], colour)
         series = gait_series(e.arrays, e.arrays)
         last = time >= time[-1] - window
         for k, kind in enumerate(LEG_KINDS):
-            axes[2 + k].plot(time[last] - time[-1], clinical(kind, series.angle[last, k, 0]), color=colour,
-                             lw=1)
-    axes[0].set_ylabel("COM forward\nspeed [m/s]")
-    axes[1].set_ylabel("COM height [m]")
-    axes[1].set_xlabel("time [s]")
-    for k, kind in enumerate(LEG_KINDS):
-        axes[2 + k].set_ylabel(f"left {CLINICAL_NAME[kind]}\n[deg]")
-    axes[-1].set_xlabel(f"time before the end of each run [s] (its last {window:g} s)")
-    axes[0].legend(loc="lower right", fontsize="small")
-    fig.subplots_adjust(top=0.97, bottom=0.06, left=0.12, right=0.97, hspace=0.45)
-    return _save(fig, path)
+            joints[k].line(time[last] - time[-1], clinical(kind, series.angle[last, k, 0]), colour)
+    return _save(chart, path)
+
+
+def _save(chart: Chart, path: Path) -> Path:
+    with atomic(path) as tmp:
+        tmp.write_text(chart.svg(), encoding="utf-8")
+    return path
 
 
 def write_compare(items: list[Entry], out: Path) -> list[Path]:
     """compare.html with its plots and compare.json (the table's figures) into ``out``."""
     record = {"runs": [{"label": e.label, "folder": str(e.folder), **e.figures} for e in items]}
-    written = [write_json(out / "compare.json", record), cycles_plot(items, out / "compare-cycles.png"),
-               time_plot(items, out / "compare-time.png")]
+    written = [write_json(out / "compare.json", record), cycles_plot(items, out / "compare-cycles.svg"),
+               time_plot(items, out / "compare-time.svg")]
     title = "fsmtool compare: " + " vs ".join(e.label for e in items)
     lines = "".join(f"<li>{line}</li>" for line in headline(items)) or "<li>no figure tells them apart</li>"
     page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
@@ -228,8 +226,8 @@ def write_compare(items: list[Entry], out: Path) -> list[Path]:
             "joints' absolute angular velocities (metrics.json's sum_abs_joint_velocity) over the distance "
             "walked or the time simulated; naturalness compares the mean hip, knee and ankle curves with "
             "human walking (docs/gait-analysis.md). Every figure covers the time before a fall.</p>"
-            '<h2>Gait cycles</h2><img src="compare-cycles.png" alt="mean joint curves over the gait cycle">'
-            '<h2>Over time</h2><img src="compare-time.png" alt="centre of mass and joints over time">'
+            '<h2>Gait cycles</h2><img src="compare-cycles.svg" alt="mean joint curves over the gait cycle">'
+            '<h2>Over time</h2><img src="compare-time.svg" alt="centre of mass and joints over time">'
             '<p>Files: <a href="compare.json">compare.json</a></p></body></html>\n')
     written.append(out / "compare.html")
     with atomic(out / "compare.html") as tmp:

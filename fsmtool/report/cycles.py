@@ -135,11 +135,10 @@ def _title(machine: str, figures: dict) -> str:
             f"naturalness {figures['naturalness']:.2f}")
 
 
-def write_gait(run, out: Path, analysis: GaitAnalysis | None = None) -> tuple[dict, list[Path]]:
-    """(metrics.json's ``gait``, the figures written): a cycle figure per segment with steady cycles and,
-    for a run longer than LONG_RUN, the zoom on its last seconds."""
-    analysis = analysis or analyse(run_series(run), composite=run.metrics.get("kind") == "composite")
-    gait = analysis.to_metrics()
+def gait_figures(analysis: GaitAnalysis, gait: dict, ts: dict, channels: tuple[str, ...],
+                 out: Path) -> list[Path]:
+    """The figures written: a cycle figure per segment with steady cycles (``gait``: metrics.json's, from
+    ``analysis``) and, for a run longer than LONG_RUN, the zoom on the last seconds of ``ts``."""
     per_segment = gait.get("segments")
     written = []
     for g in analysis.segments:
@@ -148,10 +147,17 @@ def write_gait(run, out: Path, analysis: GaitAnalysis | None = None) -> tuple[di
         figures = per_segment[g.segment] if per_segment is not None else gait
         name = CYCLE_FILES[g.segment + 1] if analysis.composite else CYCLE_FILES[0]
         written.append(cycle_figure(g, figures, out / name, _title(g.machine, figures)))
-    time = np.asarray(run.timeseries["time"])
+    time = np.asarray(ts["time"])
     if time.size and time[-1] - time[0] > LONG_RUN:
-        written.append(zoom_figure(run.timeseries, run.program.channels, out / ZOOM))
-    return gait, written
+        written.append(zoom_figure(ts, channels, out / ZOOM))
+    return written
+
+
+def write_gait(run, out: Path, analysis: GaitAnalysis | None = None) -> tuple[dict, list[Path]]:
+    """(metrics.json's ``gait``, the figures written) of a recorded run."""
+    analysis = analysis or analyse(run_series(run), composite=run.metrics.get("kind") == "composite")
+    gait = analysis.to_metrics()
+    return gait, gait_figures(analysis, gait, run.timeseries, run.program.channels, out)
 
 
 def _num(value, unit: str = "", scale: float = 1.0, digits: int = 3) -> str:
