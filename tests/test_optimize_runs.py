@@ -139,11 +139,20 @@ def _cli(*args: str, cwd: Path) -> subprocess.Popen:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
 
 
-def test_a_search_killed_halfway_and_resumed_ends_as_an_uninterrupted_one(tmp_path):
-    search = tiny(tmp_path, "cma", generations=6, population=2)
+QUICK = ["--method", "cma", "--generations", "6", "--population", "2", "--duration", "0.3"]
+
+
+@pytest.mark.parametrize("quick", [False, True], ids=["search-file", "quick-run"])
+def test_a_search_killed_halfway_and_resumed_ends_as_an_uninterrupted_one(tmp_path, quick):
+    """kill -9 and --resume: no evaluation lost or repeated, the same best; a quick run of a machine file
+    and flags (the same engine) as a search file."""
+    if quick:
+        search, extra = ROOT / "machines" / "stand.yaml", QUICK
+    else:
+        search, extra = tiny(tmp_path, "cma", generations=6, population=2), []
     straight, killed = tmp_path / "straight", tmp_path / "killed"
-    assert optimize(search, straight) == 0
-    proc = _cli("optimize", str(search), "--out", str(killed), cwd=tmp_path)
+    assert optimize(search, straight, *extra) == 0
+    proc = _cli("optimize", str(search), "--out", str(killed), *extra, cwd=tmp_path)
     deadline = time.monotonic() + 120
 
     def generation() -> int:
@@ -158,12 +167,38 @@ def test_a_search_killed_halfway_and_resumed_ends_as_an_uninterrupted_one(tmp_pa
     proc.communicate()
     stopped = generation()
     assert 1 <= stopped < 6, "the search was not killed halfway"
-    assert optimize(search, killed, "--resume") == 0
+    assert optimize(search, killed, "--resume", *extra) == 0
     done, whole = (json.loads((d / "checkpoint.json").read_text()) for d in (killed, straight))
     assert done["state"]["evaluations"] == 1 + 6 * 2 == len(done["records"])
     assert [r["evaluation"] for r in done["records"]] == list(range(1, 14))  # none lost, none repeated
     assert done == whole
-    assert (killed / "best.yaml").read_bytes() == (straight / "best.yaml").read_bytes()
+    for name in ("best.yaml", "history.csv", "result.json"):
+        assert (killed / name).read_bytes() == (straight / name).read_bytes(), name
+
+
+def test_a_quick_run_writes_what_a_search_file_does(tmp_path, capsys):
+    """A machine file and flags: the same outputs, the changed gains before and after in result.json and
+    report.html, every evaluation in history.csv."""
+    out = tmp_path / "o"
+    stand = ROOT / "machines" / "stand.yaml"
+    assert main(["optimize", str(stand), "--population", "3", "--generations", "2", "--duration", "0.3",
+                 "--out", str(out)]) == 0
+    assert {p.name for p in out.iterdir()} == OUTPUTS
+    result = json.loads((out / "result.json").read_text())
+    assert result["evaluations"] == 7 and result["flags"] == {"gain_range": 4.0, "min_speed": None,
+                                                             "scenario": None}
+    assert [t["name"] for t in result["terms"]] == ["effort", "fall", "distance"]  # a stand stays put
+    rows = list(csv.DictReader((out / "history.csv").open()))
+    assert [int(r["evaluation"]) for r in rows] == list(range(1, 8))
+    assert float(rows[0]["gains.torso.kp"]) == 1000.0  # the baseline is the machine itself
+    report = (out / "report.html").read_text()
+    for change in result["changes"]:
+        assert change["parameter"].startswith("gains.") and change["parameter"] in report
+    best = load_file(out / "best.yaml")
+    assert best.name == "stand-optimized" and "Found by fsmtool optimize (local, 7 evaluations of 0.3 s" in \
+        best.description
+    assert (out / "progress.png").read_bytes()[:4] == b"\x89PNG"
+    assert "Traceback" not in capsys.readouterr().err
 
 
 @pytest.mark.slow
