@@ -1,14 +1,22 @@
-"""What the gait analysis (issue 11B) adds to a 20 s `fsmtool simulate --out`, stage by stage, in one run.
+"""What issue 11's gait analysis, figures, CSV and `fsmtool compare` add to a 20 s `fsmtool simulate --out`.
 
-    python benchmarks/bench_gait_report.py [--machine machines/walk.yaml] [--duration 20] [--out DIR]
+    python benchmarks/bench_gait_report.py [--machine machines/walk.yaml] [--duration 20] [--rounds 3]
 
-In-process stages of one recorded run: the simulation, the rest of the report (timeseries.npz and .csv,
-plots, report.html), the gait analysis, the cycle figure and the zoom on the last seconds, then
-`fsmtool compare` of that run against itself (read back, analysed, plotted). Then the whole CLI in fresh
-processes: `simulate --no-report`, `simulate --out` (the report, gait included) and `compare`. The
-ratios printed at the end are the figures docs/performance.md quotes; no assertion here. Each figure is
-given as wall time and as CPU time (this process's, or the children's): on a machine busy with other
-jobs the CPU time is the steadier measure.
+The target (issue 11): report, cycle analysis and compare together add at most 20 % to the wall time of
+a 20 s `simulate --out`. Counted here, each command in a fresh process as a user runs it:
+
+- base: `simulate --out` without what issue 11 added to it: no timeseries.csv, no gait analysis, no
+  cycle figure or zoom (run with those functions replaced by ones that write nothing) and so no worker
+  process; the rest of the report (npz, the five time plots, report.html) as shipped;
+- full: `simulate --out` as shipped;
+- compare: `fsmtool compare` of two such runs, the verb's whole wall time (a separate command);
+- the figure: (full - base + compare) / base, in each round; rounds alternate the commands so that a
+  change in the machine's load falls on all three.
+
+Then, for where the time goes, the stages in this process one after another (CPU seconds). Wall and
+CPU time are both given (CPU: the children's, from getrusage); on a machine busy with other jobs the
+wall figure of a two-process report is the one that suffers. No assertion here: docs/performance.md
+quotes the figures.
 """
 
 from __future__ import annotations
@@ -17,6 +25,7 @@ import argparse
 import os
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -25,99 +34,114 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
+# `simulate --out` without issue 11's additions: no CSV, no gait analysis or figures, no worker.
+BASE = """
+import sys
+import fsmtool.report.bundle as bundle
+import fsmtool.report.worker as worker
 
-class _Clock:
-    """Wall and CPU seconds of what runs between start() and stop()."""
+class NoGait:
+    segments, composite = [], False
+    def to_metrics(self):
+        return {}
 
-    def start(self) -> None:
-        self.wall, self.cpu = time.perf_counter(), time.process_time()
-
-    def stop(self) -> tuple[float, float]:
-        return time.perf_counter() - self.wall, time.process_time() - self.cpu
-
-
-def _stages(machine: str, duration: float, out: Path) -> dict[str, tuple[float, float]]:
-    from fsmtool.analysis.folder import read_run
-    from fsmtool.analysis.gait import analyse
-    from fsmtool.analysis.series import run_series
-    from fsmtool.cli.outputs import manifest
-    from fsmtool.load import load_file
-    from fsmtool.report.bundle import write_report
-    from fsmtool.report.compare import entries, write_compare
-    from fsmtool.report.cycles import write_gait
-    from fsmtool.report.files import write_json
-    from fsmtool.sim.simulate import simulate
-
-    stages = {}
-    clock = _Clock()
-    clock.start()
-    run = simulate(load_file(machine), duration=duration, record=True)
-    stages["simulate (recorded)"] = clock.stop()
-    clock.start()
-    analysis = analyse(run_series(run), composite=run.metrics["kind"] == "composite")
-    stages["gait analysis"] = clock.stop()
-    gait_dir = out / "gait"
-    gait_dir.mkdir()
-    clock.start()
-    write_gait(run, gait_dir, analysis)
-    stages["cycle figure + zoom"] = clock.stop()
-    report = out / "report"
-    report.mkdir()
-    clock.start()
-    write_report(run, report)  # everything, the gait part included
-    stages["whole report (incl. gait)"] = clock.stop()
-    write_json(report / "metrics.json", run.metrics)
-    write_json(report / "fsmtool-run.json", manifest("simulate", run.metrics["machine"], []))
-    shutil.copytree(report, out / "again")
-    cmp = out / "cmp"
-    cmp.mkdir()
-    clock.start()
-    write_compare(entries([read_run(report), read_run(out / "again")]), cmp)
-    stages["compare (2 runs)"] = clock.stop()
-    return stages
+bundle.analyse = lambda *args, **kw: NoGait()
+bundle.write_extras = lambda *args: []
+worker.worker = worker.Inline
+from fsmtool.cli.main import main
+raise SystemExit(main(sys.argv[1:]))
+"""
 
 
-def _cli(*argv: str) -> tuple[float, float]:
+def _cli(*argv: str, base: bool = False) -> tuple[float, float]:
     """(wall, CPU) seconds of one fsmtool command in a fresh process."""
     env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
+    command = [sys.executable, "-c", BASE, *argv] if base else [sys.executable, "-m", "fsmtool", *argv]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "fsmtool", *argv], check=True, capture_output=True, env=env)
+    subprocess.run(command, check=True, capture_output=True, env=env, cwd=ROOT)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime
     return time.perf_counter() - t, cpu
+
+
+def _round(machine: str, duration: str, out: Path) -> dict[str, tuple[float, float]]:
+    shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    sim = ("simulate", machine, "--duration", duration, "--no-feasibility", "--out")
+    base = _cli(*sim, str(out / "base"), base=True)
+    full = _cli(*sim, str(out / "a"))
+    _cli(*sim, str(out / "b"))
+    compare = _cli("compare", str(out / "a"), str(out / "b"), "--out", str(out / "cmp"))
+    return {"base": base, "full": full, "compare": compare}
+
+
+def _stages(machine: str, duration: float, out: Path) -> dict[str, float]:
+    """CPU seconds of each part of a report, one after another in this process."""
+    from fsmtool.analysis.folder import read_run
+    from fsmtool.analysis.gait import analyse
+    from fsmtool.analysis.series import run_series
+    from fsmtool.load import load_file
+    from fsmtool.report.bundle import write_extras
+    from fsmtool.report.compare import entries, write_compare
+    from fsmtool.sim.simulate import simulate
+
+    out.mkdir(parents=True)
+    stages = {}
+    t = time.process_time()
+    run = simulate(load_file(machine), duration=duration, record=True)
+    stages["simulate (recorded)"] = time.process_time() - t
+    t = time.process_time()
+    import matplotlib.figure  # noqa: F401 - what the report's first figure pays
+
+    stages["import matplotlib"] = time.process_time() - t
+    t = time.process_time()
+    analysis = analyse(run_series(run), composite=run.metrics["kind"] == "composite")
+    gait = analysis.to_metrics()
+    stages["gait analysis"] = time.process_time() - t
+    program = run.program
+    t = time.process_time()
+    write_extras(run.timeseries, [p.state for p in program.phases], [p.stance for p in program.phases],
+                 program.channels, analysis, gait, out)
+    stages["csv + cycle figure + zoom"] = time.process_time() - t
+    runs = []
+    for name in ("a", "b"):
+        _cli("simulate", machine, "--duration", str(duration), "--no-feasibility", "--out", str(out / name))
+        runs.append(out / name)
+    (out / "cmp").mkdir()
+    t = time.process_time()
+    write_compare(entries([read_run(p) for p in runs]), out / "cmp")
+    stages["compare in-process (read, analyse, 2 SVG, page)"] = time.process_time() - t
+    return stages
 
 
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--machine", default=str(ROOT / "machines" / "walk.yaml"))
     parser.add_argument("--duration", default="20")
-    parser.add_argument("--out", default=None, help="scratch folder (default: a temporary one)")
+    parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
-    out = Path(args.out or tempfile.mkdtemp(prefix="bench-gait-"))
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "stages").mkdir()
-    stages = _stages(args.machine, float(args.duration), out / "stages")
-    cli = {"CLI simulate --no-report": _cli("simulate", args.machine, "--duration", args.duration,
-                                            "--no-report", "--out", str(out / "a")),
-           "CLI simulate --out": _cli("simulate", args.machine, "--duration", args.duration, "--out",
-                                      str(out / "b"))}
-    _cli("simulate", args.machine, "--duration", args.duration, "--out", str(out / "c"))
-    cli["CLI compare (2 runs)"] = _cli("compare", str(out / "b"), str(out / "c"), "--out", str(out / "cmp"))
-    print(f"{'':<28} {'wall':>7} {'CPU':>7}")
-    for name, (wall, cpu) in {**stages, **cli}.items():
-        print(f"{name:<28} {wall:6.2f}s {cpu:6.2f}s")
-    for k, kind in enumerate(("wall", "CPU")):
-        gait = stages["gait analysis"][k] + stages["cycle figure + zoom"][k]
-        run = stages["simulate (recorded)"][k] + stages["whole report (incl. gait)"][k]  # simulate --out
-        ours = gait + stages["compare (2 runs)"][k]
-        print(f"{kind}: gait analysis + figures + compare add {100 * ours / (run - gait):.0f} % to simulate "
-              f"--out without them (in-process); the gait part alone {100 * gait / (run - gait):.0f} %")
-        bare, full, compare = (cli[n][k] for n in cli)
-        print(f"{kind}: CLI simulate --out + compare take {100 * (full + compare - bare) / bare:.0f} % more "
-              "than simulate --no-report")
-    if args.out is None:
-        shutil.rmtree(out, ignore_errors=True)
+    scratch = Path(tempfile.mkdtemp(prefix="bench-gait-"))
+    try:
+        print(f"{'round':<6} {'base wall':>9} {'full wall':>9} {'compare':>8}   added (wall)   added (CPU)")
+        ratios = {"wall": [], "CPU": []}
+        for r in range(args.rounds):
+            got = _round(args.machine, args.duration, scratch / "round")
+            for k, kind in enumerate(ratios):
+                base, full, compare = (got[n][k] for n in ("base", "full", "compare"))
+                ratios[kind].append(100 * (full - base + compare) / base)
+            print(f"{r + 1:<6} {got['base'][0]:8.2f}s {got['full'][0]:8.2f}s {got['compare'][0]:7.2f}s"
+                  f"   {ratios['wall'][-1]:+9.0f} %   {ratios['CPU'][-1]:+9.0f} %   (CPU base "
+                  f"{got['base'][1]:.2f}s, full {got['full'][1]:.2f}s, compare {got['compare'][1]:.2f}s)")
+        for kind, values in ratios.items():
+            print(f"{kind}: simulate --out's CSV, gait analysis and figures plus compare add "
+                  f"{statistics.median(values):.0f} % (median of {len(values)}; {min(values):.0f} to "
+                  f"{max(values):.0f}) to simulate --out without them")
+        print("\nstage (in this process, one after another)      CPU")
+        for name, cpu in _stages(args.machine, float(args.duration), scratch / "stages").items():
+            print(f"{name:<48} {cpu:5.2f}s")
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -53,8 +53,9 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
                         progress=progress)
         mp4, gif = "report.mp4", "report.gif"
         written += [out / mp4, out / gif]
-    csv, *gait_files = worker.result()
-    written += [csv, *gait_files]
+    extras = worker.result()
+    written += extras
+    gait_files = [p for p in extras if p.name in GAIT_FILES]
     written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
                               program=program, video_size=video_size,
                               extra=[gait_section(metrics["gait"], [p.name for p in gait_files])]))

@@ -150,5 +150,9 @@ def cores() -> int:
 
 
 def worker() -> Worker | Inline:
-    """A Worker where a second core can run it, else the job runs inline."""
-    return Worker() if cores() > 1 else Inline()
+    """A Worker where a second core is free to run it, else the job runs inline: on a machine already
+    busy (load average over its cores less one) a second process gains no wall time and costs its imports
+    (about 0.7 s of CPU)."""
+    n = cores()
+    busy = os.getloadavg()[0] > n - 1 if hasattr(os, "getloadavg") else False
+    return Worker() if n > 1 and not busy else Inline()
