@@ -117,6 +117,6 @@ def test_torso_range(torso, bad):
 
 
 def test_unknown_model_lists_the_available_ones():
-    findings = check_machine(_m(State("a", 0.3), model="biped3d"))
+    findings = check_machine(_m(State("a", 0.3), model="biped9d"))
     assert [f.rule for f in findings] == ["semantics.model"]
-    assert "available: biped2d" in findings[0].message
+    assert "available: biped2d, biped3d" in findings[0].message

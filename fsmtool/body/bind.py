@@ -12,11 +12,20 @@ import numpy as np
 
 from fsmtool.body import assemble
 from fsmtool.body.biped import Biped
-from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
-from fsmtool.body.check import axis_sign, binding_problems, leg_actuators, world_axis
+from fsmtool.body.channels import BODY_PARTS, LEG_KINDS, PLANAR, SPATIAL
+from fsmtool.body.check import axis_sign, binding_problems, convention_axis, leg_actuators, world_axis
 from fsmtool.body.locate import model_file
 from fsmtool.errors import ModelError
-from fsmtool.spec.model import JointRef, LegRef, ModelBinding, ModelRef, Physics, model_label
+from fsmtool.spec.model import (
+    BUNDLED_SPATIAL,
+    SPATIAL_LEG_PARTS,
+    JointRef,
+    LegRef,
+    ModelBinding,
+    ModelRef,
+    Physics,
+    model_label,
+)
 
 KEEP_PHYSICS = Physics()  # the model's own timestep and integrator
 # mjData.userdata slots every compiled model reserves for the native control step (fsmtool/native: the
@@ -26,10 +35,13 @@ USERDATA_SLOTS = 2
 
 def bundled_binding(name: str) -> ModelBinding:
     """A bundled model's binding: bundled models name their joints and feet like fsmtool's channels."""
-    legs = tuple(LegRef(*(JointRef(f"{kind}_{side}") for kind in LEG_KINDS), foot=f"foot_{side}")
-                 for side in ("l", "r"))
+    spatial = name in BUNDLED_SPATIAL
+    extra = lambda side: {part: JointRef(f"{part}_{side}") for part in SPATIAL_LEG_PARTS} if spatial else {}  # noqa: E731
+    legs = tuple(LegRef(*(JointRef(f"{kind}_{side}") for kind in LEG_KINDS), foot=f"foot_{side}",
+                        **extra(side)) for side in ("l", "r"))
     root = (JointRef("root_x"), JointRef("root_z"), JointRef("root_pitch"))
-    return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name)
+    lateral = (JointRef("root_y"), JointRef("root_yaw"), JointRef("root_roll")) if spatial else None
+    return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name, spatial_root=lateral)
 
 
 def binding_of(model: ModelRef) -> ModelBinding:
@@ -120,31 +132,50 @@ def _sensor(model, key: str, found: dict) -> int:
                        if kind != "ankle" else f"{assemble.PREFIX}ankle_{name}")
 
 
+def channel_refs(binding: ModelBinding) -> list[tuple[JointRef, str]]:
+    """(joint reference, part) of every channel in channel-set order (channels.PLANAR or SPATIAL)."""
+    legs = binding.legs
+    refs = [(binding.root[2], "pitch"), *((leg.joints()[k], kind) for k, kind in enumerate(LEG_KINDS)
+                                          for leg in legs)]
+    if binding.spatial_root is None:
+        return refs
+    _, yaw, roll = binding.spatial_root
+    refs += [(roll, "roll"), (legs[0].hip_roll, "hip_roll"), (legs[1].hip_roll, "hip_roll"),
+             (legs[0].ankle_roll, "ankle_roll"), (legs[1].ankle_roll, "ankle_roll"),
+             (yaw, "yaw"), (legs[0].hip_yaw, "hip_yaw"), (legs[1].hip_yaw, "hip_yaw")]
+    return refs
+
+
 def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) -> Biped:
     """Resolve every index fsmtool needs on compiled ``model`` (checked by binding_problems before)."""
     import mujoco
 
     found = assemble.find_sensors(model, needs)
     joint = lambda ref: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, ref.joint)  # noqa: E731
-    refs = [binding.root[2], *(leg.joints()[k] for k in range(3) for leg in binding.legs)]
+    channels = SPATIAL if binding.spatial else PLANAR
+    pairs = channel_refs(binding)
+    refs = [r for r, _ in pairs]
     ids = [joint(r) for r in refs]
-    signs = np.array([r.sign if r.sign is not None else axis_sign(world_axis(model, j))
-                      for r, j in zip(refs, ids, strict=True)], float)
-    actuators = np.array([leg_actuators(model, j)[0] for j in ids[1:]])
-    per_torque = signs[1:] / (model.actuator_gear[actuators, 0] * model.actuator_gainprm[actuators, 0])
+    signs = np.array([r.sign if r.sign is not None else axis_sign(world_axis(model, j), convention_axis(part))
+                      for (r, part), j in zip(pairs, ids, strict=True)], float)
+    legs = list(channels.legs)
+    actuators = np.array([leg_actuators(model, ids[c])[0] for c in legs])
+    per_torque = signs[legs] / (model.actuator_gear[actuators, 0] * model.actuator_gainprm[actuators, 0])
     low, high = _ctrl_range(model, actuators)
     t_a, t_b = low / per_torque, high / per_torque
     x_joint, z_joint, pitch = (joint(r) for r in binding.root)
+    y_joint = joint(binding.spatial_root[0]) if binding.spatial else -1
     feet = tuple(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f) for f in needs.feet)
     height, lever, leg = _hip_geometry(model, pitch, ids[1:3], ids[5:7], signs[0], refs[0].offset)
     return Biped(
-        model=model, name=label,
+        model=model, name=label, channel_set=channels,
         channel_qpos=np.array([model.jnt_qposadr[j] for j in ids]),
         channel_dof=np.array([model.jnt_dofadr[j] for j in ids]),
         channel_sign=signs, channel_offset=np.array([r.offset for r in refs], float),
         leg_ctrl=actuators, ctrl_low=low, ctrl_high=high, ctrl_per_torque=per_torque,
         torque_low=np.minimum(t_a, t_b), torque_high=np.maximum(t_a, t_b),
         root_x=int(model.jnt_qposadr[x_joint]), root_x_dof=int(model.jnt_dofadr[x_joint]),
+        root_y=int(model.jnt_qposadr[y_joint]) if y_joint >= 0 else -1,
         root_z=int(model.jnt_qposadr[z_joint]), root_z0=float(model.qpos0[model.jnt_qposadr[z_joint]]),
         foot_contact=np.array([_sensor(model, f"contact:{f}", found) for f in needs.feet]),
         nonfoot_contact=np.array([_sensor(model, f"contact:{b}", found) for b in needs.others], int),

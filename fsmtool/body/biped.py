@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.body.channels import PLANAR, ChannelSet
+
 
 @dataclass(frozen=True)
 class Biped:
@@ -17,18 +19,20 @@ class Biped:
 
     model: object  # mujoco.MjModel
     name: str
-    channel_qpos: np.ndarray  # (7,) qpos index of each channel (torso: root pitch)
-    channel_dof: np.ndarray  # (7,) qvel index of each channel
-    channel_sign: np.ndarray  # (7,) +1 or -1: convention angle = sign * (qpos - offset)
-    channel_offset: np.ndarray  # (7,) [rad] the model's angle in the convention's zero pose
-    leg_ctrl: np.ndarray  # (6,) actuator index driving each leg channel
-    ctrl_low: np.ndarray  # (6,) [ctrl units] the actuators' control range
-    ctrl_high: np.ndarray  # (6,)
-    ctrl_per_torque: np.ndarray  # (6,) [1/(N m)] control value per convention torque (sign / (gear gain))
-    torque_low: np.ndarray  # (6,) [N m] convention torque limits of the leg channels
-    torque_high: np.ndarray  # (6,) [N m]
+    # C channels (7 planar, 15 in 3D: channel_set.names) of which L are leg channels (6 or 12)
+    channel_qpos: np.ndarray  # (C,) qpos index of each channel (trunk channels: the root hinges)
+    channel_dof: np.ndarray  # (C,) qvel index of each channel
+    channel_sign: np.ndarray  # (C,) +1 or -1: convention angle = sign * (qpos - offset)
+    channel_offset: np.ndarray  # (C,) [rad] the model's angle in the convention's zero pose
+    leg_ctrl: np.ndarray  # (L,) actuator index driving each leg channel
+    ctrl_low: np.ndarray  # (L,) [ctrl units] the actuators' control range
+    ctrl_high: np.ndarray  # (L,)
+    ctrl_per_torque: np.ndarray  # (L,) [1/(N m)] control value per convention torque (sign / (gear gain))
+    torque_low: np.ndarray  # (L,) [N m] convention torque limits of the leg channels
+    torque_high: np.ndarray  # (L,) [N m]
     root_x: int  # qpos index of the forward slide
     root_x_dof: int  # qvel index of the forward slide
+    root_y: int  # qpos index of the lateral slide (-1 on a planar body)
     root_z: int  # qpos index of the vertical slide
     root_z0: float  # [m] its qpos0
     foot_contact: np.ndarray  # (2,) sensordata index: number of foot-ground contacts, left, right
@@ -44,10 +48,11 @@ class Biped:
     foot_bodies: tuple[int, int]  # body ids of the feet
     part_bodies: dict  # body part (channels.BODY_PARTS) -> body id
     root_body: int  # body id the root joints move
+    channel_set: ChannelSet = PLANAR
 
     # Named accessors on batched arrays (n_sim, ...): the rest of the interpreter uses only these.
     def angles(self, qpos: np.ndarray) -> np.ndarray:
-        """(n, 7) [rad] channel angles in fsmtool's convention."""
+        """(n, C) [rad] channel angles in fsmtool's convention."""
         return self.channel_sign * (qpos[:, self.channel_qpos] - self.channel_offset)
 
     def velocities(self, qvel: np.ndarray) -> np.ndarray:
@@ -57,6 +62,13 @@ class Biped:
         """[rad] one simulation's torso pitch (< 0 leans forward)."""
         return float(self.channel_sign[0] * (qpos_row[self.channel_qpos[0]] - self.channel_offset[0]))
 
+    def torso_roll(self, qpos_row: np.ndarray) -> float | None:
+        """[rad] one simulation's torso roll about +x (> 0 leans right) on a 3D body; None on a planar one."""
+        if not self.channel_set.spatial:
+            return None
+        c = self.channel_set.index("torso_roll")
+        return float(self.channel_sign[c] * (qpos_row[self.channel_qpos[c]] - self.channel_offset[c]))
+
     def hip_z(self, qpos_row: np.ndarray) -> float:
         """[m] one simulation's hip height above z = 0."""
         pitch = self.torso_pitch(qpos_row)
@@ -65,7 +77,7 @@ class Biped:
                      + forward * np.sin(pitch) + up * np.cos(pitch))
 
     def torques(self, ctrl: np.ndarray) -> np.ndarray:
-        """(n, 6) [N m] convention torques of control values, after the actuators' clamp."""
+        """(n, L) [N m] convention torques of control values, after the actuators' clamp."""
         return np.clip(ctrl, self.ctrl_low, self.ctrl_high) / self.ctrl_per_torque
 
     def com_position(self, sensordata: np.ndarray) -> np.ndarray:

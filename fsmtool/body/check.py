@@ -12,11 +12,25 @@ import numpy as np
 
 from fsmtool.findings import quote
 from fsmtool.spec.limits import MAX_JOINT_OFFSET
-from fsmtool.spec.model import LEG_PARTS, ROOT_PARTS, SIDE_NAMES, JointRef, ModelBinding
+from fsmtool.spec.model import (
+    LEG_PARTS,
+    ROOT_PARTS,
+    SIDE_NAMES,
+    SPATIAL_LEG_PARTS,
+    SPATIAL_ROOT_PARTS,
+    JointRef,
+    ModelBinding,
+)
 
 _SLIDE, _HINGE = 2, 3  # mjtJoint values
-CONVENTION_AXIS = np.array([0.0, -1.0, 0.0])  # fsmtool's hinges turn about -y: see docs/conventions.md
-ROOT_AXES = {"forward": np.array([1.0, 0.0, 0.0]), "up": np.array([0.0, 0.0, 1.0])}
+CONVENTION_AXIS = np.array([0.0, -1.0, 0.0])  # fsmtool's sagittal hinges turn about -y: docs/conventions.md
+ROLL_AXIS = np.array([1.0, 0.0, 0.0])  # a 3D body's roll hinges (root, hips, ankles) turn about +x
+YAW_AXIS = np.array([0.0, 0.0, 1.0])  # and its yaw hinges (root, hips) about +z
+ROOT_AXES = {"forward": np.array([1.0, 0.0, 0.0]), "up": np.array([0.0, 0.0, 1.0]),
+             "lateral": np.array([0.0, 1.0, 0.0])}
+HINGE_AXES = {"roll": ROLL_AXIS, "hip_roll": ROLL_AXIS, "ankle_roll": ROLL_AXIS, "yaw": YAW_AXIS,
+              "hip_yaw": YAW_AXIS}  # every other hinge part: CONVENTION_AXIS
+LEG_HINGES = LEG_PARTS + SPATIAL_LEG_PARTS  # the parts driven by a motor
 
 
 def names_of(model, objtype, count: int) -> list[str]:
@@ -35,9 +49,15 @@ def closest(word: str, names: list[str]) -> str:
 def joint_pointers(binding: ModelBinding) -> list[tuple[str, JointRef, str]]:
     """(JSON path, joint reference, part) of every joint of a binding: the root's three, then the legs'."""
     out = [(f"/model/root/{part}", ref, part) for part, ref in zip(ROOT_PARTS, binding.root, strict=True)]
+    if binding.spatial_root is not None:
+        out += [(f"/model/root/{part}", ref, part)
+                for part, ref in zip(SPATIAL_ROOT_PARTS, binding.spatial_root, strict=True)]
     for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
         out += [(f"/model/legs/{side}/{part}", ref, part)
                 for part, ref in zip(LEG_PARTS, leg.joints(), strict=True)]
+        if leg.spatial_joints():
+            out += [(f"/model/legs/{side}/{part}", ref, part)
+                    for part, ref in zip(SPATIAL_LEG_PARTS, leg.spatial_joints(), strict=True)]
     return out
 
 
@@ -50,13 +70,19 @@ def world_axis(model, joint: int) -> np.ndarray:
     return np.array(data.xaxis[joint])
 
 
-def axis_sign(axis: np.ndarray) -> float | None:
-    """+1 for a hinge about -y (fsmtool's convention), -1 about +y, None for any other axis."""
-    if np.allclose(axis, CONVENTION_AXIS, atol=1e-6):
+def axis_sign(axis: np.ndarray, convention: np.ndarray = CONVENTION_AXIS) -> float | None:
+    """+1 for a hinge about the convention's axis (-y for sagittal hinges), -1 about its opposite, None
+    for any other axis."""
+    if np.allclose(axis, convention, atol=1e-6):
         return 1.0
-    if np.allclose(axis, -CONVENTION_AXIS, atol=1e-6):
+    if np.allclose(axis, -convention, atol=1e-6):
         return -1.0
     return None
+
+
+def convention_axis(part: str) -> np.ndarray:
+    """The axis a hinge part turns about in fsmtool's convention."""
+    return HINGE_AXES.get(part, CONVENTION_AXIS)
 
 
 def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
@@ -72,13 +98,19 @@ def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
         return None
     if kind != _HINGE:
         return f"{part} joint {name} must be a hinge; it is a {_kind(kind)}"
-    sign = axis_sign(axis)
+    convention = convention_axis(part)
+    sign = axis_sign(axis, convention)
+    letter = "xyz"[int(np.argmax(np.abs(convention)))]
+    planar = part not in HINGE_AXES
     if sign is None:
-        return (f"{part} joint {name} turns about {along}; a planar biped's hinges "
-                "turn about the y axis")
+        what = "a planar biped's hinges turn about the y axis" if planar else \
+            f"fsmtool's {part} hinges turn about the {letter} axis"
+        return f"{part} joint {name} turns about {along}; {what}"
     if ref.sign is not None and ref.sign != sign:
+        about = "-y" if planar else f"+{letter}"
         return (f"{part} joint {name} turns about {along}, so its sign is {sign:+g}, "
-                f"not {ref.sign:+g} (fsmtool's hinges turn about -y; see docs/conventions.md)")
+                f"not {ref.sign:+g} (fsmtool's {'' if planar else part + ' '}hinges turn about {about}; "
+                "see docs/conventions.md)")
     return None
 
 
@@ -108,7 +140,7 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
         problem = _joint_problem(model, jid, part, ref)
         if problem is None and abs(ref.offset) > MAX_JOINT_OFFSET:
             problem = f"offset {ref.offset:g} of joint {quote(ref.joint)} is beyond +-{MAX_JOINT_OFFSET:g}"
-        if problem is None and part in LEG_PARTS:
+        if problem is None and part in LEG_HINGES:
             problem = actuator_problem(model, jid, ref.joint)
         if problem is not None:
             out.append((where, problem))

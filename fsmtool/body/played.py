@@ -10,8 +10,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from fsmtool.body.channels import channel, channel_name
-from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
+from fsmtool.body.channels import PLANAR, SPATIAL, TRUNK_ROLES, ChannelSet, channel_name
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, role_kind
+from fsmtool.spec.model import ModelRef, is_spatial
 
 SIDE_OF = {Stance.LEFT: 0, Stance.RIGHT: 1}  # the carrying leg of a single-support stance
 SIDE_LETTER = {Stance.LEFT: "l", Stance.RIGHT: "r"}
@@ -88,22 +89,52 @@ def legs_of(stance: Stance) -> tuple[int, int]:
     return st, 1 - st
 
 
-def role_channels(role: str, stance: Stance) -> tuple[int, ...]:
+def channel_set(model: ModelRef) -> ChannelSet:
+    """The channels a model is driven through: the planar seven, or the 3D fifteen."""
+    return SPATIAL if is_spatial(model) else PLANAR
+
+
+def role_channels(role: str, stance: Stance, channels: ChannelSet = PLANAR) -> tuple[int, ...]:
     """The channels a role drives under ``stance``; a stance role drives both legs in double support."""
-    if role == "torso":
-        return (0,)
-    leg, kind = role.split("_", 1)
+    if role in TRUNK_ROLES:
+        return (TRUNK_ROLES[role],)
+    leg, kind = role.split("_", 1)[0], role_kind(role)
     if stance is Stance.BOTH:
-        return (channel(kind, 0), channel(kind, 1)) if leg == "stance" else ()
+        return (channels.leg(kind, 0), channels.leg(kind, 1)) if leg == "stance" else ()
     st, sw = legs_of(stance)
-    return (channel(kind, st if leg == "stance" else sw),)
+    return (channels.leg(kind, st if leg == "stance" else sw),)
 
 
-def joint_pose(state: State, stance: Stance) -> dict[str, float]:
+# Coronal and transverse leg roles are written outward-positive for whichever leg plays them (abduction,
+# eversion, toe-out), while their channels turn about +x and +z for both legs: the left leg's outward is
+# +, the right leg's -. The lateral lean is written toward the stance leg (in double support toward the
+# left), and leaning toward +y is a negative roll about +x. The heading is a world yaw, never mirrored.
+_OUTWARD = ("hip_roll", "ankle_roll", "hip_yaw")
+
+
+def role_sign(role: str, stance: Stance, side: int) -> float:
+    """The factor from a role's written value to its channel's angle, on leg ``side`` (0 left)."""
+    kind = role_kind(role)
+    if kind in _OUTWARD:
+        return 1.0 if side == 0 else -1.0
+    if role == "torso_roll":
+        return 1.0 if stance is Stance.RIGHT else -1.0
+    return 1.0
+
+
+def side_of_channel(channels: ChannelSet, ch: int) -> int:
+    """0 for a left leg channel, 1 for a right one, -1 for a trunk channel."""
+    name = channels.names[ch]
+    return {"l": 0, "r": 1}.get(name.rsplit("_", 1)[-1], -1) if ch not in channels.trunks else -1
+
+
+def joint_pose(state: State, stance: Stance, spatial: bool = False) -> dict[str, float]:
     """Channel angles [rad] of a state's key pose under ``stance``, keyed by channel name.
 
     The stance hip follows from the stance foot lying flat: torso = -(stance hip + knee + ankle). The
-    swing hip target is the thigh's world angle, so its joint angle is that minus the torso pitch.
+    swing hip target is the thigh's world angle, so its joint angle is that minus the torso pitch. On a
+    3D body the same holds about the roll axis (the sole flat sideways too) and about the yaw axis (the
+    stance foot keeps heading 0; the swing thigh's yaw is written relative to the heading).
     """
     t = state.targets
     torso = float(t.get("torso", 0.0))
@@ -115,6 +146,25 @@ def joint_pose(state: State, stance: Stance) -> dict[str, float]:
     legs = {0: stance_leg, 1: stance_leg} if sw < 0 else {st: stance_leg, sw: swing_leg}
     pose = {channel_name(kind, side): value for side, leg in legs.items() for kind, value in leg.items()}
     pose["torso"] = torso
+    if spatial:
+        pose.update(_spatial_pose(t, stance, st, sw))
+    return pose
+
+
+def _spatial_pose(t, stance: Stance, st: int, sw: int) -> dict[str, float]:
+    """The coronal and transverse channel angles [rad] of a key pose (see joint_pose)."""
+    value = lambda role, side: float(t.get(role, 0.0)) * role_sign(role, stance, side)  # noqa: E731
+    roll, heading = value("torso_roll", -1), float(t.get("heading", 0.0))
+    pose = {"torso_roll": roll, "heading": heading}
+    for side in (0, 1):
+        ankle_roll = value("stance_ankle_roll", side)
+        pose[channel_name("ankle_roll", side)] = ankle_roll
+        pose[channel_name("hip_roll", side)] = -(roll + ankle_roll)
+        pose[channel_name("hip_yaw", side)] = -heading
+    if sw >= 0:
+        pose[channel_name("ankle_roll", sw)] = value("swing_ankle_roll", sw)
+        pose[channel_name("hip_roll", sw)] = value("swing_hip_roll", sw) - roll
+        pose[channel_name("hip_yaw", sw)] = value("swing_hip_yaw", sw)
     return pose
 
 

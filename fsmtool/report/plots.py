@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fsmtool.body.channels import leg_names
 from fsmtool.report.colours import FALL, LEG, STANCE_COLOUR, state_colours, state_key
 from fsmtool.report.files import atomic
 
@@ -191,8 +192,9 @@ def contacts_figure(c: Canvas, ts: dict) -> object:
 
 
 def torques_figure(c: Canvas, ts: dict, channels, torque_low, torque_high, at_limit=None) -> object:
-    fig, axes = _figure(10, len(channels) - 1)
-    for i, (ax, name) in enumerate(zip(axes, channels[1:], strict=True)):
+    legs = leg_names(channels)
+    fig, axes = _figure(10, len(legs))
+    for i, (ax, name) in enumerate(zip(axes, legs, strict=True)):
         c.dress(ax, label_fall=i == 0)
         ax.plot(c.t, ts["torque"][c.keep, i], color="black", lw=1)
         for limit in (torque_low[i], torque_high[i]):

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fsmtool.body.channels import leg_names
 from fsmtool.report.files import atomic
 
 # What each array holds, for the file's own `readme` entry and docs/report.md.
@@ -22,7 +23,7 @@ def write_timeseries(path: Path, ts: dict, state_names: list[str], channels: tup
     arrays = {key: np.asarray(value) for key, value in ts.items()}
     arrays["state_names"] = np.array(state_names)
     arrays["channels"] = np.array(channels)
-    arrays["leg_joints"] = np.array(channels[1:])
+    arrays["leg_joints"] = np.array(leg_names(channels))
     arrays["readme"] = np.array(README)
     with atomic(path) as tmp, open(tmp, "wb") as handle:
         np.savez_compressed(handle, **arrays)
@@ -34,7 +35,7 @@ AXES = ("x", "y", "z")
 
 def csv_columns(channels: tuple[str, ...]) -> list[tuple[str, str, list[str]]]:
     """Each recorded array with its unit and the names of its columns."""
-    legs, feet = channels[1:], ("left", "right")
+    legs, feet = leg_names(channels), ("left", "right")
     return [("angle", "rad", [f"angle_{c}" for c in channels]),
             ("target", "rad", [f"target_{c}" for c in channels]),
             ("torque", "N m", [f"torque_{j}" for j in legs]),

@@ -19,33 +19,47 @@ def lean(pitch: float) -> str:
     return "forward" if pitch < 0 else "backward"
 
 
+def tilt(pitch: float, roll: float | None) -> str:
+    """Which way the trunk leans: forward or backward by its pitch, or on a 3D body left or right where its
+    roll (about +x, > 0 toward -y: the right) is the larger."""
+    if roll is None or abs(pitch) >= abs(roll):
+        return lean(pitch)
+    return "right" if roll > 0 else "left"
+
+
 def fall_details(cause: str, pitch: float, hip_height: float, bodies: list[str],
-                 hip_limit: float, pitch_limit: float) -> tuple[str, dict]:
-    """The one-line reason and the fields of a fall by ``cause`` ("body-contact", "hips-low", "torso-pitch").
+                 hip_limit: float, pitch_limit: float, roll: float | None = None) -> tuple[str, dict]:
+    """The one-line reason and the fields of a fall by ``cause`` ("body-contact", "hips-low", "torso-pitch",
+    "torso-roll": a 3D body's sideways fall).
 
     ``pitch`` [rad] and ``hip_height`` [m] (above the lower ankle) at the fall; ``bodies``: the bodies
     other than the feet on the ground then, in the model's order; ``hip_limit`` [m] and ``pitch_limit``
-    [rad]: the rules' thresholds (fsmtool.sim.metrics).
+    [rad]: the rules' thresholds (fsmtool.sim.metrics); ``roll`` [rad]: a 3D body's torso roll.
     """
-    way = lean(pitch)
+    way = tilt(pitch, roll)
+    angles = f"torso pitch {pitch:+.2f} rad" + ("" if roll is None else f", roll {roll:+.2f} rad")
     if cause == "body-contact":
         also = f" (with {', '.join(bodies[1:])})" if len(bodies) > 1 else ""
         summary = f"{bodies[0]} touched the ground first, falling {way}"
-        reason = f"{bodies[0]} touched the ground first{also}; torso pitch {pitch:+.2f} rad ({way})"
+        reason = f"{bodies[0]} touched the ground first{also}; {angles} ({way})"
     elif cause == "hips-low":
         summary = f"hips too low, torso leaning {way}"
-        reason = (f"hips too low: {hip_height:.2f} m above the lower ankle (< {hip_limit} m); torso pitch "
-                  f"{pitch:+.2f} rad ({way})")
+        reason = (f"hips too low: {hip_height:.2f} m above the lower ankle (< {hip_limit} m); {angles} "
+                  f"({way})")
+    elif cause == "torso-roll":
+        summary = f"torso rolled {way}"
+        reason = f"torso rolled {way}: {roll:+.2f} rad (|roll| > {pitch_limit} rad)"
     else:
         summary = f"torso pitched {way}"
         reason = f"torso pitched {way}: {pitch:+.2f} rad (|pitch| > {pitch_limit} rad)"
     return reason, {"cause": cause, "direction": way, "summary": summary,
                     "body": bodies[0] if bodies else None, "bodies_on_ground": bodies,
-                    "torso_pitch_rad": pitch, "hip_height_m": hip_height}
+                    "torso_pitch_rad": pitch, "hip_height_m": hip_height,
+                    **({} if roll is None else {"torso_roll_rad": roll})}
 
 
 def torque_limit_share(torque: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
-    """(6,) share of the (T, 6) recorded torques [N m] within AT_LIMIT_TOLERANCE of a limit, per joint."""
+    """(L,) share of the (T, L) recorded torques [N m] within AT_LIMIT_TOLERANCE of a limit, per joint."""
     torque = np.asarray(torque, float)
     if torque.shape[0] == 0:
         return np.zeros(torque.shape[1:])

@@ -3,7 +3,7 @@
 The observation row of a simulation holds its qpos, qvel and sensordata side by side, then a constant 1
 and the phase's blend fraction. For fixed phase parameters SIMBICON's law (control.simbicon_torques, with
 the balance offset of control.balance_offset) is linear in that row, so the step loop computes every
-simulation's six torques with one stacked matrix product instead of some thirty small numpy calls.
+simulation's leg torques with one stacked matrix product instead of some thirty small numpy calls.
 """
 
 from __future__ import annotations
@@ -113,28 +113,37 @@ class Layout:
 
 
 def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: Layout) -> np.ndarray:
-    """(n, P, 6, width) matrices K with controls = K[sim, phase] @ observation row, before limits."""
+    """(n, P, L, width) matrices K with controls = K[sim, phase] @ observation row, before limits; L is
+    the number of leg channels (6 planar, 12 in 3D)."""
     n, p = params.n_sim, program.n_phase
     m = n * p
+    channels = program.channel_set
+    n_tau = len(channels.legs)
     flat = lambda a: a.reshape(m, *a.shape[2:])  # noqa: E731  (sim, phase) -> one axis
     per_phase = lambda a: np.tile(a, (n,) + (1,) * (a.ndim - 1))  # noqa: E731
     hip_world = per_phase(program.hip_world)
     targets, stiffness, damping = control.linear_form(
         flat(params.kp), flat(params.kd), hip_world, per_phase(program.hip_stance),
-        per_phase(program.stance_share))
-    gains = np.zeros((m, 6, layout.width))
+        per_phase(program.stance_share), channels)
+    gains = np.zeros((m, n_tau, layout.width))
     # Angles in the convention are sign * (qpos - offset): the law reads the model's qpos through them.
     sign = biped.channel_sign
     gains[:, :, biped.channel_qpos] = -stiffness * sign
     gains[:, :, layout.qvel + biped.channel_dof] = -damping * sign
-    # The balance offset cd (com_x - stance ankle x) + cv com_vx moves the world-frame hip targets.
-    hip_gain = np.einsum("mjc,mc->mj", targets[:, :, 1:3], hip_world)
-    cd, cv = flat(params.cd)[:, None], flat(params.cv)[:, None]
+    # The balance offset cd (com - stance ankle) + cv com_v moves the world-frame hip targets, along x in
+    # the sagittal plane and along y in the coronal plane.
     stance_ankle = biped.ankle_pos[per_phase(program.stance_side)]
     sims = np.arange(m)
-    gains[:, :, layout.sensor + biped.com] += cd * hip_gain
-    gains[sims, :, layout.sensor + stance_ankle] -= cd * hip_gain
-    gains[:, :, layout.sensor + biped.com_vel] += cv * hip_gain
+    feedback = {0: (params.cd, params.cv), 1: (params.cd_lateral, params.cv_lateral)}
+    for plane in channels.planes:
+        if plane.balance_axis is None:
+            continue
+        axis = plane.balance_axis
+        hip_gain = np.einsum("mjc,mc->mj", targets[:, :, list(plane.hips)], hip_world)
+        cd, cv = (flat(f)[:, None] for f in feedback[axis])
+        gains[:, :, layout.sensor + biped.com + axis] += cd * hip_gain
+        gains[sims, :, layout.sensor + stance_ankle + axis] -= cd * hip_gain
+        gains[:, :, layout.sensor + biped.com_vel + axis] += cv * hip_gain
     start = flat(params.target)
     gains[:, :, layout.one] = np.einsum("mjc,mc->mj", targets, start)
     gains[:, :, layout.blend] = np.einsum("mjc,mc->mj", targets, flat(params.target_next) - start)
@@ -142,8 +151,8 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
         gains[:, :, layout.one] += stiffness @ (sign * biped.channel_offset)
     # Convention torques [N m] to the actuators' control values (gear, gain and axis sign).
     gains *= biped.ctrl_per_torque[None, :, None]
-    out = aligned_zeros((n, p, 6, layout.width))
-    out[...] = gains.reshape(n, p, 6, layout.width)
+    out = aligned_zeros((n, p, n_tau, layout.width))
+    out[...] = gains.reshape(n, p, n_tau, layout.width)
     return out
 
 

@@ -45,6 +45,10 @@ class SimResult:
     timeline: list[dict] = field(default_factory=list)
     segments: list[dict] = field(default_factory=list)
     fall: dict | None = None  # the fall explained (fall_details), None unless it fell
+    # a 3D body's (None on a planar one, and then not in metrics.json): the centre of mass's sideways
+    # travel (+y, left) and the trunk's heading at the end against its start
+    lateral_distance_m: float | None = None
+    heading_drift_deg: float | None = None
 
     @property
     def simulated_s(self) -> float:
@@ -54,10 +58,15 @@ class SimResult:
     def to_dict(self) -> dict:
         out = {}
         for key, value in self.__dict__.items():
+            if value is None and key in SPATIAL_ONLY:
+                continue
             out[key] = value
             if key == "duration_s":
                 out["simulated_s"] = self.simulated_s
         return out
+
+
+SPATIAL_ONLY = ("lateral_distance_m", "heading_drift_deg")
 
 
 def fall_hip_height(biped: Biped) -> float:
@@ -72,7 +81,8 @@ def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     ankle, so the linear screen tests the sum of both ankles' gaps, which a fall always brings below
     twice the limit. A non-finite qpos or qvel makes every product NaN, and NaN <= b is false.
     """
-    rules = np.zeros((layout.width, 3 + len(biped.nonfoot_contact)))
+    tilts = _tilt_channels(biped)
+    rules = np.zeros((layout.width, 1 + 2 * len(tilts) + len(biped.nonfoot_contact)))
     bounds = np.zeros(rules.shape[1])
     ankle_z = layout.sensor + biped.ankle_pos + 2
     rules[ankle_z, 0] = 1.0
@@ -80,13 +90,22 @@ def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     # the hips' lowest height over the pitch axis while the pitch rule holds (0 where they sit on it)
     lowest = biped.hip_height - biped.root_z0 + hip_lever_bound(biped, FALL_TORSO_PITCH)
     bounds[0] = 2.0 * (lowest - fall_hip_height(biped))
-    pitch, sign, offset = biped.channel_qpos[0], biped.channel_sign[0], biped.channel_offset[0]
-    rules[pitch, 1], rules[pitch, 2] = sign, -sign  # the convention's pitch is sign * (qpos - offset)
-    bounds[1] = FALL_TORSO_PITCH + sign * offset
-    bounds[2] = FALL_TORSO_PITCH - sign * offset
+    for t, ch in enumerate(tilts):  # |pitch| (and on a 3D body |roll|) <= FALL_TORSO_PITCH
+        tilt, sign, offset = biped.channel_qpos[ch], biped.channel_sign[ch], biped.channel_offset[ch]
+        # the convention's angle is sign * (qpos - offset)
+        rules[tilt, 1 + 2 * t], rules[tilt, 2 + 2 * t] = sign, -sign
+        bounds[1 + 2 * t] = FALL_TORSO_PITCH + sign * offset
+        bounds[2 + 2 * t] = FALL_TORSO_PITCH - sign * offset
+    first = 1 + 2 * len(tilts)
     for k, column in enumerate(biped.nonfoot_contact):
-        rules[layout.sensor + column, 3 + k] = 1.0
+        rules[layout.sensor + column, first + k] = 1.0
     return rules, bounds
+
+
+def _tilt_channels(biped: Biped) -> tuple[int, ...]:
+    """The trunk channels whose tilt is a fall: the pitch, and the roll of a 3D body."""
+    channels = biped.channel_set
+    return (0, channels.index("torso_roll")) if channels.spatial else (0,)
 
 
 class MetricsAccumulator:
@@ -103,7 +122,7 @@ class MetricsAccumulator:
         self.flight = np.zeros((n, n_seg), int)  # control steps with both feet off, per segment
         self.samples = np.zeros((n, n_seg), int)  # control steps per segment
         self.strikes = np.zeros(n, int)
-        self.abs_velocity = np.zeros((n, len(biped.channel_dof) - 1))  # [rad] integral of |qdot| / dt
+        self.abs_velocity = np.zeros((n, len(biped.channel_set.legs)))  # [rad] integral of |qdot| / dt
         self.stopped_at = np.full(n, -1)  # control step at which a simulation stopped; -1: running
         self.stopped_com = np.full(n, np.nan)  # [m] centre of mass x when it stopped
         self.stopped_velocity = np.zeros(n)  # abs_velocity summed over joints when it stopped
@@ -117,9 +136,16 @@ class MetricsAccumulator:
     def _com_x(self, obs: np.ndarray) -> np.ndarray:
         return obs[:, self.layout.sensor + self.biped.com]
 
+    def _heading(self, obs: np.ndarray) -> np.ndarray | None:
+        """(n,) [rad] the trunk's heading on a 3D body, else None."""
+        channels = self.biped.channel_set
+        return self.biped.angles(obs)[:, channels.index("heading")].copy() if channels.spatial else None
+
     def begin(self, obs: np.ndarray, feet: np.ndarray) -> None:
         """Start from the state in ``obs`` with contacts ``feet`` (n, 2)."""
         self.com_x0 = self._com_x(obs).copy()
+        self.com_y0 = obs[:, self.layout.sensor + self.biped.com + 1].copy()
+        self.heading0 = self._heading(obs)
         self.prev_feet = feet.copy()
         # step at which each foot last left the ground; a foot that starts in the air (a model whose feet
         # start above the floor) never left it in a step, so its first landing is no strike
@@ -193,7 +219,8 @@ class MetricsAccumulator:
 
     def track_effort(self, obs: np.ndarray) -> None:
         """Remember the observation rows the effort integral reads each step (``effort``)."""
-        self._leg_speed = live_columns(obs, np.sort(self.biped.channel_dof[1:]) + self.layout.qvel)
+        legs = list(self.biped.channel_set.legs)
+        self._leg_speed = live_columns(obs, np.sort(self.biped.channel_dof[legs]) + self.layout.qvel)
 
     def effort(self) -> None:
         """Add this control step's |joint velocity| to the effort integral.
@@ -235,6 +262,7 @@ class MetricsAccumulator:
             ankle_z = x[layout.sensor + biped.ankle_pos + 2]
             hip_height = biped.hip_z(x) - ankle_z.min()
             pitch = biped.torso_pitch(x)
+            roll = biped.torso_roll(x)
             nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
             if not np.isfinite(x[:layout.sensor]).all():
                 reason, info = "diverged: non-finite state", diverged_details()
@@ -245,11 +273,13 @@ class MetricsAccumulator:
                     cause = "hips-low"
                 elif abs(pitch) > FALL_TORSO_PITCH:
                     cause = "torso-pitch"
+                elif roll is not None and abs(roll) > FALL_TORSO_PITCH:
+                    cause = "torso-roll"
                 else:
                     continue
                 bodies = [name for name, on in zip(biped.nonfoot_names, nonfoot, strict=True) if on]
                 reason, info = fall_details(cause, pitch, float(hip_height), bodies, self.fall_hip,
-                                            FALL_TORSO_PITCH)
+                                            FALL_TORSO_PITCH, roll)
             self.fall_time[i], self.fall_reason[i], self.fall_info[i] = now, reason, info
             fell.append(i)
         return np.array(fell, np.intp)
@@ -278,6 +308,9 @@ class MetricsAccumulator:
         stopped = self.stopped_at >= 0
         com_x = np.where(stopped & ~np.isfinite(com_x), self.stopped_com, com_x)
         velocity = np.where(stopped, self.stopped_velocity, self.abs_velocity.sum(axis=1)) * self.dt
+        heading = self._heading(obs)
+        com_y = obs[:, self.layout.sensor + self.biped.com + 1]
+        lateral = com_y - self.com_y0 if heading is not None else None
         results = []
         for i in range(self.n):
             if not stopped[i]:
@@ -314,6 +347,9 @@ class MetricsAccumulator:
                 timeline=self.timeline[i],
                 segments=segments,
                 fall=at_fall(self.fall_info[i], elapsed, self.timeline[i]) if fell else None,
+                lateral_distance_m=None if lateral is None else float(lateral[i]),
+                heading_drift_deg=None if heading is None else
+                float(np.degrees(heading[i] - self.heading0[i])),
             ))
         return results
 

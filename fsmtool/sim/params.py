@@ -20,6 +20,8 @@ class BatchParams:
     kd: np.ndarray
     cd: np.ndarray
     cv: np.ndarray
+    cd_lateral: np.ndarray
+    cv_lateral: np.ndarray
     duration: np.ndarray
 
     @property

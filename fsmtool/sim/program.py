@@ -10,19 +10,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from fsmtool.body.channels import HIPS, N_CHANNEL, channel_labels
-from fsmtool.body.played import expand, legs_of, role_channels
+from fsmtool.body.channels import PLANAR, ChannelSet
+from fsmtool.body.played import channel_set, expand, legs_of, role_channels, role_sign, side_of_channel
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
 
 EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
 SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
 SWITCH_CODES = {SwitchRule.CYCLE_END: SWITCH_CYCLE_END, SwitchRule.IMMEDIATE: SWITCH_IMMEDIATE}
-# The roles a phase assigns, in the order their rows are filled: single support, then double support.
-ROLES_PLAYED = {False: ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle"),
-                True: ("stance_knee", "stance_ankle")}
 # Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
-PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "duration")
+PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "cd_lateral", "cv_lateral", "duration")
 
 
 @dataclass(frozen=True)
@@ -41,10 +38,10 @@ class Program:
     """Per-phase arrays (leading axis: phase) and per-segment arrays (leading axis: segment)."""
 
     phases: tuple[PhaseInfo, ...]
-    target: np.ndarray  # (P, 7) [rad] channel targets; world frame for the torso and swing hip
-    target_next: np.ndarray  # (P, 7) [rad] where a linear blend ends (= target under hold)
-    kp: np.ndarray  # (P, 7) [N m/rad]
-    kd: np.ndarray  # (P, 7) [N m s/rad]
+    target: np.ndarray  # (P, C) [rad] channel targets; world frame for the trunk and swing hip
+    target_next: np.ndarray  # (P, C) [rad] where a linear blend ends (= target under hold)
+    kp: np.ndarray  # (P, C) [N m/rad]
+    kd: np.ndarray  # (P, C) [N m s/rad]
     hip_world: np.ndarray  # (P, 2)
     hip_stance: np.ndarray  # (P, 2)
     stance_share: np.ndarray  # (P,)
@@ -52,6 +49,8 @@ class Program:
     swing_side: np.ndarray  # (P,) 0, 1, or -1 in double support
     cd: np.ndarray  # (P,) [rad/m]
     cv: np.ndarray  # (P,) [rad s/m]
+    cd_lateral: np.ndarray  # (P,) [rad/m] coronal foot placement (0 on a planar body)
+    cv_lateral: np.ndarray  # (P,) [rad s/m]
     duration: np.ndarray  # (P,) [s]
     exit: np.ndarray  # (P,) EXIT_CODES
     successor: np.ndarray  # (P,) phase index
@@ -63,27 +62,41 @@ class Program:
     seg_duration_ramp: np.ndarray  # (S, 2) [s] from, to; NaN where the segment has no ramp
     seg_gain_ramp: np.ndarray  # (S, 2) [-] from, to; 1, 1 without a ramp
     seg_labels: tuple[str, ...]
-    channels: tuple[str, ...] = channel_labels()  # the name of each column of target, kp, kd
+    channel_set: ChannelSet = PLANAR  # the body's channels: the columns of target, kp, kd
 
     @property
     def n_phase(self) -> int:
         return len(self.phases)
 
+    @property
+    def channels(self) -> tuple[str, ...]:
+        """The name of each column of target, kp, kd."""
+        return self.channel_set.names
 
-def _phase_rows(machine: Machine, state: State, stance: Stance):
+
+def _played_roles(machine: Machine, stance: Stance) -> tuple[str, ...]:
+    """The roles a phase servoes: every role but the swing ones in double support."""
+    return tuple(r for r in machine.roles if stance is not Stance.BOTH or not r.startswith("swing_"))
+
+
+def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet):
     """Target, gain and rule rows of one state played with a given stance."""
-    target = np.zeros(N_CHANNEL)
-    kp = np.zeros(N_CHANNEL)
-    kd = np.zeros(N_CHANNEL)
-    defined = np.zeros(N_CHANNEL, bool)
+    n = len(channels.names)
+    target = np.zeros(n)
+    kp = np.zeros(n)
+    kd = np.zeros(n)
+    defined = np.zeros(n, bool)
     hip_world = np.zeros(2)
     hip_stance = np.zeros(2)
-    for role in ("torso", *ROLES_PLAYED[stance is Stance.BOTH]):
+    for role in _played_roles(machine, stance):
         gains = machine.gains_for(state, role)
-        for ch in role_channels(role, stance):
-            target[ch] = state.targets.get(role, 0.0)
+        for ch in role_channels(role, stance, channels):
+            target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))
             kp[ch], kd[ch] = gains.kp, gains.kd
             defined[ch] = True
+    if channels.spatial:  # the swing thigh's yaw is written relative to the heading
+        heading, yaw = channels.index("heading"), channels.planes[2].hips
+        target[list(yaw)] += np.where(defined[list(yaw)], target[heading], 0.0)
     st, sw = legs_of(stance)
     if sw < 0:  # double support: both hips share the torso torque
         hip_stance[:] = 1.0
@@ -108,10 +121,11 @@ def compile_program(spec: Machine | Composite) -> Program:
     segments = list(spec.segments) if isinstance(spec, Composite) else [Segment(spec, path="")]
     rows: dict[str, list] = {k: [] for k in (
         "target", "kp", "kd", "defined", "hip_world", "hip_stance", "stance_share", "stance_side",
-        "swing_side", "cd", "cv", "duration", "exit", "successor", "cycle_end", "segment",
-        "linear")}
+        "swing_side", "cd", "cv", "cd_lateral", "cv_lateral", "duration", "exit", "successor", "cycle_end",
+        "segment", "linear")}
     infos: list[PhaseInfo] = []
     seg_first = []
+    channels = channel_set(segments[0].machine.model)  # one body per run (fsmtool.body.body_of)
     for s, seg in enumerate(segments):
         machine = _played_machine(seg)
         phases, successors, initial = expand(machine)
@@ -120,12 +134,13 @@ def compile_program(spec: Machine | Composite) -> Program:
         for (i, mirrored), succ in zip(phases, successors, strict=True):
             state = machine.states[i]
             stance = state.stance.mirrored() if mirrored else state.stance
-            tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance)
+            tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
             balance = machine.balance_for(state)
             for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
                                ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
                                ("stance_side", st), ("swing_side", sw), ("cd", balance.cd),
-                               ("cv", balance.cv), ("duration", state.duration),
+                               ("cv", balance.cv), ("cd_lateral", balance.cd_lateral),
+                               ("cv_lateral", balance.cv_lateral), ("duration", state.duration),
                                ("exit", EXIT_CODES[state.exit]), ("successor", offset + succ),
                                ("cycle_end", succ == initial), ("segment", s),
                                ("linear", machine.interpolation is Interpolation.LINEAR)):
@@ -137,7 +152,8 @@ def compile_program(spec: Machine | Composite) -> Program:
     # A linear blend heads, channel by channel, for the successor's target where the successor
     # targets that channel in the same frame; elsewhere the key pose is held.
     same = arrays["defined"] & arrays["defined"][succ]
-    same[:, HIPS] &= arrays["hip_world"] == arrays["hip_world"][succ]
+    for plane in channels.planes:
+        same[:, list(plane.hips)] &= arrays["hip_world"] == arrays["hip_world"][succ]
     blend = same & arrays["linear"][:, None]
     target_next = np.where(blend, target[succ], target)
     return Program(
@@ -153,6 +169,8 @@ def compile_program(spec: Machine | Composite) -> Program:
         swing_side=arrays["swing_side"].astype(int),
         cd=arrays["cd"].astype(float),
         cv=arrays["cv"].astype(float),
+        cd_lateral=arrays["cd_lateral"].astype(float),
+        cv_lateral=arrays["cv_lateral"].astype(float),
         duration=arrays["duration"].astype(float),
         exit=arrays["exit"].astype(int),
         successor=succ.astype(int),
@@ -164,6 +182,7 @@ def compile_program(spec: Machine | Composite) -> Program:
         seg_duration_ramp=np.array([_pair(seg.durations, np.nan) for seg in segments], float),
         seg_gain_ramp=np.array([_pair(seg.gain_scale, 1.0) for seg in segments], float),
         seg_labels=tuple(seg.machine.name for seg in segments),
+        channel_set=channels,
     )
 
 

@@ -87,7 +87,8 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     The quiet steps run in C (fsmtool/native) when the extension is built and nothing is observed; the
     numpy loop below is the same law step by step, and the reference the native step is tested against.
     """
-    if observe is None:
+    # the native step is compiled for a planar body's six leg torques (N_TAU in step.c)
+    if observe is None and not program.channel_set.spatial:
         from fsmtool.native import driver
 
         result = driver.run(program, params, biped, options, world)
@@ -159,14 +160,15 @@ def _numpy_run(run: Setup, observe=None) -> BatchResult:
     obs_column = obs[:, :, None]
     blend = obs[:, layout.blend] if has_blends(params) else None
     ramps = fsm.has_ramps(program)
-    # One product per step gives the torques (rows :6) and the metrics' screens (rows 6:), which stay
+    # One product per step gives the torques (rows :nt) and the metrics' screens (rows nt:), which stay
     # below their bounds while no simulation may have fallen and no foot changed contact.
-    gains = aligned_zeros((n, 6 + metrics.n_screens, layout.width))
-    gains[:, :6] = every_gain[np.arange(n), clocks.phase]
+    nt = every_gain.shape[2]  # leg channels: 6 planar, 12 in 3D
+    gains = aligned_zeros((n, nt + metrics.n_screens, layout.width))
+    gains[:, :nt] = every_gain[np.arange(n), clocks.phase]
     bounds = np.zeros((n, metrics.n_screens))
-    metrics.attach_screens(gains[:, 6:], bounds)
+    metrics.attach_screens(gains[:, nt:], bounds)
     product = aligned_zeros((n, gains.shape[1], 1))
-    tau, screens = product[:, :6, 0], product[:, 6:, 0]
+    tau, screens = product[:, :nt, 0], product[:, nt:, 0]
     quiet = np.zeros(bounds.shape, bool)
     wake = float(clocks.wake.min())  # [s] no exit or switch is due before
     write_ctrl = column_writer(run.ctrl, biped.leg_ctrl)
@@ -205,7 +207,7 @@ def _numpy_run(run: Setup, observe=None) -> BatchResult:
             touched = fsm.touch_downs(clocks, landed, step) if moved else None
             changed = fsm.advance(program, clocks, durations, step, now, touched, active)
             if len(changed):
-                gains[changed, :6] = every_gain[changed, clocks.phase[changed]]
+                gains[changed, :nt] = every_gain[changed, clocks.phase[changed]]
                 metrics.transitions(step, now, changed, clocks.phase, obs)
                 if ramps:  # a simulation that switched segment starts its new segment's ramps at 0
                     progress = fsm.segment_progress(program, clocks, now)
@@ -293,7 +295,7 @@ class Recording:
         self.run = run
         shape = (run.n_control, run.n)
         self.obs = np.zeros((*shape, run.layout.width))
-        self.tau = np.zeros((*shape, 6))
+        self.tau = np.zeros((*shape, run.every_gain.shape[2]))
         self.phase = np.zeros(shape, np.int64)
         self.blend = np.zeros(shape)
 
@@ -326,15 +328,21 @@ def timeseries(run: Setup, done: int, stopped_at: np.ndarray, obs: np.ndarray, p
     hip_world = program.hip_world[phase_flat]
     # angles in the frame of their targets: the swing hip as a world-frame thigh angle
     angle = biped.angles(x)
-    angle[:, 1:3] += hip_world * angle[:, :1]
     start_pose = params.target[rows, phase_flat]
     target = start_pose + flat(blend)[:, None] * (params.target_next[rows, phase_flat] - start_pose)
-    stance_x = biped.ankle_x(sensors)[np.arange(len(rows)), program.stance_side[phase_flat]]
-    offset = control.balance_offset(params.cd[rows, phase_flat], params.cv[rows, phase_flat],
-                                    com[:, 0], stance_x, com_vel[:, 0])
-    target[:, 1:3] += hip_world * offset[:, None]
-    # a stance hip has no target of its own (it takes the torso's torque): NaN, not a fake 0
-    target[:, 1:3][program.hip_stance[phase_flat] > 0] = np.nan
+    stance = np.arange(len(rows)), program.stance_side[phase_flat]
+    feedback = {0: (params.cd, params.cv), 1: (params.cd_lateral, params.cv_lateral)}
+    for plane in program.channel_set.planes:
+        hips = list(plane.hips)
+        angle[:, hips] += hip_world * angle[:, plane.trunk:plane.trunk + 1]
+        if plane.balance_axis is not None:
+            axis = plane.balance_axis
+            cd, cv = (f[rows, phase_flat] for f in feedback[axis])
+            ankle = sensors[:, biped.ankle_pos + axis][stance]
+            offset = control.balance_offset(cd, cv, com[:, axis], ankle, com_vel[:, axis])
+            target[:, hips] += hip_world * offset[:, None]
+        # a stance hip has no target of its own (it takes the trunk's torque): NaN, not a fake 0
+        target[:, hips] = np.where(program.hip_stance[phase_flat] > 0, np.nan, target[:, hips])
     contact = sensors[:, biped.foot_contact] > 0
     shaped = lambda a: a.reshape(steps, n, *a.shape[1:])  # noqa: E731
     return {"time": np.arange(steps) * run.dt, "phase": phase.astype(np.intp), "angle": shaped(angle),

@@ -80,7 +80,7 @@ def simulate(spec: Machine | Composite, *, duration: float | None = None, contro
     timeseries = {k: v[:, 0] if k != "time" else v for k, v in batch.timeseries.items()} if record else {}
     if record:
         metrics["torque_at_limit"] = torque_limits(timeseries["torque"], biped.torque_low, biped.torque_high,
-                                                   program.channels[1:])
+                                                   program.channel_set.leg_names)
     if result.fell and world is not None and getattr(world, "frames", None):
         world.play_after_fall()  # the video's second after the fall; the metrics end at the fall
     return SimulationRun(_plain(metrics), program, biped, timeseries, world)

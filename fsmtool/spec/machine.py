@@ -7,16 +7,40 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from fsmtool.spec.model import ModelRef, Physics
+from fsmtool.spec.model import ModelRef, Physics, is_spatial
 from fsmtool.spec.source import SourceMap
 
 # What a state's key pose can target. The stance hip has no target of its own: SIMBICON gives it the
-# torque that keeps the torso on target (tau_stance_hip = -tau_torso - tau_swing_hip).
+# torque that keeps the torso on target (tau_stance_hip = -tau_torso - tau_swing_hip), in every plane.
 ROLES = ("torso", "swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
+# What a 3D body adds: the torso's lateral lean and heading, the coronal hinges and the swing hip's
+# rotation (docs/conventions.md gives their signs).
+SPATIAL_ONLY_ROLES = ("torso_roll", "heading", "swing_hip_roll", "swing_hip_yaw", "swing_ankle_roll",
+                      "stance_ankle_roll")
+SPATIAL_ROLES = ROLES + SPATIAL_ONLY_ROLES
+ALL_ROLES = SPATIAL_ROLES
+TRUNK_ROLES = ("torso", "torso_roll", "heading")  # world-frame angles of the trunk: no leg, no stance
 
 # Gains are given per joint kind; a role name overrides its kind for that role only.
 JOINT_KINDS = ("torso", "hip", "knee", "ankle")
-GAIN_KEYS = JOINT_KINDS + ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
+SPATIAL_ONLY_KINDS = ("torso_roll", "heading", "hip_roll", "hip_yaw", "ankle_roll")
+ROLE_GAIN_KEYS = ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
+SPATIAL_ROLE_GAIN_KEYS = ("swing_hip_roll", "swing_hip_yaw", "swing_ankle_roll", "stance_ankle_roll")
+GAIN_KEYS = JOINT_KINDS + ROLE_GAIN_KEYS
+ALL_GAIN_KEYS = GAIN_KEYS + SPATIAL_ONLY_KINDS + SPATIAL_ROLE_GAIN_KEYS
+
+
+def role_kind(role: str) -> str:
+    """The joint kind a role drives: 'swing_hip_roll' -> 'hip_roll'; trunk roles are their own kind."""
+    for leg in ("swing_", "stance_"):
+        if role.startswith(leg):
+            return role[len(leg):]
+    return role
+
+
+def roles_for(model: ModelRef) -> tuple[str, ...]:
+    """The roles a machine on ``model`` targets: the planar six, or those and the 3D ones."""
+    return SPATIAL_ROLES if is_spatial(model) else ROLES
 
 
 class Exit(enum.Enum):
@@ -59,6 +83,9 @@ class Balance:
 
     cd: float = 0.0  # [rad/m] per metre of stance ankle -> centre of mass distance
     cv: float = 0.0  # [rad s/m] per m/s of centre-of-mass velocity
+    # the coronal plane of a 3D body: on the swing hip's roll target, d and v along +y (left)
+    cd_lateral: float = 0.0  # [rad/m]
+    cv_lateral: float = 0.0  # [rad s/m]
 
 
 def _frozen(mapping: Mapping | None) -> Mapping:
@@ -90,7 +117,7 @@ class Machine:
     name: str
     states: tuple[State, ...]
     gains: Mapping[str, Gains]
-    model: ModelRef = "biped2d"  # a bundled name, or a ModelBinding of any planar MJCF biped
+    model: ModelRef = "biped2d"  # a bundled name, or a ModelBinding of an MJCF biped
     physics: Physics = Physics()  # overrides of the model's timestep and integrator
     description: str = ""
     version: int = 1
@@ -130,12 +157,16 @@ class Machine:
 
     def gains_for(self, state: State, role: str) -> Gains:
         """The gains that apply to ``role`` in ``state``: role override, then kind, state before machine."""
-        kind = role.split("_", 1)[-1]
+        kind = role_kind(role)
         for table in (state.gains, self.gains):
             for key in (role, kind):
                 if key in table:
                     return table[key]
         raise KeyError(f"no gains for role {role!r} in state {state.name!r}")
+
+    @property
+    def roles(self) -> tuple[str, ...]:
+        return roles_for(self.model)
 
     def balance_for(self, state: State) -> Balance:
         return state.balance if state.balance is not None else self.balance

@@ -7,6 +7,9 @@ from dataclasses import dataclass
 SIDE_NAMES = ("left", "right")  # the format's leg names, in channel order (left first)
 LEG_PARTS = ("hip", "knee", "ankle")
 ROOT_PARTS = ("forward", "up", "pitch")  # forward slide, vertical slide, pitch hinge
+SPATIAL_ROOT_PARTS = ("lateral", "yaw", "roll")  # what a 3D root adds: +y slide, yaw and roll hinges
+SPATIAL_LEG_PARTS = ("hip_roll", "ankle_roll", "hip_yaw")  # what a 3D leg adds
+BUNDLED_SPATIAL = frozenset({"biped3d"})  # the bundled models that are 3D (the others are planar)
 INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
 
 
@@ -27,9 +30,19 @@ class LegRef:
     knee: JointRef
     ankle: JointRef
     foot: str | None = None
+    # a 3D leg's coronal and transverse hinges (None on a planar leg), in SPATIAL_LEG_PARTS order
+    hip_roll: JointRef | None = None
+    ankle_roll: JointRef | None = None
+    hip_yaw: JointRef | None = None
 
     def joints(self) -> tuple[JointRef, JointRef, JointRef]:
         return (self.hip, self.knee, self.ankle)
+
+    def spatial_joints(self) -> tuple[JointRef, ...]:
+        """The 3D hinges, or () for a planar leg."""
+        if self.hip_roll is None:
+            return ()
+        return (self.hip_roll, self.ankle_roll, self.hip_yaw)
 
 
 @dataclass(frozen=True)
@@ -46,6 +59,12 @@ class ModelBinding:
     package: str | None = None
     base: str = "."  # folder the mjcf path is relative to (no package)
     name: str | None = None  # a label for reports; default: the MJCF file's stem
+    # a 3D root's lateral slide, yaw and roll hinges (SPATIAL_ROOT_PARTS); None: a planar biped
+    spatial_root: tuple[JointRef, JointRef, JointRef] | None = None
+
+    @property
+    def spatial(self) -> bool:
+        return self.spatial_root is not None
 
     @property
     def label(self) -> str:
@@ -64,6 +83,11 @@ class Physics:
 
 
 ModelRef = str | ModelBinding  # a bundled model's name, or a binding
+
+
+def is_spatial(model: ModelRef) -> bool:
+    """True for a 3D body (a bundled 3D model, or a binding with a 3D root), False for a planar one."""
+    return model in BUNDLED_SPATIAL if isinstance(model, str) else model.spatial
 
 
 def model_label(model: ModelRef) -> str:

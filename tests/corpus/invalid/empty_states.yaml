@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../../../schemas/machine.schema.json
 version: 2
 name: empty
-model: biped3d
+model: biped9d
 states: []

@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../../../schemas/machine.schema.json
 version: 1
 name: unknown-model
-model: biped3d
+model: biped9d
 gains:
   torso: {kp: 300, kd: 30}
   hip: {kp: 300, kd: 30}
