@@ -204,8 +204,8 @@ def test_models_helpers():
     limits = channel_limits("biped2d", Physics())
     assert limits["knee_l"] == ("knee_l", -2.6, 0.0) and limits["hip_r"] == ("hip_r", -1.2, 2.2)
     assert "root_x" not in limits
-    with pytest.raises(ModelError, match="available: biped2d"):
-        bundled_path("biped3d")
+    with pytest.raises(ModelError, match="available: biped2d, biped3d"):
+        bundled_path("biped4d")
 
 
 def test_format_reference_documents_every_key():
