@@ -26,9 +26,12 @@ def runs():
     for name in MACHINES:
         yield name, load_file(ROOT / "machines" / f"{name}.yaml"), None, None
     for path in sorted((ROOT / "machines" / "scenarios").glob("*.yaml")):
+        scenario = load_file(path)
+        if any(push.lateral for push in scenario.pushes):
+            continue  # sideways pushes are for 3D models; these machines are planar and refuse them
         machine = SCENARIOS.get(path.stem, "walk")
         spec = load_file(ROOT / "machines" / f"{machine}.yaml")
-        yield f"{machine}+{path.stem}", spec, load_file(path), None
+        yield f"{machine}+{path.stem}", spec, scenario, None
 
 
 def measure() -> dict:
