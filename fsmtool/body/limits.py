@@ -11,11 +11,11 @@ import xml.etree.ElementTree as ET
 from functools import cache
 from pathlib import Path
 
-from fsmtool.body.channels import LEG_CHANNELS
+from fsmtool.body.channels import PLANAR, SPATIAL
 from fsmtool.body.locate import bundled_path
 from fsmtool.errors import ModelError
 from fsmtool.findings import quote
-from fsmtool.spec.model import ModelRef, Physics
+from fsmtool.spec.model import ModelRef, Physics, is_spatial
 
 
 @cache
@@ -48,14 +48,16 @@ def channel_limits(model: ModelRef, physics: Physics) -> dict[str, tuple[str, fl
 
     Bundled models name their joints like the channels and follow the convention (sign +1, offset 0).
     """
+    channels = SPATIAL if is_spatial(model) else PLANAR
     if isinstance(model, str):
         raw = xml_joint_limits(bundled_path(model))
-        return {ch: (ch, *raw[ch]) for ch in LEG_CHANNELS if ch in raw}
+        return {ch: (ch, *raw[ch]) for ch in channels.leg_names if ch in raw}
     from fsmtool.body.bind import load_body
 
     biped = load_body(model, physics).biped
     m, out = biped.model, {}
-    for k, ch in enumerate(LEG_CHANNELS, start=1):
+    for k in channels.legs:
+        ch = channels.names[k]
         joint = int(m.dof_jntid[biped.channel_dof[k]])
         if not m.jnt_limited[joint]:
             continue

@@ -5,11 +5,9 @@ from __future__ import annotations
 import difflib
 import math
 
+from fsmtool.check.dimensions import TORSO_RANGE, check_dimensions, spatial_gains_missing
 from fsmtool.findings import Finding, error, locate, warning
-from fsmtool.spec.machine import ROLES, Exit, Machine, Stance
-
-# The torso target is a world-frame pitch with no joint of its own; beyond this the biped is falling.
-TORSO_RANGE = (-1.0, 1.0)  # [rad]
+from fsmtool.spec.machine import SPATIAL_ONLY_ROLES, Exit, Machine, Stance, played_roles, role_kind
 
 # Plausibility (warnings): values the schema takes that look like another unit.
 # A timed state longer than this looks like milliseconds: the shipped states last 0.18-1 s and a held
@@ -34,6 +32,7 @@ def check_machine(machine: Machine, units: str = "radians") -> list[Finding]:
     findings += _check_gains(machine)
     findings += _check_stances(machine)
     findings += _check_limits(machine)
+    findings += check_dimensions(machine)
     findings += check_units(machine, units)
     return findings
 
@@ -178,8 +177,11 @@ def _check_gains(machine: Machine) -> list[Finding]:
                                      "and >= 0", "semantics.gains", _at(machine, f"{pointer}/{key}/{term}")))
     lacking: dict[str, list[int]] = {}
     users: dict[str, int] = {}
+    skip = SPATIAL_ONLY_ROLES if spatial_gains_missing(machine) else ()  # said once, by check_dimensions
     for i, state in enumerate(machine.states):
-        for role in _driven_roles(state.stance):
+        for role in _driven_roles(machine, state.stance):
+            if role in skip:
+                continue
             users[role] = users.get(role, 0) + 1
             try:
                 machine.gains_for(state, role)
@@ -188,7 +190,7 @@ def _check_gains(machine: Machine) -> list[Finding]:
     everywhere: dict[str, list[str]] = {}  # kind -> roles lacking gains in every state that drives them
     for role, states in lacking.items():
         if len(states) == users[role]:
-            everywhere.setdefault(role.split("_", 1)[-1], []).append(role)
+            everywhere.setdefault(role_kind(role), []).append(role)
             continue
         keys = _gain_keys_hint(role)
         for i in states:
@@ -203,15 +205,13 @@ def _check_gains(machine: Machine) -> list[Finding]:
 
 
 def _gain_keys_hint(role: str) -> str:
-    kind = role.split("_", 1)[-1]
+    kind = role_kind(role)
     return f"'{kind}'" if kind == role else f"'{kind}' or '{role}'"
 
 
-def _driven_roles(stance: Stance) -> tuple[str, ...]:
+def _driven_roles(machine: Machine, stance: Stance) -> tuple[str, ...]:
     """Roles whose joints are servoed (the stance hip is not: it takes the torso torque)."""
-    if stance is Stance.BOTH:
-        return ("torso", "stance_knee", "stance_ankle")
-    return ROLES
+    return played_roles(machine.roles, stance)
 
 
 def _check_stances(machine: Machine) -> list[Finding]:
@@ -234,7 +234,7 @@ def _check_stances(machine: Machine) -> list[Finding]:
 
 
 def _joint_of(role: str, stance_side: str, swing_side: str) -> str:
-    leg, kind = role.split("_", 1)
+    leg, kind = role.split("_", 1)[0], role_kind(role)
     return f"{kind}_{stance_side if leg == 'stance' else swing_side}"
 
 
@@ -255,6 +255,8 @@ def _check_limits(machine: Machine) -> list[Finding]:
             [_SIDE[state.stance]]
         for role, value in state.targets.items():
             pointer = f"/states/{i}/targets/{role}"
+            if role in SPATIAL_ONLY_ROLES:
+                continue  # a 3D body's roles: fsmtool.check.dimensions
             if role == "torso":
                 lo, hi = TORSO_RANGE
                 if not lo <= value <= hi:

@@ -12,17 +12,30 @@ from fsmtool.load.model import build_model_ref, build_physics, dump_lines
 from fsmtool.load.schema import sort_findings, subject, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.spec.limits import MAX_ANGLE, MAX_ANGLE_DEG, MAX_BALANCE, MAX_BALANCE_DEG, finite_within
-from fsmtool.spec.machine import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Machine, Stance, State
+from fsmtool.spec.machine import (
+    ALL_GAIN_KEYS,
+    ALL_ROLES,
+    ROLES,
+    Balance,
+    Exit,
+    Gains,
+    Interpolation,
+    Machine,
+    Stance,
+    State,
+    played_roles,
+    roles_for,
+)
+from fsmtool.spec.model import is_spatial
 from fsmtool.spec.source import SourceMap
 
 SCHEMA = "machine"
-SWING_ROLES = tuple(r for r in ROLES if r.startswith("swing_"))
-DOUBLE_SUPPORT_ROLES = tuple(r for r in ROLES if r not in SWING_ROLES)
+BALANCE_KEYS = ("cd", "cv", "cd_lateral", "cv_lateral")  # the last two: a 3D body's coronal plane
 
 
-def roles_of(stance: Stance) -> tuple[str, ...]:
+def roles_of(stance: Stance, roles: tuple[str, ...] = ROLES) -> tuple[str, ...]:
     """The roles a state with ``stance`` targets: no swing roles in double support."""
-    return DOUBLE_SUPPORT_ROLES if stance is Stance.BOTH else ROLES
+    return played_roles(roles, stance)
 
 
 def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Finding]]:
@@ -48,8 +61,8 @@ def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Fi
 
 
 # Numbers whose schema bound is in degrees (the larger unit): (key, leaves, bound in radians, in degrees).
-_ANGULAR = (("targets", ROLES, MAX_ANGLE, MAX_ANGLE_DEG, "rad", "a full turn"),
-            ("balance", ("cd", "cv"), MAX_BALANCE, MAX_BALANCE_DEG, "rad per m or m/s", "the feedback bound"))
+_ANGULAR = (("targets", ALL_ROLES, MAX_ANGLE, MAX_ANGLE_DEG, "rad", "a full turn"),
+            ("balance", BALANCE_KEYS, MAX_BALANCE, MAX_BALANCE_DEG, "rad per m or m/s", "the feedback bound"))
 
 
 def _radian_bounds(data, source: SourceMap) -> list[Finding]:
@@ -76,7 +89,7 @@ def _radian_bounds(data, source: SourceMap) -> list[Finding]:
 
 
 # Number leaves a schema error may be about without stopping the semantic checks, and their placeholders.
-_PLACEHOLDERS = {"duration": 1.0, "kp": 0.0, "kd": 0.0, "cd": 0.0, "cv": 0.0}
+_PLACEHOLDERS = {"duration": 1.0, "kp": 0.0, "kd": 0.0, **{key: 0.0 for key in BALANCE_KEYS}}
 
 
 def _repair(data, findings: list[Finding]):
@@ -130,12 +143,13 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
     """A Machine from schema-valid data; angles converted to radians."""
     scale = math.pi / 180.0 if data.get("units", "radians") == "degrees" else 1.0
     balance = _balance(data.get("balance") or {}, Balance(), scale)
-    states = tuple(_state(s, balance, scale) for s in data["states"])
+    model = build_model_ref(data.get("model"), source, scale)
+    states = tuple(_state(s, balance, scale, roles_for(model)) for s in data["states"])
     return Machine(
         name=data["name"],
         states=states,
         gains=_gains(data.get("gains")),
-        model=build_model_ref(data.get("model"), source, scale),
+        model=model,
         physics=build_physics(data.get("physics")),
         description=data.get("description", ""),
         version=data["version"],
@@ -148,12 +162,12 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
     )
 
 
-def _state(raw: dict, balance: Balance, scale: float) -> State:
+def _state(raw: dict, balance: Balance, scale: float, model_roles: tuple[str, ...]) -> State:
     stance = Stance(raw.get("stance", "left"))
     given = raw.get("targets") or {}
-    # Every applicable role is spelt out (missing ones are 0); swing roles given in double support are kept
-    # so that the semantic check can point at them.
-    roles = [r for r in ROLES if r in roles_of(stance) or r in given]
+    # Every applicable role is spelt out (missing ones are 0); swing roles given in double support, and 3D
+    # roles given for a planar body, are kept so that the semantic checks can point at them.
+    roles = [r for r in ALL_ROLES if r in roles_of(stance, model_roles) or r in given]
     return State(
         name=raw["name"],
         duration=float(raw.get("duration", math.inf)),  # only an exit `never` may omit it
@@ -168,15 +182,14 @@ def _state(raw: dict, balance: Balance, scale: float) -> State:
 
 def _gains(raw: dict | None) -> dict[str, Gains]:
     # only the schema's keys: an unknown key (a finding already) is ignored by the build, whatever it holds
-    return {key: Gains(float(g["kp"]), float(g["kd"])) for key, g in (raw or {}).items() if key in GAIN_KEYS}
+    return {key: Gains(float(g["kp"]), float(g["kd"])) for key, g in (raw or {}).items()
+            if key in ALL_GAIN_KEYS}
 
 
 def _balance(raw: dict, inherited: Balance, scale: float) -> Balance:
     """A balance block; a missing key inherits ``inherited`` (already in radians)."""
-    return Balance(
-        cd=raw["cd"] * scale if "cd" in raw else inherited.cd,
-        cv=raw["cv"] * scale if "cv" in raw else inherited.cv,
-    )
+    return Balance(**{key: raw[key] * scale if key in raw else getattr(inherited, key)
+                      for key in BALANCE_KEYS})
 
 
 # -- writing --------------------------------------------------------------------------------------------
@@ -201,8 +214,14 @@ def _flow(mapping) -> str:
 
 
 def _gain_lines(gains, indent: str) -> list[str]:
-    ordered = [k for k in GAIN_KEYS if k in gains] + [k for k in gains if k not in GAIN_KEYS]
+    ordered = [k for k in ALL_GAIN_KEYS if k in gains] + [k for k in gains if k not in ALL_GAIN_KEYS]
     return [f"{indent}{k}: {_flow({'kp': gains[k].kp, 'kd': gains[k].kd})}" for k in ordered]
+
+
+def _balance_fields(balance: Balance, spatial: bool) -> dict[str, float]:
+    """A balance block's keys as written: the coronal ones only for a 3D body (or where they are set)."""
+    keys = BALANCE_KEYS if spatial or balance.cd_lateral or balance.cv_lateral else BALANCE_KEYS[:2]
+    return {key: getattr(balance, key) for key in keys}
 
 
 def dump_machine(machine: Machine, folder: str | None = None) -> str:
@@ -217,7 +236,7 @@ def dump_machine(machine: Machine, folder: str | None = None) -> str:
         "units: radians",
         "symmetric: " + _scalar(machine.symmetric),
         "interpolation: " + machine.interpolation.value,
-        "balance: " + _flow({"cd": machine.balance.cd, "cv": machine.balance.cv}),
+        "balance: " + _flow(_balance_fields(machine.balance, is_spatial(machine.model))),
     ]
     if machine.initial is not None:
         lines.append("initial: " + _scalar(machine.initial))
@@ -238,5 +257,5 @@ def dump_machine(machine: Machine, folder: str | None = None) -> str:
         if state.gains:
             lines += ["    gains:"] + _gain_lines(state.gains, "      ")
         if state.balance is not None:
-            lines.append("    balance: " + _flow({"cd": state.balance.cd, "cv": state.balance.cv}))
+            lines.append("    balance: " + _flow(_balance_fields(state.balance, is_spatial(machine.model))))
     return "\n".join(lines) + "\n"

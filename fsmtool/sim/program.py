@@ -13,7 +13,7 @@ import numpy as np
 from fsmtool.body.channels import PLANAR, ChannelSet
 from fsmtool.body.played import channel_set, expand, legs_of, role_channels, role_sign, side_of_channel
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
-from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles
 
 EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
 SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
@@ -74,11 +74,6 @@ class Program:
         return self.channel_set.names
 
 
-def _played_roles(machine: Machine, stance: Stance) -> tuple[str, ...]:
-    """The roles a phase servoes: every role but the swing ones in double support."""
-    return tuple(r for r in machine.roles if stance is not Stance.BOTH or not r.startswith("swing_"))
-
-
 def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet):
     """Target, gain and rule rows of one state played with a given stance."""
     n = len(channels.names)
@@ -88,7 +83,7 @@ def _phase_rows(machine: Machine, state: State, stance: Stance, channels: Channe
     defined = np.zeros(n, bool)
     hip_world = np.zeros(2)
     hip_stance = np.zeros(2)
-    for role in _played_roles(machine, stance):
+    for role in played_roles(machine.roles, stance):
         gains = machine.gains_for(state, role)
         for ch in role_channels(role, stance, channels):
             target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))

@@ -38,6 +38,11 @@ def role_kind(role: str) -> str:
     return role
 
 
+def played_roles(roles: tuple[str, ...], stance: Stance) -> tuple[str, ...]:
+    """The roles a state with ``stance`` targets among ``roles``: no swing roles in double support."""
+    return tuple(r for r in roles if stance is not Stance.BOTH or not r.startswith("swing_"))
+
+
 def roles_for(model: ModelRef) -> tuple[str, ...]:
     """The roles a machine on ``model`` targets: the planar six, or those and the 3D ones."""
     return SPATIAL_ROLES if is_spatial(model) else ROLES

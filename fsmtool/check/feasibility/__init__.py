@@ -9,6 +9,7 @@ from collections.abc import Iterable
 
 from fsmtool.findings import Finding, Severity, locate
 from fsmtool.spec.machine import Machine
+from fsmtool.spec.model import is_spatial
 
 __all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_switch", "check_switch_poses"]
 
@@ -27,6 +28,10 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
     limits, findings = limits_for(machine)
     if findings or not machine.states:
         return findings
+    if is_spatial(machine.model):  # a 3D body: the static checks on its own kinematics (spatial.py)
+        from fsmtool.check.feasibility.spatial import check_spatial_poses
+
+        return check_spatial_poses(machine, limits)
     try:
         engine = engine_for(machine.model, machine.physics)
     except ModelError as exc:
@@ -65,7 +70,7 @@ def check_switch(before: Machine, after: Machine, from_state: str | None = None,
     from fsmtool.errors import ModelError
 
     limits, findings = limits_for(after)
-    if findings:
+    if findings or is_spatial(after.model):  # a 3D switch: the machines' own static checks only
         return findings
     try:
         engine = engine_for(after.model, after.physics)
