@@ -6,8 +6,8 @@ The target (issue 11): report, cycle analysis and compare together add at most 2
 a 20 s `simulate --out`. Counted here, each command in a fresh process as a user runs it:
 
 - base: `simulate --out` without what issue 11 added to it: no timeseries.csv, no gait analysis, no
-  cycle figure or zoom (run with those functions replaced by ones that write nothing) and so no worker
-  process; the rest of the report (npz, the five time plots, report.html) as shipped;
+  cycle figure or zoom (run with those functions replaced by ones that write nothing); the rest of the
+  report (npz, the five time plots, report.html) as shipped;
 - full: `simulate --out` as shipped;
 - compare: `fsmtool compare` of two such runs, the verb's whole wall time (a separate command);
 - the figure: (full - base + compare) / base, in each round; rounds alternate the commands so that a
@@ -15,7 +15,7 @@ a 20 s `simulate --out`. Counted here, each command in a fresh process as a user
 
 Then, for where the time goes, the stages in this process one after another (CPU seconds). Wall and
 CPU time are both given (CPU: the children's, from getrusage); on a machine busy with other jobs the
-wall figure of a two-process report is the one that suffers. No assertion here: docs/performance.md
+CPU figure is the steadier one. No assertion here: docs/performance.md
 quotes the figures.
 """
 
@@ -38,7 +38,6 @@ ROOT = Path(__file__).resolve().parents[1]
 BASE = """
 import sys
 import fsmtool.report.bundle as bundle
-import fsmtool.report.worker as worker
 
 class NoGait:
     segments, composite = [], False
@@ -47,7 +46,6 @@ class NoGait:
 
 bundle.analyse = lambda *args, **kw: NoGait()
 bundle.write_extras = lambda *args: []
-worker.worker = worker.Inline
 from fsmtool.cli.main import main
 raise SystemExit(main(sys.argv[1:]))
 """

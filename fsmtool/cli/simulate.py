@@ -60,19 +60,12 @@ def run(args) -> int:
 
     out = Path(args.out) if args.out else default_out(spec.name)
     folder = RunFolder(out, REPORT_FILES)  # before the run: an unusable folder is found first
-    helper = None
     try:
-        if not args.no_report:  # started now: it loads matplotlib on the other core while this simulates
-            from fsmtool.report.worker import worker
-
-            helper = worker()
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging, size, helper)
+            written = _write(args, result, folder.staging, size)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
-        if helper is not None:
-            helper.close()
         folder.discard()
     if args.json:
         print(json.dumps(result.metrics, indent=2))
@@ -96,9 +89,8 @@ def _simulate(args, spec, scenario, duration, control_dt):
     return result
 
 
-def _write(args, result, staging: Path, size=None, helper=None) -> list[str]:
-    """Write metrics.json and (unless --no-report) the report into ``staging``, part of it by ``helper``
-    (fsmtool.report.worker); the names written."""
+def _write(args, result, staging: Path, size=None) -> list[str]:
+    """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
 
@@ -108,8 +100,7 @@ def _write(args, result, staging: Path, size=None, helper=None) -> list[str]:
 
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
-            written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
-                                    worker=helper)
+            written += write_report(result, staging, video=args.video, progress=frames, video_size=size)
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))

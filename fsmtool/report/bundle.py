@@ -10,7 +10,6 @@ from fsmtool.report.cycles import GAIT_FILES, gait_figures, gait_section
 from fsmtool.report.html import write_html
 from fsmtool.report.plots import state_labels, write_plots
 from fsmtool.report.timeseries import write_csv, write_timeseries
-from fsmtool.report.worker import Inline
 
 # Every file a run of `fsmtool simulate` may write (metrics.json is the caller's): the names by which an
 # output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py).
@@ -19,24 +18,18 @@ REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "rep
                 "report.gif", *GAIT_FILES)
 
 
-def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None,
-                 worker=None) -> list[Path]:
+def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None) -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.simulate.SimulationRun (and, for a video, one run with a
     frame_rate); ``progress(done, total)`` follows the video's frames; ``video_size`` is (width, height)
-    [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT); ``worker`` (fsmtool.report.worker)
-    writes timeseries.csv and the gait figures meanwhile (default: here, after the rest). metrics.json is
-    the caller's, to be written after this: the gait figures (gait cycles, against human walking) are
-    added to run.metrics.
+    [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
+    written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
     """
     program, metrics, ts = run.program, run.metrics, run.timeseries
     labels = state_labels(program)
     analysis = analyse(run_series(run), composite=metrics.get("kind") == "composite")
     metrics["gait"] = analysis.to_metrics()
-    worker = worker or Inline()
-    worker.submit(write_extras, {k: ts[k] for k in EXTRAS_READ}, labels, [p.stance for p in program.phases],
-                  program.channels, analysis, metrics["gait"], out)
     recorded = {**ts, **phase_tables(program)}  # with what gait analysis needs to read it back
     written = [write_timeseries(out / "timeseries.npz", recorded, labels, program.channels)]
     plots = write_plots(ts, labels, out, channels=program.channels, torque_low=run.biped.torque_low,
@@ -53,7 +46,8 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
                         progress=progress)
         mp4, gif = "report.mp4", "report.gif"
         written += [out / mp4, out / gif]
-    extras = worker.result()
+    extras = write_extras(ts, labels, [p.stance for p in program.phases], program.channels, analysis,
+                          metrics["gait"], out)
     written += extras
     gait_files = [p for p in extras if p.name in GAIT_FILES]
     written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
@@ -62,13 +56,10 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     return written
 
 
-# The recorded arrays write_extras reads: only these go to the worker.
-EXTRAS_READ = ("time", "phase", "angle", "target", "torque", "com", "com_vel", "contact")
-
 
 def write_extras(ts: dict, labels: list[str], stances: list[str], channels: tuple[str, ...], analysis,
                  gait: dict, out: Path) -> list[Path]:
-    """timeseries.csv, then the gait figures: the part of a report a worker draws (module level, so
-    that it can be sent to one)."""
+    """timeseries.csv, then the gait figures: what issue 11 added to a report (the benchmark's base runs
+    without them)."""
     return [write_csv(out / "timeseries.csv", ts, labels, stances, channels),
             *gait_figures(analysis, gait, ts, channels, out)]

@@ -1,58 +1,16 @@
-"""The report's worker process and compare's SVG charts: a job's result and its exception come back to the
-caller as they were, a worker that dies is one RenderError, and the charts are well-formed SVG that draw
-every run."""
+"""compare's SVG charts: well-formed SVG with round ticks, every line and its legend, thinned long lines,
+and every run drawn."""
 
 from __future__ import annotations
 
-import os
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
-import pytest
 
-from fsmtool.errors import RenderError
-from fsmtool.report.files import write_atomic
 from fsmtool.report.svg import Chart, nice_ticks
-from fsmtool.report.worker import Inline, Worker
 
 SVG = "{http://www.w3.org/2000/svg}"
-
-
-@pytest.fixture
-def worker():
-    w = Worker()
-    yield w
-    w.close()
-
-
-def test_a_job_runs_in_the_worker_and_gives_back_its_result(worker, tmp_path):
-    worker.submit(write_atomic, tmp_path / "x.txt", "written by the worker")
-    assert worker.result() == tmp_path / "x.txt"
-    assert (tmp_path / "x.txt").read_text() == "written by the worker"
-    worker.submit(os.getpid)
-    assert worker.result() != os.getpid()  # another process did it
-
-
-def test_a_jobs_oserror_is_raised_in_the_caller_as_it_was(worker, tmp_path):
-    worker.submit(write_atomic, tmp_path / "missing" / "x.txt", "no folder")
-    with pytest.raises(FileNotFoundError):
-        worker.result()
-    assert not (tmp_path / "missing").exists()
-    worker.submit(os.getpid)  # and the worker goes on
-    assert worker.result() > 0
-
-
-def test_a_worker_that_dies_is_one_render_error(worker):
-    worker.submit(os._exit, 3)
-    with pytest.raises(RenderError, match="ended unexpectedly.*exit code 3"):
-        worker.result()
-
-
-def test_inline_runs_the_job_here(tmp_path):
-    inline = Inline()
-    inline.submit(os.getpid)
-    assert inline.result() == os.getpid()
 
 
 def test_nice_ticks_are_round_and_cover_the_range():
