@@ -12,7 +12,16 @@ import pytest
 from fsmtool.errors import MachineError
 from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine, load_schema, read_yaml
 from fsmtool.load.kinds import kind_of
+from fsmtool.load.machine import BALANCE_KEYS
+from fsmtool.load.schema import SPATIAL_MARK
 from fsmtool.spec import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Stance
+from fsmtool.spec.machine import (
+    ALL_GAIN_KEYS,
+    SPATIAL_ONLY_KINDS,
+    SPATIAL_ONLY_ROLES,
+    SPATIAL_ROLE_GAIN_KEYS,
+    SPATIAL_ROLES,
+)
 from fsmtool.spec.source import SourceMap
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
@@ -167,8 +176,16 @@ def test_schema_vocabularies_match_the_spec():
     schema = load_schema("machine")
     assert schema["$schema"] == "https://json-schema.org/draft/2020-12/schema" and "$id" in schema
     state = schema["definitions"]["state"]["properties"]
-    assert tuple(state["targets"]["properties"]) == ROLES
-    assert tuple(schema["definitions"]["gainTable"]["properties"]) == GAIN_KEYS
+    assert tuple(state["targets"]["properties"]) == SPATIAL_ROLES
+    assert tuple(schema["definitions"]["gainTable"]["properties"]) == ALL_GAIN_KEYS
+    assert tuple(schema["definitions"]["balance"]["properties"]) == BALANCE_KEYS
+    # a 3D body's keys say so first (the unknown-key message of a planar file does not list them)
+    defs = schema["definitions"]
+    keys = {**state["targets"]["properties"], **defs["gainTable"]["properties"],
+            **defs["balance"]["properties"]}
+    spatial = [k for k, v in keys.items() if v["description"].startswith(SPATIAL_MARK)]
+    assert sorted(set(spatial)) == sorted(set(SPATIAL_ONLY_ROLES + SPATIAL_ONLY_KINDS + SPATIAL_ROLE_GAIN_KEYS
+                                              + ("cd_lateral", "cv_lateral")))
     assert state["exit"]["enum"] == [e.value for e in Exit]
     assert state["stance"]["enum"] == [s.value for s in Stance]
     assert schema["properties"]["interpolation"]["enum"] == [i.value for i in Interpolation]

@@ -170,6 +170,20 @@ def suggest(word: str, choices) -> str:
     return f"; did you mean {quote(match[0])}?" if match else ""
 
 
+SPATIAL_MARK = "3D bodies only."  # how the machine schema's descriptions open for a 3D body's keys
+
+
+def _listed(schema: dict, allowed: list[str], data) -> list[str]:
+    """The keys an unknown-key message lists: a planar machine's file is not offered a 3D body's keys."""
+    from fsmtool.spec.model import BUNDLED_SPATIAL
+
+    model = data.get("model") if isinstance(data, dict) else None
+    if model in BUNDLED_SPATIAL or (isinstance(model, dict) and "lateral" in (model.get("root") or {})):
+        return allowed
+    props = schema.get("properties", {})
+    return [k for k in allowed if not str(props[k].get("description", "")).startswith(SPATIAL_MARK)]
+
+
 def _translate(err, data, source: SourceMap) -> list[Finding]:
     path = list(err.absolute_path)
     pointer = pointer_of(path)
@@ -179,8 +193,9 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         patterns = list(err.schema.get("patternProperties", {}))
         extras = [k for k in err.instance if k not in allowed and not any(re.search(p, k) for p in patterns)]
         out = []
+        listed = _listed(err.schema, allowed, data)
         for key in extras:
-            hint = suggest(key, allowed) or (f"; expected one of: {', '.join(allowed)}" if allowed else "")
+            hint = suggest(key, allowed) or (f"; expected one of: {', '.join(listed)}" if listed else "")
             message = f"unknown key {quote(key)} {where(path, data)}{hint}"
             out.append(error(message, "schema.unknown-key", _at(source, f"{pointer}/{escape_pointer(key)}",
                                                                  key=True)))

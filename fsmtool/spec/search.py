@@ -16,7 +16,8 @@ from dataclasses import dataclass, replace
 
 from fsmtool.spec import limits as L
 from fsmtool.spec.composite import Composite, Ramp
-from fsmtool.spec.machine import GAIN_KEYS, Balance, Gains, Machine
+from fsmtool.spec.machine import ALL_GAIN_KEYS, Balance, Gains, Machine, role_kind
+from fsmtool.spec.model import is_spatial
 from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.source import SourceMap
 
@@ -110,7 +111,7 @@ def _machine_choices(machine: Machine, tokens: list[str]) -> list[str]:
     if head == ["gains"]:
         return list(machine.gains) if depth == 1 else list(_PARTS["gains"]) if depth == 2 else []
     if head == ["balance"]:
-        return list(_PARTS["balance"]) if depth == 1 else []
+        return _balance_parts(machine) if depth == 1 else []
     if depth == 1:
         return [s.name for s in machine.states]
     state = next((s for s in machine.states if s.name == tokens[1]), None)
@@ -124,8 +125,13 @@ def _machine_choices(machine: Machine, tokens: list[str]) -> list[str]:
     if what == "gains":
         return list(state.gains) if depth == 3 else list(_PARTS["gains"]) if depth == 4 else []
     if what == "balance":
-        return list(_PARTS["balance"]) if depth == 3 else []
+        return _balance_parts(machine) if depth == 3 else []
     return []
+
+
+def _balance_parts(machine: Machine) -> list[str]:
+    """cd and cv, and on a 3D body their coronal pair."""
+    return list(_PARTS["balance"]) + (["cd_lateral", "cv_lateral"] if is_spatial(machine.model) else [])
 
 
 def _composite_choices(composite: Composite, tokens: list[str]) -> list[str]:
@@ -152,7 +158,7 @@ def _allowed(spec, tokens: list[str], token: str) -> bool:
     if token in choices(spec, tokens):
         return True
     # a state may get an override of any gain key it inherits (searched from the inherited value)
-    return (isinstance(spec, Machine) and len(tokens) == 3 and tokens[2] == "gains" and token in GAIN_KEYS
+    return (isinstance(spec, Machine) and len(tokens) == 3 and tokens[2] == "gains" and token in ALL_GAIN_KEYS
             and _inherited_gains(spec, tokens[1], token) is not None)
 
 
@@ -178,7 +184,7 @@ def expand(spec, pattern: str) -> list[str]:
 
 
 def _is_leaf(tokens: list[str]) -> bool:
-    return tokens[-1] in ("kp", "kd", "cd", "cv", "from", "to", "duration") or (
+    return tokens[-1] in ("kp", "kd", "cd", "cv", "cd_lateral", "cv_lateral", "from", "to", "duration") or (
         len(tokens) == 4 and tokens[2] == "targets")
 
 
@@ -193,7 +199,7 @@ def _inherited_gains(machine: Machine, state_name: str, key: str) -> Gains | Non
     state = next((s for s in machine.states if s.name == state_name), None)
     if state is None:
         return None
-    kind = key.split("_", 1)[-1]
+    kind = role_kind(key)
     for table in (state.gains, machine.gains):
         for k in (key, kind):
             if k in table:
