@@ -7,7 +7,7 @@ Python replays the C step's log (transitions, contact changes) into the metrics,
 metrics' own methods, and settles what it must decide:
 
 - a fall found by the C step's screens: Python's exact test (metrics.falls) names it, and the fallen
-  simulation is run again from the chunk's start to the fall, so that it is left where the numpy loop
+  simulation gets back the state the C step kept at its fall, so that it is left where the numpy loop
   leaves it (not stepped after its fall);
 - a MuJoCo error or blow-up: the simulations concerned are run again from the chunk's start one control
   step at a time, checked after each as the numpy loop checks them.
@@ -28,9 +28,13 @@ from fsmtool.body.bind import USERDATA_SLOTS
 from fsmtool.errors import FsmtoolError
 from fsmtool.native import tables as native_tables
 from fsmtool.sim import fsm
-from fsmtool.sim.run import BatchResult, RunOptions, Setup, timeseries, unstable_message
+from fsmtool.sim.run import BatchResult, RunOptions, Setup, unstable_message
+from fsmtool.sim.series import timeseries
 
-CHUNK = 500  # control steps per Batch.step call at most: bounds the log and the work a rewind redoes
+# Control steps per Batch.step call at most: bounds the event log (two rows per simulation and step at
+# most; pages never written are never mapped) and what a MuJoCo error makes run again step by step. The
+# cost per chunk is a few numpy calls and a wake of the thread pool (docs/performance.md).
+CHUNK = 2000
 _RK4 = 1  # mjtIntegrator.mjINT_RK4: four forward passes (and control callbacks) per physics step
 
 
@@ -90,6 +94,10 @@ class _Run:
             raise FsmtoolError(f"the native step refuses this run: {exc}") from None
         self.callback = ctypes.CDLL(step.__file__).fsmtool_control
         mujoco.set_mjcb_control(self.callback)
+        # the replay's rows: each simulation's phase, centre of mass and feet as the metrics last saw them
+        self.phases = np.zeros(run.n, np.intp)
+        self.com = np.zeros_like(run.obs)
+        self.feet = run.metrics.prev_feet.copy()
 
     def go(self) -> BatchResult:
         run, state = self.run, self.state
@@ -150,45 +158,18 @@ class _Run:
         suspect |= run.unstable.any(axis=1)
         suspect &= running
         fell = running & ~suspect & (state.status == self.step_module.FELL)
-        events = state.log_rows(keep=~suspect)
+        events = state.log_rows(keep=~suspect if suspect.any() else None)
         stops = []
-        if fell.any():
-            self._back_to_falls(before, np.flatnonzero(fell), s)
-            stops += [(int(state.stop_step[i]), "fell", int(i)) for i in np.flatnonzero(fell)]
+        if fell.any():  # back to the state each had at its fall (the batch stepped it on to the chunk's end)
+            sims = np.flatnonzero(fell)
+            run.sims.state[sims] = state.fall_state[sims]
+            stops += [(int(state.stop_step[i]), "fell", int(i)) for i in sims]
         if suspect.any():
             extra, more_stops = self._step_by_step(before, np.flatnonzero(suspect), s, end)
             events = np.concatenate([events, extra])
             stops += more_stops
         self._replay(events, stops)
         self.done = end if run.active.any() else max(stop for stop, _, _ in stops) + 1
-
-    def _back_to_falls(self, before, sims: np.ndarray, s: int) -> None:
-        """Run the fallen simulations again from the chunk's start up to their fall (not past it)."""
-        run, state = self.run, self.state
-        after = state.rows(sims)
-        state.restore(before, sims, run.sims)
-        for fall_step in np.unique(state.stop_step_of(after)):
-            group = sims[state.stop_step_of(after) == fall_step]
-            if fall_step > s:
-                self._step(group, (fall_step - s) * run.k)
-        state.put_rows(sims, after)
-
-    def _step(self, sims: np.ndarray, nstep: int) -> np.ndarray:
-        """Step ``sims`` by nstep physics steps with the log kept aside; returns those that failed."""
-        from mujoco import batch as mjbatch
-
-        state = self.state
-        count = int(state.log_count[0])
-        self.step_module.set_armed(True)
-        try:
-            self.run.sims.step(ids=sims.astype(np.int32), nstep=nstep)
-            failed = np.zeros(0, np.intp)
-        except mjbatch.SimulationError as exc:
-            failed = np.asarray(exc.ids, np.intp)
-        finally:
-            self.step_module.set_armed(False)
-        state.log_count[0] = count
-        return failed
 
     def _step_by_step(self, before, sims: np.ndarray, s: int, end: int):
         """The simulations that failed or blew up, again from the chunk's start, one control step at a time,
@@ -204,7 +185,6 @@ class _Run:
             if not len(live):
                 break
             state.log_count[0] = 0
-            pre = run.sims.state[live].copy()
             step_module.set_armed(True)
             try:
                 run.sims.step(ids=live.astype(np.int32), nstep=run.k)
@@ -217,7 +197,7 @@ class _Run:
             now = t * run.dt
             fell = live[state.status[live] == step_module.FELL]
             if len(fell):  # not stepped after its fall
-                run.sims.state[fell] = pre[np.searchsorted(live, fell)]
+                run.sims.state[fell] = state.fall_state[fell]
                 stops += [(t, "fell", int(i)) for i in fell]
             if len(failed):
                 run.metrics.diverged(now + run.dt, failed, [run.sims.error(int(i)) for i in failed])
@@ -233,34 +213,36 @@ class _Run:
         return (np.concatenate(rows) if rows else state.log_rows()[:0]), stops
 
     def _replay(self, events: np.ndarray, stops: list) -> None:
-        """The chunk's transitions, contact changes and stops into the metrics, in the numpy loop's order."""
-        run, state, metrics = self.run, self.state, self.run.metrics
-        kind = self.step_module
+        """The chunk's transitions, contact changes and stops into the metrics, in the numpy loop's order:
+        at each control step, the transitions (by simulation), then the contact changes, then the stops.
+
+        The log is read once into Python lists: a chunk holds a few events per simulation and second, so
+        plain loops over them cost less than numpy calls per step."""
+        if not len(events) and not stops:
+            return
+        run, metrics, kind = self.run, self.run.metrics, self.step_module
+        moves: dict[int, list] = {}
+        touches: dict[int, list] = {}
+        for (step, sim, what, value, _), com in zip(events.tolist(), self.state.log_com_of(events).tolist(),
+                                                    strict=True):
+            if what == kind.LOG_TRANSITION:
+                moves.setdefault(step, []).append((sim, value, com))
+            else:
+                touches.setdefault(step, []).append((sim, value))
         stop_at: dict[int, list] = {}
         for step, what, sim in stops:
             stop_at.setdefault(step, []).append((what, sim))
-        steps = np.union1d(np.unique(events[:, 0]) if len(events) else [], list(stop_at)).astype(np.int64)
-        order = np.lexsort((events[:, 1], events[:, 0])) if len(events) else []
-        events = events[order]
-        phases = np.zeros(run.n, np.intp)
-        com = np.zeros_like(run.obs)
-        com_col = run.layout.sensor + run.biped.com
-        bounds = np.searchsorted(events[:, 0], steps, "left"), np.searchsorted(events[:, 0], steps, "right")
-        for step, lo, hi in zip(steps.tolist(), *bounds, strict=True):
+        phases, com, com_col, feet = self.phases, self.com, run.layout.sensor + run.biped.com, self.feet
+        for step in sorted(moves.keys() | touches.keys() | stop_at.keys()):
             now = step * run.dt
-            here = events[lo:hi]
-            moves = here[here[:, 2] == kind.LOG_TRANSITION]
-            if len(moves):
-                sims = moves[:, 1].astype(np.intp)
-                phases[sims] = moves[:, 3]
-                com[sims, com_col] = state.log_com_of(moves)
-                metrics.transitions(step, now, sims, phases, com)
-            touches = here[here[:, 2] == kind.LOG_CONTACT]
-            if len(touches):
-                feet = metrics.prev_feet.copy()
-                sims = touches[:, 1].astype(np.intp)
-                feet[sims, 0] = touches[:, 3] & 1
-                feet[sims, 1] = touches[:, 3] >> 1
+            if step in moves:
+                here = sorted(moves[step])
+                for sim, phase, x in here:
+                    phases[sim], com[sim, com_col] = phase, x
+                metrics.transitions(step, now, [sim for sim, _, _ in here], phases, com)
+            if step in touches:
+                for sim, both in touches[step]:
+                    feet[sim, 0], feet[sim, 1] = both & 1, both >> 1
                 metrics.contacts(step, feet, run.active)
             for what, sim in stop_at.get(step, []):
                 self._stop(step, now, what, sim)

@@ -4,11 +4,14 @@
  * this module the addresses of its numpy arrays; the callback only indexes them. Per simulation and per
  * control step it builds the observation row, applies the phase's gain matrix, runs the FSM's exits and
  * switches by table lookup, screens for falls, integrates the effort and logs every transition and contact
- * change for Python to replay into the metrics. Nothing here allocates; a simulation is found from
- * mjData.userdata = {index, token}, so a callback that meets another model's data does nothing.
+ * change for Python to replay into the metrics. A simulation that falls keeps the state it fell in
+ * (mj_getState, passed in as a pointer: this module links nothing) and is left alone for the rest of the
+ * call. Nothing here allocates; a simulation is found from mjData.userdata = {index, token}, so a callback
+ * that meets another model's data does nothing.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -19,11 +22,13 @@
 /* Integer scalars, in the order of SCALARS. */
 enum {
   S_N, S_P, S_S, S_WIDTH, S_NQ, S_NV, S_NSENS, S_NU, S_K, S_NFORWARD, S_NCONTROL, S_NRULE, S_NNONFOOT,
-  S_HAS_BLENDS, S_RAMPS, S_CLIP, S_RECORD, S_LOGCAP, S_PITCH_Q, S_ROOT_Z, S_EFFORT_RING, S_COM_COL, S_COUNT
+  S_HAS_BLENDS, S_RAMPS, S_CLIP, S_RECORD, S_LOGCAP, S_PITCH_Q, S_ROOT_Z, S_EFFORT_RING, S_COM_COL,
+  S_NSTATE, S_STATE_SIG, S_COUNT
 };
 static const char* SCALAR_NAMES[] = {
   "n", "P", "S", "width", "nq", "nv", "nsens", "nu", "k", "nforward", "n_control", "n_rule", "n_nonfoot",
-  "has_blends", "ramps", "clip", "record", "log_capacity", "pitch_qpos", "height_qpos", "effort_ring", "com_col"};
+  "has_blends", "ramps", "clip", "record", "log_capacity", "pitch_qpos", "height_qpos", "effort_ring", "com_col",
+  "nstate", "state_sig"};
 
 /* Real scalars, in the order of REALS. */
 enum {
@@ -39,15 +44,15 @@ enum {
   A_GAINS, A_DURATIONS, A_SUCCESSOR, A_SEGMENT, A_TOUCH_FOOT, A_TIMED, A_NEVER, A_CYCLE_END, A_RAMPED,
   A_SEG_END, A_SEG_IMMEDIATE, A_SEG_FIRST, A_SEG_DRAMP, A_SEG_GRAMP, A_RULES, A_RULE_BOUNDS, A_LEG_CTRL,
   A_CTRL_LOW, A_CTRL_HIGH, A_FOOT_COL, A_EFFORT_COL, A_NONFOOT_COL, A_ANKLE_Z_COL, A_ISTATE, A_DSTATE,
-  A_PREVSENS, A_OBS, A_LOG, A_LOG_COM, A_LOG_COUNT, A_REC_OBS, A_REC_TAU, A_REC_PHASE, A_REC_BLEND,
-  A_COUNT
+  A_PREVSENS, A_OBS, A_LOG, A_LOG_COM, A_LOG_COUNT, A_FALL_STATE, A_GET_STATE, A_GAIN_COLS, A_GAIN_NCOLS,
+  A_RULE_COLS, A_RULE_NCOLS, A_REC_OBS, A_REC_TAU, A_REC_PHASE, A_REC_BLEND, A_COUNT
 };
 static const char* POINTER_NAMES[] = {
   "gains", "durations", "successor", "segment", "touch_foot", "timed", "never", "cycle_end", "ramped",
   "seg_end", "seg_immediate", "seg_first", "seg_duration_ramp", "seg_gain_ramp", "rules", "rule_bounds",
   "leg_ctrl", "ctrl_low", "ctrl_high", "foot_col", "effort_col", "nonfoot_col", "ankle_z_col", "istate",
-  "dstate", "prevsens", "obs", "log", "log_com", "log_count", "rec_obs", "rec_tau", "rec_phase",
-  "rec_blend"};
+  "dstate", "prevsens", "obs", "log", "log_com", "log_count", "fall_state", "get_state", "gain_cols",
+  "gain_ncols", "rule_cols", "rule_ncols", "rec_obs", "rec_tau", "rec_phase", "rec_blend"};
 
 /* Columns of the per-simulation state rows. */
 enum { I_PHASE, I_ENTRY_STEP, I_TOUCH, I_STATUS, I_STOP_STEP, I_CALLS, I_FEET0, I_FEET1, I_COLS };
@@ -63,6 +68,8 @@ enum { LOG_TRANSITION = 0, LOG_CONTACT = 1, LOG_COLS = 4 };
 #define N_TAU 6
 #define MAX_WIDTH 4096
 #define MAX_RULES 64
+
+typedef void (*GetState)(const mjModel* m, const mjData* d, mjtNum* state, int sig); /* mj_getState */
 
 typedef struct {
   int64_t s[S_COUNT];
@@ -115,14 +122,31 @@ static void enter(const Context* c, int64_t i, int64_t* is, double* ds, double n
   is[I_TOUCH] = I64(A_TOUCH_FOOT)[phase];
 }
 
-static void product(const Context* c, int64_t i, int64_t phase, const double* obs, double* tau) {
-  int64_t w = c->s[S_WIDTH];
-  const double* g = F64(A_GAINS) + (i * c->s[S_P] + phase) * N_TAU * w;
-  for (int j = 0; j < N_TAU; j++, g += w) {
-    double sum = 0.0;
-    for (int64_t col = 0; col < w; col++) sum += g[col] * obs[col];
-    tau[j] = sum;
-  }
+/* Every column of the row finite? (No early exit: the loop stays branch-free.) */
+static int all_finite(const double* obs, int64_t w) {
+  int ok = 1;
+  for (int64_t col = 0; col < w; col++) ok &= fabs(obs[col]) <= DBL_MAX;
+  return ok;
+}
+
+/* Row `row` (w wide) times obs, summed in column order. On a finite row only the columns listed in `cols`
+ * are visited: the row's others hold 0, and adding the zero products changes no sum (but the sign of a
+ * zero one), so the result is the full sum's. A non-finite row takes the full sum: 0 * inf is NaN. */
+static double dot(const double* row, const double* obs, int64_t w, const int64_t* cols, int64_t ncols,
+                  int finite) {
+  double sum = 0.0;
+  if (finite)
+    for (int64_t k = 0; k < ncols; k++) sum += row[cols[k]] * obs[cols[k]];
+  else
+    for (int64_t col = 0; col < w; col++) sum += row[col] * obs[col];
+  return sum;
+}
+
+static void product(const Context* c, int64_t i, int64_t phase, const double* obs, double* tau, int finite) {
+  int64_t w = c->s[S_WIDTH], at = i * c->s[S_P] + phase;
+  const double* g = F64(A_GAINS) + at * N_TAU * w;
+  const int64_t* cols = I64(A_GAIN_COLS) + at * w;
+  for (int j = 0; j < N_TAU; j++, g += w) tau[j] = dot(g, obs, w, cols, I64(A_GAIN_NCOLS)[at], finite);
 }
 
 /* metrics.falls' exact rules, run only where a fall screen fired. */
@@ -149,7 +173,7 @@ static void log_event(const Context* c, int64_t step, int64_t i, int64_t kind, i
 }
 
 /* One control step of simulation i at control step `step`: run.py's loop body for one row. */
-static void control(const Context* c, int64_t i, int64_t step, mjData* d) {
+static void control(const Context* c, int64_t i, int64_t step, const mjModel* m, mjData* d) {
   const int64_t w = c->s[S_WIDTH], nq = c->s[S_NQ], nv = c->s[S_NV], nsens = c->s[S_NSENS];
   const int64_t sensor = nq + nv, one = sensor + nsens, blend_col = one + 1;
   int64_t* is = I64(A_ISTATE) + i * I_COLS;
@@ -167,14 +191,13 @@ static void control(const Context* c, int64_t i, int64_t step, mjData* d) {
   double blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
   if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend;
   double tau[N_TAU];
-  product(c, i, is[I_PHASE], obs, tau);
-  int quiet = 1;
+  int finite = all_finite(obs, w);
+  product(c, i, is[I_PHASE], obs, tau, finite);
+  int quiet = finite; /* a non-finite row makes every screen NaN, and NaN <= bound is false */
   const double* rule = F64(A_RULES);
-  for (int64_t q = 0; q < c->s[S_NRULE]; q++, rule += w) {
-    double sum = 0.0;
-    for (int64_t col = 0; col < w; col++) sum += rule[col] * obs[col];
-    if (!(sum <= F64(A_RULE_BOUNDS)[q])) quiet = 0;
-  }
+  for (int64_t q = 0; q < c->s[S_NRULE] && quiet; q++, rule += w)
+    if (!(dot(rule, obs, w, I64(A_RULE_COLS) + q * w, I64(A_RULE_NCOLS)[q], 1) <= F64(A_RULE_BOUNDS)[q]))
+      quiet = 0;
   int feet[2];
   for (int f = 0; f < 2; f++) feet[f] = obs[sensor + I64(A_FOOT_COL)[f]] > 0;
   int moved = feet[0] != is[I_FEET0] || feet[1] != is[I_FEET1];
@@ -197,8 +220,8 @@ static void control(const Context* c, int64_t i, int64_t step, mjData* d) {
         log_event(c, step, i, LOG_TRANSITION, is[I_PHASE], obs[c->s[S_COM_COL]]);
         if (c->s[S_RAMPS]) progress = segment_progress(c, is, ds, now);
         blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
-        if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend;
-        product(c, i, is[I_PHASE], obs, tau);
+        if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend, finite = all_finite(obs, w);
+        product(c, i, is[I_PHASE], obs, tau, finite);
       }
     }
     if (moved) {
@@ -232,7 +255,10 @@ static void control(const Context* c, int64_t i, int64_t step, mjData* d) {
     I64(A_REC_PHASE)[at] = is[I_PHASE];
     F64(A_REC_BLEND)[at] = blend;
   }
-  if (stop) is[I_STATUS] = FELL, is[I_STOP_STEP] = step;
+  if (stop) { /* kept as the numpy loop leaves it: not stepped after the control step it fell at */
+    is[I_STATUS] = FELL, is[I_STOP_STEP] = step;
+    ((GetState)c->a[A_GET_STATE])(m, d, F64(A_FALL_STATE) + i * c->s[S_NSTATE], (int)c->s[S_STATE_SIG]);
+  }
 }
 
 /* The mjcb_control callback. MuJoCo calls it from mj_forward, after the position and velocity stages:
@@ -252,7 +278,7 @@ void fsmtool_control(const mjModel* m, mjData* d) {
   if (call % c->s[S_NFORWARD]) return; /* a Runge-Kutta stage within one step */
   int64_t substep = call / c->s[S_NFORWARD];
   if (substep % c->s[S_K] == 0 && substep / c->s[S_K] < c->s[S_NCONTROL])
-    control(c, i, substep / c->s[S_K], d);
+    control(c, i, substep / c->s[S_K], m, d);
   memcpy(F64(A_PREVSENS) + i * c->s[S_NSENS], d->sensordata, c->s[S_NSENS] * sizeof(double));
 }
 
@@ -305,6 +331,7 @@ static int check_tables(const Context* c) {
     REFUSE("observation width %lld does not hold the state and sensors", (long long)s[S_WIDTH]);
   if (s[S_NRULE] < 0 || s[S_NRULE] > MAX_RULES || s[S_NNONFOOT] < 0) REFUSE("bad number of fall rules");
   if (s[S_COM_COL] < 0 || s[S_COM_COL] >= s[S_WIDTH]) REFUSE("centre-of-mass column out of range");
+  if (s[S_NSTATE] < s[S_NQ] + s[S_NV]) REFUSE("a state row of %lld numbers is too short", (long long)s[S_NSTATE]);
   if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_NQ] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ])
     REFUSE("pitch or height qpos index out of range");
   int64_t np = s[S_N] * s[S_P], sensor = s[S_NQ] + s[S_NV];
@@ -315,7 +342,11 @@ static int check_tables(const Context* c) {
       || check_index(c, A_SEG_IMMEDIATE, s[S_S], 0, 2) || check_index(c, A_LEG_CTRL, N_TAU, 0, s[S_NU])
       || check_index(c, A_FOOT_COL, 2, 0, s[S_NSENS]) || check_index(c, A_EFFORT_COL, N_TAU, 0, s[S_WIDTH])
       || check_index(c, A_NONFOOT_COL, s[S_NNONFOOT], sensor, sensor + s[S_NSENS])
-      || check_index(c, A_ANKLE_Z_COL, 2, sensor, sensor + s[S_NSENS]))
+      || check_index(c, A_ANKLE_Z_COL, 2, sensor, sensor + s[S_NSENS])
+      || check_index(c, A_GAIN_COLS, np * s[S_WIDTH], 0, s[S_WIDTH])
+      || check_index(c, A_GAIN_NCOLS, np, 0, s[S_WIDTH] + 1)
+      || check_index(c, A_RULE_COLS, s[S_NRULE] * s[S_WIDTH], 0, s[S_WIDTH])
+      || check_index(c, A_RULE_NCOLS, s[S_NRULE], 0, s[S_WIDTH] + 1))
     return -1;
   if (check_finite(c, A_GAINS, np * N_TAU * s[S_WIDTH]) || check_finite(c, A_RULES, s[S_NRULE] * s[S_WIDTH])
       || check_finite(c, A_CTRL_LOW, N_TAU) || check_finite(c, A_CTRL_HIGH, N_TAU))

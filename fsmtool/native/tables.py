@@ -7,10 +7,14 @@ metrics' fall rules, the Biped's indices), laid out in the order the extension n
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
+from fsmtool.errors import FsmtoolError
 from fsmtool.sim import fsm, metrics
 from fsmtool.sim.feedback import has_blends
 
@@ -37,6 +41,7 @@ class State:
         self.prevsens = np.ascontiguousarray(run.sensordata, dtype=np.float64).copy()
         self.obs = run.obs.copy()
         self.log_count = np.zeros(1, np.int64)
+        self.fall_state = np.zeros_like(run.sims.state)  # a fallen simulation's state at its fall
 
     @property
     def status(self) -> np.ndarray:
@@ -107,12 +112,38 @@ class Tables:
 
         scalars = np.array([int(self.scalars[k]) for k in _step.SCALARS], np.int64)
         reals = np.array([float(self.reals[k]) for k in _step.REALS], np.float64)
-        pointers = np.array([self.arrays[k].ctypes.data if self.arrays.get(k) is not None else 0
-                             for k in _step.POINTERS], np.uint64)
+        pointers = np.array([_address(self.arrays.get(k)) for k in _step.POINTERS], np.uint64)
         return scalars, reals, pointers
 
     def record(self) -> tuple:
         return tuple(self.arrays[k] for k in ("rec_obs", "rec_phase", "rec_tau", "rec_blend"))
+
+
+def _address(value) -> int:
+    """A table's address: an array's data, a function's address as it is, 0 for none."""
+    if value is None:
+        return 0
+    return value if isinstance(value, int) else value.ctypes.data
+
+
+@cache
+def get_state_address() -> int:
+    """The address of MuJoCo's mj_getState in the libmujoco the mujoco package has loaded."""
+    import mujoco
+
+    libraries = sorted(Path(mujoco.__file__).parent.glob("libmujoco.so*"))
+    if not libraries:
+        raise FileNotFoundError(f"no libmujoco.so beside {mujoco.__file__}")
+    return ctypes.cast(ctypes.CDLL(str(libraries[0])).mj_getState, ctypes.c_void_p).value
+
+
+def nonzero_columns(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each (..., k, width) stack of rows: the columns where any row is not 0, ascending, padded with
+    column 0, as (m, width); and their counts (m,). The C step sums a finite row over these only."""
+    nonzero = (rows != 0).any(axis=-2).reshape(-1, rows.shape[-1])
+    counts = nonzero.sum(axis=1)
+    first = np.argsort(~nonzero, axis=1, kind="stable")  # the nonzero columns first, each group in order
+    return _i64(np.where(np.arange(rows.shape[-1]) < counts[:, None], first, 0)), _i64(counts)
 
 
 def _i64(values) -> np.ndarray:
@@ -125,11 +156,19 @@ def _f64(values) -> np.ndarray:
 
 def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
     """The tables of ``run`` (a fsmtool.sim.run.Setup) for the C step."""
+    import mujoco
+
     program, params, biped, layout, acc = run.program, run.params, run.biped, run.layout, run.metrics
     model, n = run.model, run.n
     rules = fsm.tables(program)
+    sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)  # what a mujoco.batch state row holds
+    if mujoco.mj_stateSize(model, sig) != state.fall_state.shape[1]:
+        raise FsmtoolError(f"the batch's state rows hold {state.fall_state.shape[1]} numbers, "
+                           f"mjSTATE_INTEGRATION {mujoco.mj_stateSize(model, sig)}")
     state.allocate_log(2 * n * chunk + 16)  # at most one transition and one contact change per step
     record = bool(run.options.record)
+    gain_cols, gain_ncols = nonzero_columns(run.every_gain)
+    rule_cols, rule_ncols = nonzero_columns(acc.rules.T[:, None, :])
     shape = (run.n_control, n) if record else (0, n)
     arrays = {
         "gains": _f64(run.every_gain), "durations": _f64(params.duration),
@@ -145,6 +184,8 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "ankle_z_col": _i64(layout.sensor + biped.ankle_pos + 2),
         "istate": state.istate, "dstate": state.dstate, "prevsens": state.prevsens, "obs": state.obs,
         "log": state.log, "log_com": state.log_com, "log_count": state.log_count,
+        "fall_state": state.fall_state, "get_state": get_state_address(),
+        "gain_cols": gain_cols, "gain_ncols": gain_ncols, "rule_cols": rule_cols, "rule_ncols": rule_ncols,
         "rec_obs": np.zeros((*shape, layout.width)), "rec_tau": np.zeros((*shape, 6)),
         "rec_phase": np.zeros(shape, np.int64), "rec_blend": np.zeros(shape),
     }
@@ -160,6 +201,7 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "has_blends": has_blends(params), "ramps": fsm.has_ramps(program), "clip": run.clip,
         "record": record, "log_capacity": state.log_capacity, "pitch_qpos": biped.channel_qpos[0],
         "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING, "com_col": layout.sensor + biped.com,
+        "nstate": state.fall_state.shape[1], "state_sig": sig,
     }
     forward, up = biped.hip_lever
     reals = {
