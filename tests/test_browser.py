@@ -162,7 +162,8 @@ def runs(tmp_path_factory) -> Path:
 def test_report_loads_every_image_and_stays_in_its_folder(runs):
     result = check_page(runs / "walk" / "report.html")
     shown = {Path(src).name for src, _ in result["images"]}
-    on_disk = {p.name for p in (runs / "walk").glob("*.png")}
+    on_disk = {p.name for pattern in ("*.png", "*.svg") for p in (runs / "walk").glob(pattern)}
+    assert "cycles.svg" in on_disk
     assert on_disk <= shown, f"files of the run the page does not show: {sorted(on_disk - shown)}"
     assert [v[0] for v in result["videos"]] == ["report.mp4"]
 

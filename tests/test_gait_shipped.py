@@ -28,10 +28,12 @@ def _simulate(cwd: Path, machine: str, out: str, *extra: str) -> Path:
     return cwd / out
 
 
-def _png_size(path: Path) -> tuple[int, int]:
-    head = path.read_bytes()[:24]
-    assert head[:8] == b"\x89PNG\r\n\x1a\n"
-    return int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+def _svg_size(path: Path) -> tuple[int, int]:
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(path).getroot()
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    return int(root.get("width")), int(root.get("height"))
 
 
 @pytest.fixture(scope="module")
@@ -53,13 +55,14 @@ def test_the_walks_30_s_cycles_are_one_clear_cycle_against_the_human_bands(walk3
         assert -1 <= sim["r"] <= 1 and sim["rms_deg"] > 0 and 0 <= sim["score"] <= 1
     assert gait["human"]["hip"]["r"] > 0.8 and gait["human"]["knee"]["r"] > 0.6  # the human pattern
     assert 0 < gait["naturalness"] < 1
-    assert _png_size(walk30 / "cycles.png") == (1100, 900)
-    assert (walk30 / "joints-last.png").stat().st_size > 20_000  # a 30 s run: the zoom too
+    width, height = _svg_size(walk30 / "cycles.svg")
+    assert width == 1100 and 700 < height < 1000
+    assert (walk30 / "joints-last.svg").stat().st_size > 20_000  # a 30 s run: the zoom too
     page = (walk30 / "report.html").read_text()
-    assert "<h2>Gait cycles</h2>" in page and 'src="cycles.png"' in page and 'src="joints-last.png"' in page
+    assert "<h2>Gait cycles</h2>" in page and 'src="cycles.svg"' in page and 'src="joints-last.svg"' in page
     assert re.search(r"naturalness</th><td[^>]*><b>0\.\d\d</b>", page)
     listed = json.loads((walk30 / "fsmtool-run.json").read_text())["files"]
-    assert {"cycles.png", "joints-last.png"} <= set(listed)
+    assert {"cycles.svg", "joints-last.svg"} <= set(listed)
 
 
 def test_the_recording_read_back_gives_the_same_gait(walk30):
@@ -89,7 +92,7 @@ def test_a_composite_is_cut_per_segment(tmp_path):
     from fsmtool.report.cycles import write_gait
 
     _, written = write_gait(run, tmp_path)
-    assert sorted(p.name for p in written) == ["cycles-2.png", "cycles-3.png", "joints-last.png"]
+    assert sorted(p.name for p in written) == ["cycles-2.svg", "cycles-3.svg", "joints-last.svg"]
 
 
 def test_compare_walk_against_simbicon_shows_faster_longer_strides_and_more_effort(walk30, tmp_path):

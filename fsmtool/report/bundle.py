@@ -6,16 +6,17 @@ from pathlib import Path
 
 from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.series import phase_tables, run_series
-from fsmtool.report.cycles import GAIT_FILES, gait_figures, gait_section
+from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
 from fsmtool.report.html import write_html
 from fsmtool.report.plots import state_labels, write_plots
 from fsmtool.report.timeseries import write_csv, write_timeseries
 
 # Every file a run of `fsmtool simulate` may write (metrics.json is the caller's): the names by which an
-# output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py).
+# output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py), an earlier
+# version's gait figures (PNG then) included.
 PLOTS = ("joints.png", "com.png", "torso.png", "contacts.png", "torques.png")
 REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
-                "report.gif", *GAIT_FILES)
+                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES)
 
 
 def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None) -> list[Path]:

@@ -11,10 +11,10 @@ import numpy as np
 
 from fsmtool.analysis.folder import RunFolder
 from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
-from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, normative
+from fsmtool.analysis.normative import CLINICAL_NAME, clinical
 from fsmtool.analysis.series import gait_series
 from fsmtool.body.channels import LEG_KINDS
-from fsmtool.report.cycles import ZOOM_WINDOW
+from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
 from fsmtool.report.files import atomic, write_json
 from fsmtool.report.html import STYLE
 from fsmtool.report.svg import Chart
@@ -155,14 +155,6 @@ def _colours(n: int) -> list[str]:
     return [TAB10[i % len(TAB10)] for i in range(n)]
 
 
-def _human(ax, kind: str) -> None:
-    """The human mean (dashed) and its +-1 SD band (grey), behind the runs' curves."""
-    mean, sd = human_band(kind, PERCENT)
-    ax.band(PERCENT, mean - sd, mean + sd, "#cccccc", opacity=1.0, label="human +-1 SD")
-    ax.line(PERCENT, mean, "#737373", dash="5,3", label="human mean")
-    ax.vline(normative()["toe_off_percent"], "#8c8c8c", width=0.8, dash="1,3")
-
-
 def cycles_plot(items: list[Entry], path: Path) -> Path:
     """Each run's (and segment's) mean hip, knee and ankle curve +-1 SD over the cycle, on the human bands."""
     chart = Chart(1000, "mean joint curves +-1 SD over the gait cycle; grey: human walking (Winter 1991)")
@@ -171,7 +163,7 @@ def cycles_plot(items: list[Entry], path: Path) -> Path:
         ax = chart.add(250, xlim=(0.0, 100.0), ylabel=f"{CLINICAL_NAME[kind]}\n[deg]",
                        xlabel="% of the gait cycle (touch-down to touch-down of the same foot; both legs "
                               "pooled)" if last else "")
-        _human(ax, kind)
+        draw_human(ax, kind)  # behind the runs' curves
         for e, colour in zip(items, _colours(len(items)), strict=True):
             for g in (g for g in e.analysis.segments if g.cycles):
                 curves = clinical(kind, g.angle[:, :, k])

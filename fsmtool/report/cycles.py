@@ -1,5 +1,6 @@
 """The gait figures of a report: every joint over the normalised gait cycle against human walking, and a
-zoom on the last seconds of a long run. Also the report's gait section (its HTML fragment)."""
+zoom on the last seconds of a long run, as SVG (fsmtool/report/svg.py: no matplotlib, whose fixed cost per
+axes made these two figures half a second). Also the report's gait section (its HTML fragment)."""
 
 from __future__ import annotations
 
@@ -12,44 +13,45 @@ from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, norm
 from fsmtool.analysis.series import run_series
 from fsmtool.body.channels import LEG_KINDS, channel
 from fsmtool.report.files import atomic
+from fsmtool.report.svg import Chart
 from fsmtool.spec.limits import MAX_SEGMENTS
 
-DPI = 100
-SIDE_COLOURS = ("tab:blue", "tab:red")  # left, right
+SIDE_COLOURS = ("#1f77b4", "#d62728")  # left, right: matplotlib's tab:blue and tab:red
+HUMAN_BAND, HUMAN_MEAN, HUMAN_TOE_OFF = "#cccccc", "#737373", "#8c8c8c"
 LONG_RUN = 10.0  # [s] runs longer than this also get the zoom on their last seconds
 ZOOM_WINDOW = 3.0  # [s] the zoom's span: four or five strides of a walk
-ZOOM = "joints-last.png"
+ZOOM = "joints-last.svg"
 # the cycle figure of a machine, and of each segment of a composite (1-based, as the report counts them)
-CYCLE_FILES = ("cycles.png", *(f"cycles-{k}.png" for k in range(1, MAX_SEGMENTS + 1)))
+CYCLE_FILES = ("cycles.svg", *(f"cycles-{k}.svg" for k in range(1, MAX_SEGMENTS + 1)))
 GAIT_FILES = (ZOOM, *CYCLE_FILES)
+# what a run folder held before the gait figures were SVG: such a folder is still an earlier run's
+EARLIER_GAIT_FILES = tuple(name.replace(".svg", ".png") for name in GAIT_FILES)
+CYCLE_WIDTH, ZOOM_WIDTH = 1100, 1000  # [px]
 
 
-def _save(fig, path: Path) -> Path:
+def _save(chart: Chart, path: Path) -> Path:
     with atomic(path) as tmp:
-        fig.savefig(tmp, dpi=DPI, format="png")
+        tmp.write_text(chart.svg(), encoding="utf-8")
     return path
 
 
 def draw_human(ax, kind: str) -> None:
     """The human mean (dashed) and its +-1 SD band (grey), behind whatever is drawn next."""
     mean, sd = human_band(kind, PERCENT)
-    ax.fill_between(PERCENT, mean - sd, mean + sd, color="0.8", lw=0, zorder=0, label="human +-1 SD")
-    ax.plot(PERCENT, mean, color="0.45", lw=1, ls="--", zorder=1, label="human mean")
-    ax.axvline(normative()["toe_off_percent"], color="0.55", lw=0.8, ls=":", zorder=1)
+    ax.band(PERCENT, mean - sd, mean + sd, HUMAN_BAND, opacity=1.0, label="human +-1 SD")
+    ax.line(PERCENT, mean, HUMAN_MEAN, dash="5,3", label="human mean")
+    ax.vline(normative()["toe_off_percent"], HUMAN_TOE_OFF, width=0.8, dash="1,3")
 
 
 def _cycles(ax, values: np.ndarray, mask: np.ndarray, colour: str, label: str) -> None:
     """Every cycle thin, their mean thick with a +-1 SD band."""
-    from matplotlib.collections import LineCollection
-
     part = values[mask]
     if part.shape[0] == 0:
         return
-    lines = np.stack([np.broadcast_to(PERCENT, part.shape), part], axis=-1)
-    ax.add_collection(LineCollection(lines, colors=colour, linewidths=0.4, alpha=0.25, zorder=2))
+    ax.lines(PERCENT, part, colour, width=0.5, opacity=0.3)
     mean, sd = part.mean(axis=0), part.std(axis=0)
-    ax.fill_between(PERCENT, mean - sd, mean + sd, color=colour, alpha=0.2, lw=0, zorder=3)
-    ax.plot(PERCENT, mean, color=colour, lw=2, zorder=4, label=f"{label} mean +-1 SD ({part.shape[0]})")
+    ax.band(PERCENT, mean - sd, mean + sd, colour, opacity=0.2)
+    ax.line(PERCENT, mean, colour, width=2, label=f"{label} mean +-1 SD ({part.shape[0]})")
 
 
 def _toe_offs(ax, gait: SegmentGait) -> None:
@@ -57,19 +59,23 @@ def _toe_offs(ax, gait: SegmentGait) -> None:
     for s, colour in enumerate(SIDE_COLOURS):
         shares = [c.stance_share for c in gait.cycles if c.side == s]
         if shares:
-            ax.axvline(100.0 * float(np.mean(shares)), color=colour, lw=1, ls="--", zorder=5)
+            ax.vline(100.0 * float(np.mean(shares)), colour, width=1.2, dash="5,3")
 
 
 def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Path:
     """Hip, knee and ankle angles (clinical convention, against the human bands) and torques over 0..100 %
     of the gait cycle, left and right legs in their colours."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(11, 9))
-    axes = fig.subplots(3, 2, sharex=True)
+    chart = Chart(CYCLE_WIDTH, f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted "
+                  "grey the human's", columns=2)
     human = figures.get("human") or {}
     for k, kind in enumerate(LEG_KINDS):
-        ang, tq = axes[k]
+        sim, last = human.get(kind), k == len(LEG_KINDS) - 1
+        note = f": r {sim['r']:.2f}, RMS {sim['rms_deg']:.0f} deg" if sim else ""
+        xlabel = "% of the gait cycle (touch-down to touch-down of the same foot)" if last else ""
+        ang = chart.add(200, xlim=(0.0, 100.0), title=f"{CLINICAL_NAME[kind]}{note}", xlabel=xlabel,
+                        ylabel=f"{CLINICAL_NAME[kind]}\n[deg]", xticks=last)
+        tq = chart.add(200, xlim=(0.0, 100.0), title="joint torque (fsmtool's signs)" if k == 0 else "",
+                       xlabel=xlabel, ylabel=f"{kind} torque [N m]", xticks=last)
         draw_human(ang, kind)
         for s, colour in enumerate(SIDE_COLOURS):
             mask = gait.side(s)
@@ -77,53 +83,35 @@ def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Pa
             _cycles(tq, gait.torque[:, :, k], mask, colour, SIDE_NAMES[s])
         for ax in (ang, tq):
             _toe_offs(ax, gait)
-            ax.set_xlim(0, 100)
-        sim = human.get(kind)
-        note = f": r {sim['r']:.2f}, RMS {sim['rms_deg']:.0f} deg" if sim else ""
-        ang.set_title(f"{CLINICAL_NAME[kind]}{note}", fontsize="medium", y=1.0)  # y: no layout pass
-        ang.set_ylabel(f"{CLINICAL_NAME[kind]}\n[deg]")
-        tq.set_ylabel(f"{kind} torque [N m]")
-        tq.autoscale_view()
-    axes[0][0].legend(loc="upper right", fontsize="x-small")
-    axes[0][1].set_title("joint torque (fsmtool's signs)", fontsize="medium", y=1.0)
-    for ax in axes[-1]:
-        ax.set_xlabel("% of the gait cycle (touch-down to touch-down of the same foot)")
-    fig.suptitle(f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted grey the "
-                 "human's", fontsize="medium")
-    fig.subplots_adjust(top=0.9, bottom=0.07, left=0.08, right=0.98, hspace=0.3, wspace=0.22)
-    return _save(fig, path)
+        tq.legend.clear()
+        if k:
+            ang.legend.clear()  # one legend, on the hip
+    return _save(chart, path)
 
 
 def zoom_figure(ts: dict, channels: tuple[str, ...], path: Path, window: float = ZOOM_WINDOW) -> Path:
-    """The last ``window`` seconds of every channel against its target (left and right legs in their
-    colours on one axes per joint), over the feet's contacts."""
-    from matplotlib.figure import Figure
-
+    """The last ``window`` seconds of the torso and every sagittal leg channel against its target (left and
+    right legs in their colours on one axes per joint), over the feet's contacts."""
     time = np.asarray(ts["time"])
     keep = np.flatnonzero(time >= time[-1] - window)
-    keep = keep[::max(1, keep.size // 2000)]  # a 1000 px wide plot shows no more
     t = time[keep]
     rows = [[0], *([channel(kind, side) for side in range(2)] for kind in LEG_KINDS)]
-    fig = Figure(figsize=(10, 9))
-    axes = fig.subplots(len(rows) + 1, 1, sharex=True, gridspec_kw={"height_ratios": [1] * len(rows) + [0.4]})
-    for ax, columns in zip(axes, rows, strict=False):
+    chart = Chart(ZOOM_WIDTH, f"the last {window:g} s: joint angles (solid) against their targets (dashed), "
+                  "left blue, right red;\ntorso and swing hip in the world frame (as their targets); below, "
+                  "the feet on the ground")
+    for columns in rows:
+        ax = chart.add(140, xlim=(t[0], t[-1]), xticks=False,
+                       ylabel=f"{' / '.join(channels[c] for c in columns)}\n[rad]")
         for col in columns:
             colour = "black" if len(columns) == 1 else SIDE_COLOURS[columns.index(col)]
-            ax.plot(t, ts["angle"][keep, col], color=colour, lw=1.2, label=channels[col])
-            ax.plot(t, ts["target"][keep, col], color=colour, lw=0.8, ls="--")
-        ax.set_ylabel(f"{' / '.join(channels[c] for c in columns)}\n[rad]")
-        ax.legend(loc="upper right", fontsize="x-small", ncol=2)
+            ax.line(t, ts["angle"][keep, col], colour, width=1.2, label=channels[col])
+            ax.line(t, ts["target"][keep, col], colour, width=0.8, dash="4,3")
+    feet = chart.add(50, xlim=(t[0], t[-1]), ylim=(0.0, 2.0), xlabel="time [s]",
+                     yticks=((0.5, "left foot"), (1.5, "right foot")))
     contact = np.asarray(ts["contact"], bool)[keep]
     for s, colour in enumerate(SIDE_COLOURS):
-        axes[-1].fill_between(t, s + 0.1, s + 0.9, where=contact[:, s], color=colour, lw=0, step="mid")
-    axes[-1].set_yticks([0.5, 1.5], ["left foot", "right foot"])
-    axes[-1].set_xlabel("time [s]")
-    axes[-1].set_xlim(t[0], t[-1])
-    fig.suptitle(f"the last {window:g} s: joint angles (solid) against their targets (dashed), left blue, "
-                 "right red;\ntorso and swing hip in the world frame (as their targets); below, the feet on "
-                 "the ground", fontsize="medium")
-    fig.subplots_adjust(top=0.92, bottom=0.06, left=0.1, right=0.97)
-    return _save(fig, path)
+        feet.bars(t, contact[:, s], s + 0.1, s + 0.9, colour)
+    return _save(chart, path)
 
 
 def _title(machine: str, figures: dict) -> str:
