@@ -19,7 +19,7 @@ gains:
   hip_yaw: {kp: 100, kd: 10}
   knee: {kp: 340, kd: 34}
   ankle: {kp: 240, kd: 24}
-  ankle_roll: {kp: 100, kd: 10}
+  ankle_roll: {kp: 300, kd: 30}
 states:
   - name: lift
     duration: 0.3

@@ -12,11 +12,11 @@ import pytest
 from fsmtool.errors import MachineError
 from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine, load_schema, read_yaml
 from fsmtool.load.kinds import kind_of
-from fsmtool.load.machine import BALANCE_KEYS
 from fsmtool.load.schema import SPATIAL_MARK
 from fsmtool.spec import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Stance
 from fsmtool.spec.machine import (
     ALL_GAIN_KEYS,
+    BALANCE_KEYS,
     SPATIAL_ONLY_KINDS,
     SPATIAL_ONLY_ROLES,
     SPATIAL_ROLE_GAIN_KEYS,

@@ -15,6 +15,7 @@ from fsmtool.spec.limits import MAX_ANGLE, MAX_ANGLE_DEG, MAX_BALANCE, MAX_BALAN
 from fsmtool.spec.machine import (
     ALL_GAIN_KEYS,
     ALL_ROLES,
+    BALANCE_KEYS,
     ROLES,
     Balance,
     Exit,
@@ -30,7 +31,6 @@ from fsmtool.spec.model import is_spatial
 from fsmtool.spec.source import SourceMap
 
 SCHEMA = "machine"
-BALANCE_KEYS = ("cd", "cv", "cd_lateral", "cv_lateral")  # the last two: a 3D body's coronal plane
 
 
 def roles_of(stance: Stance, roles: tuple[str, ...] = ROLES) -> tuple[str, ...]:

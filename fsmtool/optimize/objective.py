@@ -20,7 +20,8 @@ DRIFT_ALLOWANCE = 0.1  # [m]
 # -- the objective: named terms with weights ----------------------------------------------------------
 # What each term measures, per evaluation run, and its unit (docs/optimize.md).
 TERM_UNITS = {"seed": "rad", "fall": "-", "speed": "m/s", "distance": "m", "effort": "rad/s",
-              "naturalness": "-"}
+              "naturalness": "-", "lateral": "m", "heading": "deg"}
+SPATIAL_FIGURES = ("lateral_distance_m", "heading_drift_deg")  # metrics of a 3D body's runs
 NOT_FINITE = 1e6  # a term that came out nan or inf (a blown-up run) counts this much, never nan
 STAND_SPEED = 0.2  # [m/s] a start slower than this on average is a stand: it must keep standing
 SPEED_SHARE = 0.9  # [-] the default target: 90 % of the start's own speed (only from a start that stays up)
@@ -32,7 +33,10 @@ def figures(result: SimResult) -> dict:
     return {"fell": bool(result.fell), "survived_s": float(survived or 0.0),
             "duration_s": float(result.duration_s), "distance_m": float(result.distance_m),
             "mean_speed_mps": float(result.mean_speed_mps),
-            "sum_abs_joint_velocity": float(result.sum_abs_joint_velocity)}
+            "sum_abs_joint_velocity": float(result.sum_abs_joint_velocity),
+            # a 3D body's sideways travel and heading drift (absent on a planar body: their terms are 0)
+            **{key: float(getattr(result, key)) for key in SPATIAL_FIGURES
+               if getattr(result, key) is not None}}
 
 
 def term_value(term, run: dict, duration: float) -> float:
@@ -48,6 +52,10 @@ def term_value(term, run: dict, duration: float) -> float:
         value = max(0.0, term.target - run["mean_speed_mps"])
     elif term.name == "distance":
         value = max(0.0, abs(run["distance_m"]) - term.allowance)
+    elif term.name == "lateral":  # a 3D body's sideways travel of the centre of mass, either way
+        value = abs(run.get("lateral_distance_m", 0.0))
+    elif term.name == "heading":  # a 3D body's heading at the end against its start, either way
+        value = abs(run.get("heading_drift_deg", 0.0))
     elif term.name == "naturalness" and "naturalness" in run:  # 0: like the normative human curves
         value = 1.0 - run["naturalness"]
     else:

@@ -26,6 +26,7 @@ SUMMARY_KEYS = (
     ("machine", "machine", ""), ("scenario", "scenario", ""), ("simulated_s", "simulated", "s"),
     ("duration_s", "asked for", "s"), ("distance_m", "distance", "m"),
     ("mean_speed_mps", "mean speed", "m/s"),
+    ("lateral_distance_m", "sideways (left +)", "m"), ("heading_drift_deg", "heading drift (left +)", "deg"),
     ("steps", "foot strikes", ""), ("flight_fraction", "flight fraction", ""),
     ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"), ("timestep_s", "physics timestep", "s"),
     ("physics_steps", "physics steps", ""), ("wall_s", "wall time", "s"),

@@ -30,6 +30,10 @@ GAIN_KEYS = JOINT_KINDS + ROLE_GAIN_KEYS
 ALL_GAIN_KEYS = GAIN_KEYS + SPATIAL_ONLY_KINDS + SPATIAL_ROLE_GAIN_KEYS
 
 
+# The balance block's keys: SIMBICON's sagittal pair, then a 3D body's coronal pair.
+BALANCE_KEYS = ("cd", "cv", "cd_lateral", "cv_lateral")
+
+
 def role_kind(role: str) -> str:
     """The joint kind a role drives: 'swing_hip_roll' -> 'hip_roll'; trunk roles are their own kind."""
     for leg in ("swing_", "stance_"):

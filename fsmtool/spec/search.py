@@ -16,13 +16,13 @@ from dataclasses import dataclass, replace
 
 from fsmtool.spec import limits as L
 from fsmtool.spec.composite import Composite, Ramp
-from fsmtool.spec.machine import ALL_GAIN_KEYS, Balance, Gains, Machine, role_kind
+from fsmtool.spec.machine import ALL_GAIN_KEYS, BALANCE_KEYS, Balance, Gains, Machine, role_kind
 from fsmtool.spec.model import is_spatial
 from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.source import SourceMap
 
 # The objective's terms (docs/optimize.md says what each measures and in which unit).
-TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness")
+TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness", "lateral", "heading")
 METHODS = ("local", "cma")
 
 
@@ -131,7 +131,7 @@ def _machine_choices(machine: Machine, tokens: list[str]) -> list[str]:
 
 def _balance_parts(machine: Machine) -> list[str]:
     """cd and cv, and on a 3D body their coronal pair."""
-    return list(_PARTS["balance"]) + (["cd_lateral", "cv_lateral"] if is_spatial(machine.model) else [])
+    return list(BALANCE_KEYS if is_spatial(machine.model) else _PARTS["balance"])
 
 
 def _composite_choices(composite: Composite, tokens: list[str]) -> list[str]:
@@ -184,7 +184,7 @@ def expand(spec, pattern: str) -> list[str]:
 
 
 def _is_leaf(tokens: list[str]) -> bool:
-    return tokens[-1] in ("kp", "kd", "cd", "cv", "cd_lateral", "cv_lateral", "from", "to", "duration") or (
+    return tokens[-1] in ("kp", "kd", *BALANCE_KEYS, "from", "to", "duration") or (
         len(tokens) == 4 and tokens[2] == "targets")
 
 
@@ -305,7 +305,7 @@ def limits_of(path: str) -> tuple[float, float]:
         return 0.0, L.MAX_KD
     if "gain_scale" in t:
         return L.MIN_GAIN_SCALE, L.MAX_GAIN_SCALE
-    if t[-1] in ("cd", "cv"):
+    if t[-1] in BALANCE_KEYS:
         return -L.MAX_BALANCE, L.MAX_BALANCE
     if "targets" in t:
         return -L.MAX_ANGLE, L.MAX_ANGLE
