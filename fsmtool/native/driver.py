@@ -216,36 +216,39 @@ class _Run:
         """The chunk's transitions, contact changes and stops into the metrics, in the numpy loop's order:
         at each control step, the transitions (by simulation), then the contact changes, then the stops.
 
-        The log is read once into Python lists: a chunk holds a few events per simulation and second, so
-        plain loops over them cost less than numpy calls per step."""
+        The log is sorted once and read as plain lists, one metrics call per (step, kind) group: a chunk
+        holds a few events per simulation and second, for which numpy calls per step cost more."""
         if not len(events) and not stops:
             return
         run, metrics, kind = self.run, self.run.metrics, self.step_module
-        moves: dict[int, list] = {}
-        touches: dict[int, list] = {}
-        for (step, sim, what, value, _), com in zip(events.tolist(), self.state.log_com_of(events).tolist(),
-                                                    strict=True):
-            if what == kind.LOG_TRANSITION:
-                moves.setdefault(step, []).append((sim, value, com))
-            else:
-                touches.setdefault(step, []).append((sim, value))
+        events = events[np.lexsort((events[:, 1], events[:, 2], events[:, 0]))]
+        steps, sims, kinds, values = (events[:, column].tolist() for column in range(4))
+        coms = self.state.log_com_of(events).tolist()
+        groups = (np.flatnonzero(np.diff(events[:, 0] * 2 + events[:, 2])) + 1).tolist()
+        starts, ends = ([0, *groups], [*groups, len(steps)]) if steps else ([], [])
         stop_at: dict[int, list] = {}
         for step, what, sim in stops:
             stop_at.setdefault(step, []).append((what, sim))
+        pending = sorted(stop_at)
         phases, com, com_col, feet = self.phases, self.com, run.layout.sensor + run.biped.com, self.feet
-        for step in sorted(moves.keys() | touches.keys() | stop_at.keys()):
-            now = step * run.dt
-            if step in moves:
-                here = sorted(moves[step])
-                for sim, phase, x in here:
+        for a, b in zip(starts, ends, strict=True):
+            step = steps[a]
+            while pending and pending[0] < step:
+                self._stops(pending.pop(0), stop_at)
+            if kinds[a] == kind.LOG_TRANSITION:
+                for sim, phase, x in zip(sims[a:b], values[a:b], coms[a:b], strict=True):
                     phases[sim], com[sim, com_col] = phase, x
-                metrics.transitions(step, now, [sim for sim, _, _ in here], phases, com)
-            if step in touches:
-                for sim, both in touches[step]:
+                metrics.transitions(step, step * run.dt, sims[a:b], phases, com)
+            else:
+                for sim, both in zip(sims[a:b], values[a:b], strict=True):
                     feet[sim, 0], feet[sim, 1] = both & 1, both >> 1
                 metrics.contacts(step, feet, run.active)
-            for what, sim in stop_at.get(step, []):
-                self._stop(step, now, what, sim)
+        while pending:
+            self._stops(pending.pop(0), stop_at)
+
+    def _stops(self, step: int, stop_at: dict) -> None:
+        for what, sim in stop_at[step]:
+            self._stop(step, step * self.run.dt, what, sim)
 
     def _stop(self, step: int, now: float, what: str, sim: int) -> None:
         run, state = self.run, self.state

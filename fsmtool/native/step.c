@@ -23,12 +23,12 @@
 enum {
   S_N, S_P, S_S, S_WIDTH, S_NQ, S_NV, S_NSENS, S_NU, S_K, S_NFORWARD, S_NCONTROL, S_NRULE, S_NNONFOOT,
   S_HAS_BLENDS, S_RAMPS, S_CLIP, S_RECORD, S_LOGCAP, S_PITCH_Q, S_ROOT_Z, S_EFFORT_RING, S_COM_COL,
-  S_NSTATE, S_STATE_SIG, S_COUNT
+  S_NSTATE, S_STATE_SIG, S_SENS_STRIDE, S_COUNT
 };
 static const char* SCALAR_NAMES[] = {
   "n", "P", "S", "width", "nq", "nv", "nsens", "nu", "k", "nforward", "n_control", "n_rule", "n_nonfoot",
   "has_blends", "ramps", "clip", "record", "log_capacity", "pitch_qpos", "height_qpos", "effort_ring", "com_col",
-  "nstate", "state_sig"};
+  "nstate", "state_sig", "prevsens_stride"};
 
 /* Real scalars, in the order of REALS. */
 enum {
@@ -54,12 +54,14 @@ static const char* POINTER_NAMES[] = {
   "dstate", "prevsens", "obs", "log", "log_com", "log_count", "fall_state", "get_state", "gain_cols",
   "gain_ncols", "rule_cols", "rule_ncols", "rec_obs", "rec_tau", "rec_phase", "rec_blend"};
 
-/* Columns of the per-simulation state rows. */
+/* Columns of the per-simulation state rows. Every row a simulation writes at each control step (these,
+ * prevsens, obs) fills whole 64-byte cache lines of its own: the batch's threads run neighbouring
+ * simulations at once, and rows sharing a line would pass it between the cores at every step. */
 enum { I_PHASE, I_ENTRY_STEP, I_TOUCH, I_STATUS, I_STOP_STEP, I_CALLS, I_FEET0, I_FEET1, I_COLS };
 static const char* ICOL_NAMES[] = {"phase", "entry_step", "touch_foot", "status", "stop_step", "calls",
                                    "feet0", "feet1"};
 enum { D_ENTRY_TIME, D_SEG_START, D_DURATION, D_DEADLINE, D_DUE, D_WAKE, D_EFF_TOTAL, D_EFF_BLOCK = 12,
-       D_COLS = 18 };
+       D_COLS = 24 };
 static const char* DCOL_NAMES[] = {"entry_time", "segment_start", "duration", "deadline", "due_time",
                                    "wake", "effort_total", "effort_block"};
 enum { RUNNING = 0, FELL = 1, STOPPED = 2 };
@@ -182,7 +184,7 @@ static void control(const Context* c, int64_t i, int64_t step, const mjModel* m,
   const double now = (double)step * c->r[R_DT];
   memcpy(obs, d->qpos, nq * sizeof(double));
   memcpy(obs + nq, d->qvel, nv * sizeof(double));
-  memcpy(obs + sensor, F64(A_PREVSENS) + i * nsens, nsens * sizeof(double));
+  memcpy(obs + sensor, F64(A_PREVSENS) + i * c->s[S_SENS_STRIDE], nsens * sizeof(double));
   double progress = 0.0;
   if (c->s[S_RAMPS]) {
     progress = segment_progress(c, is, ds, now);
@@ -279,7 +281,7 @@ void fsmtool_control(const mjModel* m, mjData* d) {
   int64_t substep = call / c->s[S_NFORWARD];
   if (substep % c->s[S_K] == 0 && substep / c->s[S_K] < c->s[S_NCONTROL])
     control(c, i, substep / c->s[S_K], m, d);
-  memcpy(F64(A_PREVSENS) + i * c->s[S_NSENS], d->sensordata, c->s[S_NSENS] * sizeof(double));
+  memcpy(F64(A_PREVSENS) + i * c->s[S_SENS_STRIDE], d->sensordata, c->s[S_NSENS] * sizeof(double));
 }
 
 /* ---- Python side: configure (with every table checked), arm, disarm. ---- */
@@ -331,6 +333,7 @@ static int check_tables(const Context* c) {
     REFUSE("observation width %lld does not hold the state and sensors", (long long)s[S_WIDTH]);
   if (s[S_NRULE] < 0 || s[S_NRULE] > MAX_RULES || s[S_NNONFOOT] < 0) REFUSE("bad number of fall rules");
   if (s[S_COM_COL] < 0 || s[S_COM_COL] >= s[S_WIDTH]) REFUSE("centre-of-mass column out of range");
+  if (s[S_SENS_STRIDE] < s[S_NSENS]) REFUSE("sensor rows of %lld numbers are too short", (long long)s[S_SENS_STRIDE]);
   if (s[S_NSTATE] < s[S_NQ] + s[S_NV]) REFUSE("a state row of %lld numbers is too short", (long long)s[S_NSTATE]);
   if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_NQ] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ])
     REFUSE("pitch or height qpos index out of range");

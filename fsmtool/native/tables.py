@@ -16,7 +16,12 @@ import numpy as np
 
 from fsmtool.errors import FsmtoolError
 from fsmtool.sim import fsm, metrics
-from fsmtool.sim.feedback import has_blends
+from fsmtool.sim.feedback import aligned_zeros, has_blends
+
+
+def _lines(n: int, width: int, dtype=np.float64) -> np.ndarray:
+    """(n, width) zeros, each row on whole 64-byte cache lines of its own (step.c says why)."""
+    return aligned_zeros((n, -(-width // 8) * 8)).view(dtype)[:, :width]
 
 
 class State:
@@ -28,8 +33,8 @@ class State:
         self.step = _step
         n, clocks = run.n, run.clocks
         self.icol = {name: k for k, name in enumerate(_step.ICOLS)}
-        self.istate = np.zeros((n, len(_step.ICOLS)), np.int64)
-        self.dstate = np.zeros((n, _step.D_COLS))
+        self.istate = _lines(n, len(_step.ICOLS), np.int64)
+        self.dstate = _lines(n, _step.D_COLS)
         columns = {"phase": clocks.phase, "entry_step": clocks.entry_step,
                    "touch_foot": clocks.touch_index % fsm.FEET_COLUMNS,
                    "feet0": run.metrics.prev_feet[:, 0], "feet1": run.metrics.prev_feet[:, 1]}
@@ -38,9 +43,11 @@ class State:
         self.istate[:, self.icol["stop_step"]] = -1
         for k, name in enumerate(("entry_time", "segment_start", "duration", "deadline", "due_time", "wake")):
             self.dstate[:, k] = getattr(clocks, name)
-        self.prevsens = np.ascontiguousarray(run.sensordata, dtype=np.float64).copy()
-        self.obs = run.obs.copy()
-        self.log_count = np.zeros(1, np.int64)
+        self.prevsens = _lines(n, run.sensordata.shape[1])
+        self.prevsens[:] = run.sensordata
+        self.obs = aligned_zeros(run.obs.shape)
+        self.obs[:] = run.obs
+        self.log_count = _lines(1, 1, np.int64)[0]  # each thread adds to it: a line of its own
         self.fall_state = np.zeros_like(run.sims.state)  # a fallen simulation's state at its fall
 
     @property
@@ -202,6 +209,7 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "record": record, "log_capacity": state.log_capacity, "pitch_qpos": biped.channel_qpos[0],
         "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING, "com_col": layout.sensor + biped.com,
         "nstate": state.fall_state.shape[1], "state_sig": sig,
+        "prevsens_stride": state.prevsens.strides[0] // state.prevsens.itemsize,
     }
     forward, up = biped.hip_lever
     reals = {
