@@ -13,7 +13,6 @@ import pytest
 
 from fsmtool import native
 from fsmtool.body import body_of
-from fsmtool.body.planarity import is_planar
 from fsmtool.errors import FsmtoolError
 from fsmtool.load import load_file
 from fsmtool.sim.params import BatchParams
@@ -106,7 +105,7 @@ def _machine_for(scenario: Path) -> Path:
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_every_shipped_scenario_runs_alike_on_both_steps(monkeypatch, path):
     spec, scenario = load_file(_machine_for(path)), load_file(path)
-    if any(push.lateral for push in scenario.pushes) and is_planar(body_of(spec).model):
+    if any(push.lateral for push in scenario.pushes) and not body_of(spec).binding.spatial:
         pytest.skip(f"{path.name} pushes sideways: for 3D models; {_machine_for(path).name}'s is planar")
 
     def run():
@@ -141,6 +140,33 @@ def test_a_batch_with_falls_at_different_steps_runs_alike_on_both_steps(monkeypa
         other = native_batch.timeseries[key]
         atol = _torque_tolerance(program) * 2 if key == "torque" else TOLERANCE  # gains up to 1.6x
         assert np.allclose(series, other, rtol=0, atol=atol, equal_nan=True), key
+
+
+@needs_native
+@pytest.mark.physics
+def test_a_fallen_simulation_is_left_where_it_fell_on_both_steps(monkeypatch):
+    """The C step keeps a fallen simulation's state at its fall (the batch steps it on to the chunk's end):
+    the video's second after the fall starts from there on both steps."""
+    from fsmtool.sim.world import World
+    from fsmtool.spec.scenario import Scenario
+
+    spec = load_file(ROOT / "machines" / "walk.yaml")
+    program, body = compile_program(spec), body_of(spec)
+    params = BatchParams.repeat(program, 1)
+    params.kp *= 0.3  # falls at 1.15 s, within the first chunk of control steps
+
+    def run():
+        world = World(Scenario(), body, 3.0, frame_rate=30.0)
+        batch = run_batch(program, params, world.biped, RunOptions(duration=3.0, nthread=2), world=world)
+        assert world.play_after_fall() > 0
+        return batch, np.array(world.frames)
+
+    (numpy_batch, numpy_frames), (native_batch, native_frames) = _both(monkeypatch, run)
+    assert numpy_batch.sims[0].fell
+    for a, b in zip(numpy_batch.sims, native_batch.sims, strict=True):
+        assert not _close(a.to_dict(), b.to_dict())
+    assert numpy_frames.shape == native_frames.shape
+    assert np.allclose(numpy_frames, native_frames, rtol=0, atol=TOLERANCE)
 
 
 @needs_native
