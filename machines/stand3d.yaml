@@ -21,7 +21,7 @@ gains:
   hip_yaw: {kp: 100, kd: 10}
   knee: {kp: 300, kd: 30}
   ankle: {kp: 600, kd: 60}
-  ankle_roll: {kp: 1000, kd: 100}
+  ankle_roll: {kp: 800, kd: 150}
 states:
   - name: stand
     exit: never

@@ -6,12 +6,10 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import mujoco
 import numpy as np
 import pytest
 
 from fsmtool.body import load_body
-from fsmtool.body.planarity import is_planar
 from fsmtool.errors import MachineError
 from fsmtool.load import load_file
 from fsmtool.load.kinds import check_data
@@ -92,16 +90,8 @@ def test_the_angle_bound_has_one_home():
     assert (angle["minimum"], angle["maximum"]) == (-L.MAX_PUSH_ANGLE_DEG, L.MAX_PUSH_ANGLE_DEG)
 
 
-def test_bundled_and_example_planar_models_are_planar_and_a_free_root_is_not():
-    assert is_planar(load_body("biped2d").model)
-    free = mujoco.MjModel.from_xml_string(
-        "<mujoco><worldbody><body><freejoint/><geom size='0.1'/></body></worldbody></mujoco>")
-    assert not is_planar(free)
-    # a slide along y (here written along x in a body turned a quarter about z) is lateral freedom
-    turned = mujoco.MjModel.from_xml_string(
-        "<mujoco><worldbody><body euler='0 0 90'><joint type='slide' axis='1 0 0'/><geom size='0.1'/>"
-        "</body></worldbody></mujoco>")
-    assert not is_planar(turned)
+def test_biped2d_is_planar_and_biped3d_is_not():
+    assert not load_body("biped2d").binding.spatial and load_body("biped3d").binding.spatial
 
 
 @pytest.mark.parametrize("machine", ["walker2d/stand.yaml", "dm_walker/stand.yaml"])
@@ -109,7 +99,7 @@ def test_the_example_models_are_planar(machine):
     from fsmtool.body import body_of
 
     pytest.importorskip("dm_control" if machine.startswith("dm") else "gymnasium")
-    assert is_planar(body_of(load_file(ROOT / "machines" / machine)).model)
+    assert not body_of(load_file(ROOT / "machines" / machine)).binding.spatial
 
 
 def test_a_sideways_push_on_a_planar_model_is_a_located_error_naming_the_model(tmp_path):
@@ -151,11 +141,9 @@ def test_a_forward_push_applies_and_records_exactly_what_it_did_before():
     assert world.pushes_at(1.1) == [(world.biped.part_bodies["torso"], -150.0, 0.0)]
 
 
-def test_an_angled_push_applies_f_cos_f_sin_and_records_its_angle(monkeypatch):
-    # the vector itself, on the bundled model with its planarity check answered as for a 3D one
-    monkeypatch.setattr("fsmtool.body.planarity.is_planar", lambda model: False)
+def test_an_angled_push_applies_f_cos_f_sin_and_records_its_angle():
     world = World(Scenario(pushes=(Push(at=1.0, force=-200.0, angle=30.0, alternate=True, every=1.0),)),
-                  load_body("biped2d"), 3.0)
+                  load_body("biped3d"), 3.0)
     force, events = _applied(world, 1.0)
     assert force[:3] == pytest.approx([-200.0 * math.cos(math.radians(30)), -100.0, 0.0], abs=1e-12)
     assert not force[3:].any()

@@ -41,7 +41,9 @@ def bundled_binding(name: str) -> ModelBinding:
                         **extra(side)) for side in ("l", "r"))
     root = (JointRef("root_x"), JointRef("root_z"), JointRef("root_pitch"))
     lateral = (JointRef("root_y"), JointRef("root_yaw"), JointRef("root_roll")) if spatial else None
-    return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name, spatial_root=lateral)
+    # biped3d's torso is a body welded on the pelvis (the root): pushes land on the chest, not the hips
+    return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name, spatial_root=lateral,
+                        torso="torso" if spatial else None)
 
 
 def binding_of(model: ModelRef) -> ModelBinding:
@@ -184,8 +186,16 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
         ankle_pos=np.array([_sensor(model, f"ankle:{a}", found) for a in needs.ankles]),
         timestep=float(model.opt.timestep), hip_height=height, hip_lever=lever, leg_length=leg,
         foot_bodies=feet, root_body=int(model.jnt_bodyid[pitch]),
-        part_bodies=_parts(model, int(model.jnt_bodyid[pitch]), ids, feet),
+        part_bodies=_parts(model, _torso(model, binding, int(model.jnt_bodyid[pitch])), ids, feet),
     )
+
+
+def _torso(model, binding: ModelBinding, root: int) -> int:
+    import mujoco
+
+    if binding.torso is None:
+        return root
+    return mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, binding.torso)
 
 
 def _parts(model, root: int, ids: list[int], feet: tuple[int, int]) -> dict[str, int]:

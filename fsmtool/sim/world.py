@@ -287,10 +287,9 @@ def _check_fits(scenario: Scenario, body) -> None:
     model pushed sideways)."""
     if not any(push.lateral for push in scenario.pushes):
         return  # only a sideways push depends on the model
-    from fsmtool.body.planarity import is_planar
     from fsmtool.check.scenario import check_scenario_fits
 
-    findings = check_scenario_fits(scenario, body.label, is_planar(body.model))
+    findings = check_scenario_fits(scenario, body.label, not body.binding.spatial)
     if findings:
         raise MachineError(findings)
 

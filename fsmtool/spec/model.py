@@ -61,6 +61,7 @@ class ModelBinding:
     name: str | None = None  # a label for reports; default: the MJCF file's stem
     # a 3D root's lateral slide, yaw and roll hinges (SPATIAL_ROOT_PARTS); None: a planar biped
     spatial_root: tuple[JointRef, JointRef, JointRef] | None = None
+    torso: str | None = None  # the body a scenario pushes as "torso"; None: the body the root joints move
 
     @property
     def spatial(self) -> bool:

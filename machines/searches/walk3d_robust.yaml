@@ -12,7 +12,7 @@ description: >-
   both in turn.
 machine: ../walk3d.yaml
 method: cma
-generations: 10
+generations: 12
 population: 16
 sigma: 0.15
 duration: 30
