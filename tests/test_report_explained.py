@@ -122,8 +122,40 @@ def test_the_csv_has_a_column_per_channel_with_units_and_empty_nans(tmp_path):
     col = head.index("target_a_r [rad]")
     assert all(r[col] == "" for r in rows[1:])  # the NaN target of a stance hip
     col = head.index("angle_b_l [rad]")
-    assert np.allclose([float(r[col]) for r in rows[1:]], ts["angle"][:, 3], rtol=1e-8)
+    assert np.allclose([float(r[col]) for r in rows[1:]], ts["angle"][:, 3], rtol=0, atol=5e-7)  # 1 urad
     assert [r[-2] for r in rows[1:]] == [str(int(v)) for v in ts["contact"][:, 0]]
+
+
+def test_csv_numbers_are_their_units_decimals_and_a_huge_one_falls_back_to_9_digits(tmp_path):
+    from fsmtool.report.timeseries import DECIMALS, write_csv
+
+    ts = _series(9000)  # more than one block of rows
+    rng = np.random.default_rng(3)
+    ts["angle"] = rng.normal(scale=2.0, size=ts["angle"].shape)
+    ts["torque"] = rng.normal(scale=300.0, size=ts["torque"].shape)
+    ts["angle"][:6, 1] = [0.0, -1e-9, -0.5, 0.9999999, 123.45678949, -999.0000004]
+    names = ["lift", "reach", "lift", "reach"]
+    write_csv(tmp_path / "t.csv", ts, names, [p.stance for p in PHASES], CHANNELS)
+    rows = list(csv.reader((tmp_path / "t.csv").open(encoding="utf-8")))
+    head = rows[0]
+    col = head.index("angle_a_l [rad]")
+    assert [r[col] for r in rows[1:7]] == ["0", "0", "-0.5", "1", "123.456789", "-999"]
+    for key, width in (("angle", 7), ("torque", 6)):
+        first = next(i for i, h in enumerate(head) if h.startswith(f"{key}_"))
+        cells = np.array([r[first:first + width] for r in rows[1:]])
+        digits = DECIMALS["rad" if key == "angle" else "N m"]
+        assert np.array_equal(cells.astype(float), np.round(ts[key], digits))  # the nearest, no further off
+        assert not any(c.endswith("0") and "." in c for c in cells.ravel())  # trailing zeros dropped
+    assert [float(r[0]) for r in rows[1:]] == pytest.approx(ts["time"].tolist(), abs=5e-7)
+    ts["torque"][5000, 2] = np.inf  # a blown-up run: its block of rows as %.9g, the rest fixed-point
+    ts["com"][5001, 0] = 3e7
+    write_csv(tmp_path / "big.csv", ts, names, [p.stance for p in PHASES], CHANNELS)
+    big = list(csv.reader((tmp_path / "big.csv").open(encoding="utf-8")))
+    assert len(big) == len(rows) and big[5001][head.index("torque_b_l [N m]")] == "inf"
+    assert big[5002][head.index("com_x [m]")] == "30000000"
+    assert big[1] == rows[1]
+    col = head.index("angle_b_l [rad]")
+    assert np.allclose([float(r[col]) for r in big[1:]], ts["angle"][:, 3], rtol=0, atol=5e-7)
 
 
 # -- plots --------------------------------------------------------------------------------------------------

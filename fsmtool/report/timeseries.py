@@ -11,6 +11,7 @@ import numpy as np
 
 from fsmtool.body.channels import leg_names
 from fsmtool.report.files import atomic
+from fsmtool.report.fixed import fits, fixed_cells, text_cells
 
 # What each array holds, for the file's own `readme` entry and docs/report.md.
 README = """time [s] (T,); phase (T,) index into state_names; angle, target (T, 7) [rad] in channel order \
@@ -33,6 +34,11 @@ def write_timeseries(path: Path, ts: dict, state_names: list[str], channels: tup
 AXES = ("x", "y", "z")
 
 
+# decimals of each unit in timeseries.csv: 1 us, 1 urad, 1 um, 1 um/s, 1 mN m (the npz keeps every digit)
+DECIMALS = {"s": 6, "rad": 6, "m": 6, "m/s": 6, "N m": 3, "0/1": 0}
+BLOCK = 4096  # rows formatted at once: about 15 MB of numpy scratch
+
+
 def csv_columns(channels: tuple[str, ...]) -> list[tuple[str, str, list[str]]]:
     """Each recorded array with its unit and the names of its columns."""
     legs, feet = leg_names(channels), ("left", "right")
@@ -48,24 +54,42 @@ def write_csv(path: Path, ts: dict, state_names: list[str], stances: list[str],
               channels: tuple[str, ...]) -> Path:
     """timeseries.csv: a row per control step, a column per channel, "name [unit]" in the header.
 
-    Numbers have 9 significant digits; an empty cell is a NaN (a stance hip has no target of its own).
+    Numbers are fixed-point to their unit's DECIMALS (trailing zeros dropped); an empty cell is a NaN (a
+    stance hip has no target of its own).
     """
     columns = csv_columns(channels)
     header = ["time [s]", "state", "stance"] + [f"{name} [{unit}]" for key, unit, names in columns
                                                 for name in names]
     phase = np.asarray(ts["phase"], int)
-    blocks = [np.asarray(ts[key], float).reshape(len(phase), -1) for key, _, _ in columns]
-    values = np.concatenate(blocks, axis=1)
-    numbers = ",".join(["%.9g"] * values.shape[1])  # one % per row: fast for long runs
-    # each phase's two text cells once, quoted as CSV wants them
-    texts = [_cells(name, stance) for name, stance in zip(state_names, stances, strict=True)]
-    with atomic(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as handle:
-        csv.writer(handle, lineterminator="\n").writerow(header)
-        for t, p, rest in zip(np.asarray(ts["time"], float).tolist(), phase.tolist(), values.tolist(),
-                              strict=True):
-            # only numbers are in `numbers % rest`: its "nan" can only be a NaN
-            handle.write(f"{t:.9g},{texts[p]},{(numbers % tuple(rest)).replace('nan', '')}\n")
+    time = np.asarray(ts["time"], float).reshape(-1, 1)
+    values = np.concatenate([np.asarray(ts[key], float).reshape(len(phase), -1) for key, _, _ in columns],
+                            axis=1)
+    decimals = np.array([DECIMALS[unit] for _, unit, names in columns for _ in names])
+    separators = b"," * (values.shape[1] - 1) + b"\n"
+    # each phase's two text cells once, quoted as CSV wants them, the comma before the numbers included
+    texts = text_cells([f"{_cells(n, s)},".encode() for n, s in zip(state_names, stances, strict=True)])
+    with atomic(path) as tmp, open(tmp, "wb") as handle:
+        handle.write((",".join(_cells(h) for h in header) + "\n").encode())
+        for start in range(0, len(phase), BLOCK):
+            rows = slice(start, start + BLOCK)
+            if fits(time[rows]) and fits(values[rows]):
+                t = fixed_cells(time[rows], np.array([DECIMALS["s"]]), b",")
+                number = fixed_cells(values[rows], decimals, separators)
+                text = (texts[0][phase[rows]], texts[1][phase[rows]])
+                parts = [np.concatenate(part, axis=1) for part in zip(t, text, number, strict=True)]
+                handle.write(parts[0][parts[1]].tobytes())
+            else:  # a number too large for fixed point (a blown-up run): these rows as %.9g
+                handle.write(_fallback(time[rows, 0], phase[rows], values[rows], state_names, stances))
     return path
+
+
+def _fallback(time, phase, values, state_names, stances) -> bytes:
+    """Rows as ``%.9g`` text, one % per row (only numbers are in it, so its "nan" can only be a NaN)."""
+    numbers = ",".join(["%.9g"] * values.shape[1])
+    texts = [_cells(name, stance) for name, stance in zip(state_names, stances, strict=True)]
+    rows = zip(time.tolist(), phase.tolist(), values.tolist(), strict=True)
+    return "".join(f"{t:.9g},{texts[p]},{(numbers % tuple(rest)).replace('nan', '')}\n"
+                   for t, p, rest in rows).encode()
 
 
 def _cells(*texts: str) -> str:
