@@ -171,3 +171,38 @@ def test_cli_writes_the_folder_and_refuses_in_one_line(two, tmp_path):
         proc = _cli(tmp_path, *argv, "--out", "other")
         assert proc.returncode == 2 and words in proc.stderr, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
+
+
+def test_compare_reads_a_3d_run_with_more_channels(tmp_path):
+    """A 3D body records 15 channels and 12 leg torques: compare reads its sagittal joints all the same."""
+    from gait_synthetic import recording
+
+    from fsmtool.analysis.folder import read_run
+    from fsmtool.body.channels import SPATIAL
+    from fsmtool.cli.outputs import MANIFEST, manifest
+    from fsmtool.report.compare import entries, write_compare
+    from fsmtool.report.files import write_json
+    from fsmtool.report.timeseries import write_timeseries
+
+    folders = []
+    for name, extra in (("planar", 0), ("spatial", 8)):
+        ts, tables = recording(duration=6.0)
+        pad = np.zeros((ts["time"].size, extra))
+        ts["angle"], ts["target"] = np.hstack([ts["angle"], pad]), np.hstack([ts["target"], pad])
+        legs = len(SPATIAL.legs) if extra else 6
+        ts["torque"] = np.hstack([ts["torque"], np.zeros((ts["time"].size, legs - 6))])
+        path = tmp_path / name
+        path.mkdir()
+        write_timeseries(path / "timeseries.npz", {**ts, **tables}, ["walk"], SPATIAL.names[:7 + extra])
+        write_json(path / "metrics.json", {"machine": name, "kind": "machine", "model": "m", "fell": False,
+                                           "duration_s": 6.0, "simulated_s": 6.0, "distance_m": 7.2,
+                                           "mean_speed_mps": 1.2, "sum_abs_joint_velocity": 100.0})
+        write_json(path / MANIFEST, manifest("simulate", name, []))
+        folders.append(path)
+    runs = [read_run(p) for p in folders]
+    assert runs[1].arrays["angle"].shape[1] == 15 and runs[1].arrays["torque"].shape[1] == 12
+    items = entries(runs)
+    assert items[0].figures["stride_length_m"] == items[1].figures["stride_length_m"]
+    out = tmp_path / "cmp"
+    out.mkdir()
+    assert {p.name for p in write_compare(items, out)} >= {"compare.html", "compare-cycles.svg"}

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fsmtool.body.channels import LEG_KINDS, channel, leg_names
 from fsmtool.errors import UsageError
 from fsmtool.load.reading import read_limited
 
@@ -22,9 +23,10 @@ MANIFEST = "fsmtool-run.json"  # fsmtool/cli/outputs.py writes it (not imported:
 MAX_JSON_BYTES = 64 * 1024 * 1024  # [bytes] a metrics.json; an hour's timeline is about 2 MB
 MAX_NPZ_BYTES = 2 * 1024 ** 3  # [bytes] timeseries.npz: an hour at 0.5 ms is about 1 GB compressed
 MAX_ARRAY_BYTES = 4 * 1024 ** 3  # [bytes] all its arrays unpacked (about 1.6 GB for that hour)
-# The arrays gait analysis and compare read, with their column counts (None: one-dimensional).
-NEEDED = {"time": None, "phase": None, "angle": 7, "torque": 6, "com": 3, "com_vel": 3, "contact": 2,
-          "channels": None, "phase_segment": None, "phase_hip_world": 2, "segment_names": None}
+# The arrays gait analysis and compare read, with their column counts (None: one-dimensional; "channels":
+# one a channel, "legs": one a leg channel, as the recorded channel names say: a 3D body has more).
+NEEDED = {"time": None, "phase": None, "angle": "channels", "torque": "legs", "com": 3, "com_vel": 3,
+          "contact": 2, "channels": None, "phase_segment": None, "phase_hip_world": 2, "segment_names": None}
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,12 @@ def _check_arrays(arrays: dict, shown: str) -> None:
     steps = arrays["time"].shape[0] if arrays["time"].ndim == 1 else -1
     if steps < 2:
         raise UsageError(f"'{shown}' records {max(steps, 0)} control steps; a run has at least two")
+    names = tuple(str(c) for c in arrays["channels"].tolist()) if arrays["channels"].ndim == 1 else ()
+    if len(names) <= channel(LEG_KINDS[-1], 1):  # the sagittal channels gait analysis reads by index
+        raise UsageError(f"'{shown}' records the channels {list(names)}, fewer than a biped has")
+    counts = {"channels": len(names), "legs": len(leg_names(names))}
     for key, columns in NEEDED.items():
+        columns = counts.get(columns, columns)
         value = arrays[key]
         rows = steps if key in ("time", "phase", "angle", "torque", "com", "com_vel", "contact") else None
         if (columns is None and value.ndim != 1) or (columns is not None and value.shape[1:] != (columns,)) \
