@@ -202,3 +202,50 @@ def test_a_side_push_moves_the_3d_body_sideways_and_is_reported_with_its_angle(t
     assert metrics["perturbations"][0]["angle_deg"] == 90.0
     assert "lateral_distance_m" not in simulate(load_machine(ROOT / "machines" / "stand.yaml"),
                                                 duration=0.2).metrics
+
+
+BOUND3D = """\
+version: 1
+name: bound3d
+model:
+  mjcf: models/biped3d.xml
+  package: fsmtool
+  torso: torso
+  root: {forward: root_x, up: root_z, pitch: root_pitch, lateral: root_y, yaw: root_yaw, roll: root_roll}
+  legs:
+    left: {hip: hip_l, knee: knee_l, ankle: ankle_l, hip_roll: hip_roll_l, ankle_roll: ankle_roll_l,
+           hip_yaw: hip_yaw_l}
+    right: {hip: hip_r, knee: knee_r, ankle: ankle_r, hip_roll: hip_roll_r, ankle_roll: ankle_roll_r,
+            hip_yaw: hip_yaw_r}
+"""
+
+
+def _bound(tmp_path, head: str = BOUND3D) -> Path:
+    body = WALK3D.read_text().split("units:", 1)[1]
+    path = tmp_path / "bound3d.yaml"
+    path.write_text(head + "units:" + body)
+    return path
+
+
+def test_any_3d_mjcf_binds_through_the_model_key_and_runs_as_the_bundled_one(tmp_path):
+    machine = load_machine(_bound(tmp_path))
+    assert machine.model.spatial and machine.roles == load_machine(WALK3D).roles
+    again = tmp_path / "again.yaml"
+    again.write_text(dump_machine(machine, str(tmp_path)))
+    assert load_machine(again).model == machine.model
+    bound = simulate(machine, duration=1.0).metrics
+    bundled = simulate(load_machine(WALK3D), duration=1.0).metrics
+    assert [bound[k] for k in ("distance_m", "lateral_distance_m", "steps")] == \
+        [bundled[k] for k in ("distance_m", "lateral_distance_m", "steps")]
+
+
+def test_a_3d_binding_gives_its_3d_joints_all_together(tmp_path):
+    partial = BOUND3D.replace(", yaw: root_yaw, roll: root_roll", "")
+    _, findings = check_machine_file(_bound(tmp_path, partial))
+    assert [(f.rule, f.location.json_path) for f in findings] == [("schema.required", "/model/root")]
+    assert "lateral, yaw, roll are given together" in findings[0].message
+    lateral_left = ", hip_roll: hip_roll_l, ankle_roll: ankle_roll_l,\n           hip_yaw: hip_yaw_l"
+    planar_legs = BOUND3D.replace(lateral_left, "")
+    _, findings = check_machine_file(_bound(tmp_path, planar_legs))
+    found = [(f.rule, f.location.json_path) for f in findings if f.rule == "semantics.model"]
+    assert found == [("semantics.model", "/model/legs/left")]

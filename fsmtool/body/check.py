@@ -119,13 +119,26 @@ def _kind(kind: int) -> str:
     return names.get(kind, f"joint type {kind}")
 
 
+def _dimension_problems(binding: ModelBinding) -> list[tuple[str, str]]:
+    """A 3D root with a planar leg, or a 3D leg on a planar root: the binding is one or the other."""
+    out = []
+    for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
+        if binding.spatial and not leg.spatial_joints():
+            out.append((f"/model/legs/{side}", f"the {side} leg has no hip_roll, ankle_roll, hip_yaw, but "
+                        "the root is 3D (lateral, yaw, roll): a 3D binding gives every leg its three 3D hinges"))
+        elif not binding.spatial and leg.spatial_joints():
+            out.append((f"/model/legs/{side}/hip_roll", f"the {side} leg has 3D hinges, but the root has no "
+                        "lateral, yaw, roll: a planar binding's legs have hip, knee and ankle only"))
+    return out
+
+
 def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
     """Every problem of ``binding`` on compiled ``model``, as (JSON path, message)."""
     import mujoco
 
     obj = mujoco.mjtObj
     joints = names_of(model, obj.mjOBJ_JOINT, model.njnt)
-    out: list[tuple[str, str]] = []
+    out: list[tuple[str, str]] = _dimension_problems(binding)
     seen: dict[str, str] = {}
     for pointer, ref, part in joint_pointers(binding):
         where = pointer + "/joint"  # a joint given as a plain name is located at the name itself

@@ -87,7 +87,12 @@ def _spatial_limits(machine: Machine) -> list[Finding]:
     from fsmtool.body.limits import channel_limits
     from fsmtool.body.played import joint_pose
 
-    limits = channel_limits(machine.model, machine.physics)
+    from fsmtool.errors import ModelError
+
+    try:
+        limits = channel_limits(machine.model, machine.physics)
+    except ModelError:
+        return []  # a model that does not bind: the semantic model check reports it, located
     out: list[Finding] = []
     for i, state in enumerate(machine.states):
         roll = state.targets.get("torso_roll", 0.0)

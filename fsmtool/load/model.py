@@ -10,6 +10,8 @@ from fsmtool.spec.model import (
     LEG_PARTS,
     ROOT_PARTS,
     SIDE_NAMES,
+    SPATIAL_LEG_PARTS,
+    SPATIAL_ROOT_PARTS,
     JointRef,
     LegRef,
     ModelBinding,
@@ -37,13 +39,20 @@ def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
     if isinstance(raw, str):
         return raw
     root = tuple(_joint(raw["root"][part], scale, part != "pitch") for part in ROOT_PARTS)
+    # a 3D binding's root and legs add their lateral parts (the schema has them all or none)
+    spatial = tuple(_joint(raw["root"][part], scale, part == "lateral") for part in SPATIAL_ROOT_PARTS
+                    if part in raw["root"]) or None
     legs = tuple(LegRef(*(_joint(raw["legs"][side][part], scale, False) for part in LEG_PARTS),
-                        foot=raw["legs"][side].get("foot")) for side in SIDE_NAMES)
+                        foot=raw["legs"][side].get("foot"),
+                        **{part: _joint(raw["legs"][side][part], scale, False) for part in SPATIAL_LEG_PARTS
+                           if part in raw["legs"][side]})
+                 for side in SIDE_NAMES)
     # a package's file does not depend on where the machine file is
     base = str(Path(source.path).parent) if source is not None and source.path and not raw.get("package") \
         else "."
     return ModelBinding(mjcf=raw["mjcf"], root=root, legs=legs, package=raw.get("package"), base=base,
-                        name=raw.get("name"))
+                        name=raw.get("name"), spatial_root=spatial if spatial and len(spatial) == 3 else None,
+                        torso=raw.get("torso"))
 
 
 def build_physics(raw) -> Physics:
@@ -76,10 +85,18 @@ def model_data(model: ModelRef, folder: str | None = None):
         out["mjcf"] = Path(os.path.relpath(Path(model.base) / model.mjcf, folder)).as_posix()
     if model.package:
         out["package"] = model.package
+    if model.torso:
+        out["torso"] = model.torso
     out["root"] = {part: _joint_data(ref) for part, ref in zip(ROOT_PARTS, model.root, strict=True)}
+    if model.spatial_root is not None:
+        out["root"].update({part: _joint_data(ref)
+                            for part, ref in zip(SPATIAL_ROOT_PARTS, model.spatial_root, strict=True)})
     out["legs"] = {}
     for side, leg in zip(SIDE_NAMES, model.legs, strict=True):
         entry = {part: _joint_data(ref) for part, ref in zip(LEG_PARTS, leg.joints(), strict=True)}
+        if leg.spatial_joints():
+            entry.update({part: _joint_data(ref)
+                          for part, ref in zip(SPATIAL_LEG_PARTS, leg.spatial_joints(), strict=True)})
         if leg.foot:
             entry["foot"] = leg.foot
         out["legs"][side] = entry

@@ -205,6 +205,14 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         at = _at(source, pointer)
         place = where(path, data)
         return [error(f"missing required key '{k}' {place}", "schema.required", at) for k in missing]
+    if kind == "dependentRequired" and isinstance(err.instance, dict):
+        place, out = where(path, data), []
+        for key, needs in err.validator_value.items():
+            if key in err.instance:
+                together = ", ".join([key, *needs])
+                out += [error(f"missing key '{k}' {place}: {together} are given together", "schema.required",
+                              _at(source, pointer)) for k in needs if k not in err.instance]
+        return out[:1]  # every present key names the same missing one: say it once
     at = _at(source, pointer)
     what = subject(path, data)
     if kind == "type":
