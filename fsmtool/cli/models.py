@@ -13,12 +13,15 @@ def run(args) -> int:
     from fsmtool.body.locate import bundled_names as list_models
     from fsmtool.body.locate import bundled_path as model_path
 
-    rows = [{"name": name, "path": str(model_path(name))} for name in list_models()]
+    from fsmtool.spec.model import is_spatial
+
+    rows = [{"name": name, "kind": "3d" if is_spatial(name) else "planar", "path": str(model_path(name))}
+            for name in list_models()]
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
     width = max(len(r["name"]) for r in rows)
     for row in rows:
-        print(f"{row['name']:<{width}}  {row['path']}")
+        print(f"{row['name']:<{width}}  {row['kind']:<6}  {row['path']}")
     print("\nOpen one in MuJoCo's viewer: python -m mujoco.viewer --mjcf=PATH")
     return 0
