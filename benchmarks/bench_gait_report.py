@@ -34,7 +34,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# `simulate --out` without issue 11's additions: no CSV, no gait analysis or figures, no worker.
+# `simulate --out` without issue 11's additions: no CSV, no gait analysis or figures.
 BASE = """
 import sys
 import fsmtool.report.bundle as bundle
@@ -80,8 +80,9 @@ def _stages(machine: str, duration: float, out: Path) -> dict[str, float]:
     from fsmtool.analysis.gait import analyse
     from fsmtool.analysis.series import run_series
     from fsmtool.load import load_file
-    from fsmtool.report.bundle import write_extras
     from fsmtool.report.compare import entries, write_compare
+    from fsmtool.report.cycles import gait_figures
+    from fsmtool.report.timeseries import write_csv
     from fsmtool.sim.simulate import simulate
 
     out.mkdir(parents=True)
@@ -99,9 +100,12 @@ def _stages(machine: str, duration: float, out: Path) -> dict[str, float]:
     stages["gait analysis"] = time.process_time() - t
     program = run.program
     t = time.process_time()
-    write_extras(run.timeseries, [p.state for p in program.phases], [p.stance for p in program.phases],
-                 program.channels, analysis, gait, out)
-    stages["csv + cycle figure + zoom"] = time.process_time() - t
+    write_csv(out / "timeseries.csv", run.timeseries, [p.state for p in program.phases],
+              [p.stance for p in program.phases], program.channels)
+    stages["timeseries.csv"] = time.process_time() - t
+    t = time.process_time()
+    gait_figures(analysis, gait, run.timeseries, program.channels, out)
+    stages["cycle figure + zoom (SVG)"] = time.process_time() - t
     runs = []
     for name in ("a", "b"):
         _cli("simulate", machine, "--duration", str(duration), "--no-feasibility", "--out", str(out / name))
@@ -120,6 +124,7 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     scratch = Path(tempfile.mkdtemp(prefix="bench-gait-"))
+    print("load average at the start: {:.1f} {:.1f} {:.1f}".format(*os.getloadavg()))
     try:
         print(f"{'round':<6} {'base wall':>9} {'full wall':>9} {'compare':>8}   added (wall)   added (CPU)")
         ratios = {"wall": [], "CPU": []}
@@ -138,6 +143,7 @@ def main() -> None:
         print("\nstage (in this process, one after another)      CPU")
         for name, cpu in _stages(args.machine, float(args.duration), scratch / "stages").items():
             print(f"{name:<48} {cpu:5.2f}s")
+        print("load average at the end: {:.1f} {:.1f} {:.1f}".format(*os.getloadavg()))
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 
