@@ -178,7 +178,9 @@ def _listed(schema: dict, allowed: list[str], data) -> list[str]:
     from fsmtool.spec.model import BUNDLED_SPATIAL
 
     model = data.get("model") if isinstance(data, dict) else None
-    if model in BUNDLED_SPATIAL or (isinstance(model, dict) and "lateral" in (model.get("root") or {})):
+    root = model.get("root") if isinstance(model, dict) else None
+    spatial_root = isinstance(root, dict) and "lateral" in root
+    if (isinstance(model, str) and model in BUNDLED_SPATIAL) or spatial_root:
         return allowed
     props = schema.get("properties", {})
     return [k for k in allowed if not str(props[k].get("description", "")).startswith(SPATIAL_MARK)]
