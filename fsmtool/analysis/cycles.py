@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsmtool.analysis.series import N_SIDES, GaitSeries
-from fsmtool.sim.metrics import STRIKE_MIN_AIRTIME
+from fsmtool.sim.strikes import STRIKE_MIN_AIRTIME
 
 N_POINTS = 101  # samples of a normalised cycle: 0, 1, ..., 100 % of the cycle
 MIN_STANCE = 0.05  # [s] a shorter contact is a bounce (measured: the shipped run's feet bounce for 6 ms)

@@ -1,21 +1,27 @@
-"""Reading files into specs: safe YAML with source positions, JSON-Schema checks, every problem a Finding."""
+"""Reading files into specs: safe YAML with source positions, JSON-Schema checks, every problem a Finding.
 
-from fsmtool.load.kinds import KINDS, check_data, check_file, load_file
-from fsmtool.load.machine import check_machine_data, check_machine_file, dump_machine, load_machine
-from fsmtool.load.schema import load_schema, validate_against_schema
-from fsmtool.load.yamlsafe import parse_yaml, read_yaml
+The names below load on first use, so that a module needing one helper (a bounded read) does not import
+the YAML and JSON-Schema code with it.
+"""
 
-__all__ = [
-    "KINDS",
-    "check_data",
-    "check_file",
-    "load_file",
-    "check_machine_data",
-    "check_machine_file",
-    "dump_machine",
-    "load_machine",
-    "load_schema",
-    "parse_yaml",
-    "read_yaml",
-    "validate_against_schema",
-]
+from __future__ import annotations
+
+_LAZY = {
+    "KINDS": "fsmtool.load.kinds", "check_data": "fsmtool.load.kinds", "check_file": "fsmtool.load.kinds",
+    "load_file": "fsmtool.load.kinds", "check_machine_data": "fsmtool.load.machine",
+    "check_machine_file": "fsmtool.load.machine", "dump_machine": "fsmtool.load.machine",
+    "load_machine": "fsmtool.load.machine", "load_schema": "fsmtool.load.schema",
+    "validate_against_schema": "fsmtool.load.schema", "parse_yaml": "fsmtool.load.yamlsafe",
+    "read_yaml": "fsmtool.load.yamlsafe",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'fsmtool.load' has no attribute {name!r}")
+
+
+__all__ = sorted(_LAZY)

@@ -17,13 +17,12 @@ from fsmtool.body.biped import Biped
 from fsmtool.sim.explain import at_fall, diverged_details, fall_details
 from fsmtool.sim.feedback import Layout, live_columns
 from fsmtool.sim.program import Program
+from fsmtool.sim.strikes import STRIKE_MIN_AIRTIME
 
 # A fall: the hips closer than this to the lower ankle, the torso pitched past this, or any body but a
 # foot on the ground. Standing, biped2d's hips are 0.90 m above the ankles; a deep crouch keeps them > 0.6 m.
 FALL_HIP_SHARE = 0.5  # [-] of the standing hip-to-ankle height (biped2d: 0.45 of 0.90 m)
 FALL_TORSO_PITCH = 1.0  # [rad] |torso pitch| (57 degrees)
-# A foot strike counts when a foot lands after this long in the air: heel-toe chatter is not a step.
-STRIKE_MIN_AIRTIME = 0.05  # [s]
 _TINY = float(np.finfo(float).smallest_subnormal)
 EFFORT_RING = 32  # control steps of |joint velocity| buffered before they are summed
 
