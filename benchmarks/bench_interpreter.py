@@ -1,6 +1,6 @@
 """Cost of fsmtool's interpreter against raw MuJoCo on the bundled biped, measured in one run.
 
-    python benchmarks/bench_interpreter.py [--repeat 3] [--json out.json]
+    python benchmarks/bench_interpreter.py [--repeat 3] [--rounds 7] [--json out.json]
 
 fsmtool runs on both control steps: the native C step (the default) and the numpy step
 (FSMTOOL_NATIVE=0), each configuration in its own subprocess with the variable set.
@@ -10,6 +10,12 @@ and the same trajectory: the SIMBICON walk (machines/simbicon_walk.yaml). The ra
 torques fsmtool computed for that walk, open loop, so MuJoCo integrates the same motion with the same
 contacts. Each configuration is run --repeat times and the fastest run is kept: other processes on the
 machine only ever make a run slower. Figures are per physics step of one simulation.
+
+Then the targets of issue 13 are measured as ratios in one process each (``paired``): the reference
+(raw mj_step, or native rollout) and fsmtool's native step alternate --rounds times, so that a busy spell
+of a shared machine falls on both alike, and every round gives one ratio; the median and the range are
+printed. Every timed fsmtool run includes its set-up (compile of the gains, tables, the batch); the
+process's one-off imports and library loads are not per physics step and are left out by a warm-up run.
 """
 
 from __future__ import annotations
@@ -52,8 +58,9 @@ def _timed(fn) -> dict:
     return {"sim_steps": steps, "wall_s": wall, "cpu_s": cpu}
 
 
-def raw_mj_step(control_dt):
-    """mj_step in a Python loop on one MjData, setting the recorded torques at the control rate."""
+def _raw_mj_step(control_dt):
+    """(start, go, final x): mj_step in a Python loop on one MjData, setting the recorded torques at the
+    control rate; start puts the MjData back at the initial state (untimed)."""
     import mujoco
     import numpy as np
 
@@ -71,13 +78,19 @@ def raw_mj_step(control_dt):
                 step(model, data)
         return len(torques) * k
 
+    return (lambda: mujoco.mj_resetData(model, data)), go, lambda: float(data.qpos[biped.root_x])
+
+
+def raw_mj_step(control_dt):
+    _, go, final_x = _raw_mj_step(control_dt)
     result = _timed(go)
-    result["final_x"] = float(data.qpos[biped.root_x])
+    result["final_x"] = final_x()
     return result
 
 
-def raw_rollout(n: int, nthread: int, control_dt=None):
-    """mujoco.batch rollout of n simulations on nthread threads, replaying the torques natively."""
+def _raw_rollout(n: int, nthread: int, control_dt=None):
+    """(start, go, final x): mujoco.batch rollout of n simulations on nthread threads, replaying the
+    torques natively; start resets the batch (untimed)."""
     import numpy as np
     from mujoco import batch
 
@@ -95,8 +108,13 @@ def raw_rollout(n: int, nthread: int, control_dt=None):
             sims.rollout(chunk.shape[1], control=chunk, record=())
         return total * n
 
+    return sims.reset, go, lambda: float(qpos[0, biped.root_x])
+
+
+def raw_rollout(n: int, nthread: int, control_dt=None):
+    _, go, final_x = _raw_rollout(n, nthread, control_dt)
     result = _timed(go)
-    result["final_x"] = float(qpos[0, biped.root_x])
+    result["final_x"] = final_x()
     return result
 
 
@@ -138,8 +156,9 @@ def fsmtool_recorded(record: bool):
     return _timed(go)
 
 
-def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
-    """fsmtool's interpreter: n simulations of the walk, each with its own FSM, on nthread threads."""
+def _fsmtool_run(n: int, nthread: int, control_dt, duration: float):
+    """(go, holder): fsmtool's interpreter, n simulations of the walk, each with its own FSM, on nthread
+    threads, after one short warm-up run (imports, the extension's load)."""
     from fsmtool.body import load_body
     from fsmtool.load.machine import load_machine
     from fsmtool.sim.params import BatchParams
@@ -151,16 +170,47 @@ def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
     program = compile_program(machine)
     params = BatchParams.repeat(program, n)
     options = RunOptions(duration=duration, control_dt=control_dt, nthread=nthread)
+    run_batch(program, params, biped, RunOptions(duration=0.01, control_dt=control_dt, nthread=nthread))
     holder = {}
 
     def go():
         holder["batch"] = run_batch(program, params, biped, options)
         return sum(s.physics_steps for s in holder["batch"].sims)
 
+    return go, holder
+
+
+def fsmtool_run(n: int, nthread: int, control_dt, duration: float):
+    go, holder = _fsmtool_run(n, nthread, control_dt, duration)
     result = _timed(go)
     first = holder["batch"].sims[0]
     result.update(speed_mps=first.mean_speed_mps, fell=first.fell)
     return result
+
+
+def paired(n: int, control_dt, rounds: int) -> dict:
+    """Reference and fsmtool (native step) alternately in this process, ``rounds`` times after one warm-up
+    round: n = 1 against raw mj_step, a batch (2 threads) against native rollout. Per round: the CPU and
+    wall time per simulation step of each and their ratio (fsmtool / reference)."""
+    if n == 1:
+        start, reference, _ = _raw_mj_step(control_dt)
+        ours, _ = _fsmtool_run(1, 1, control_dt, SINGLE_DURATION)
+    else:
+        start, reference, _ = _raw_rollout(n, 2, control_dt)
+        ours, _ = _fsmtool_run(n, 2, control_dt, BATCH_DURATION)
+    rows = {"reference": [], "fsmtool": []}
+    for round_ in range(rounds + 1):
+        start()
+        one = {"reference": _timed(reference), "fsmtool": _timed(ours)}
+        if round_:  # the first is the warm-up
+            for name, result in one.items():
+                rows[name].append(result)
+    per_step = lambda r, key: r[key] / r["sim_steps"] * 1e6  # noqa: E731
+    out = {name: {key: [per_step(r, key) for r in runs] for key in ("cpu_s", "wall_s")}
+           for name, runs in rows.items()}
+    for key in ("cpu_s", "wall_s"):
+        out[f"ratio_{key}"] = [a / b for a, b in zip(out["fsmtool"][key], out["reference"][key], strict=True)]
+    return out
 
 
 CONFIGS = {
@@ -169,6 +219,7 @@ CONFIGS = {
     "raw_batch_step": lambda a: raw_batch_step(a["n"], a["nthread"], a["control_dt"]),
     "fsmtool": lambda a: fsmtool_run(a["n"], a["nthread"], a["control_dt"], a["duration"]),
     "recorded": lambda a: fsmtool_recorded(a["record"]),
+    "paired": lambda a: paired(a["n"], a["control_dt"], a["rounds"]),
 }
 
 
@@ -236,6 +287,8 @@ def machine_info() -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=7, help="rounds of each paired target measurement")
+    parser.add_argument("--paired-only", action="store_true", help="only the paired target measurements")
     parser.add_argument("--json", type=Path, help="also write every figure to this file")
     parser.add_argument("--child", help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -243,6 +296,13 @@ def main() -> None:
         _child(args.child)
         return
     info = machine_info()
+    targets = {n: _run_child({"kind": "paired", "step": "native", "n": n, "control_dt": None,
+                              "rounds": args.rounds}) for n in (1, *BATCHES)}
+    _print_targets(targets, info)
+    if args.paired_only:
+        if args.json:
+            args.json.write_text(json.dumps({"machine": info, "targets": targets}, indent=1))
+        return
     single, batched, recorded = {}, {}, {}
     label = lambda cdt: "0.5" if cdt is None else f"{cdt * 1e3:g}"  # noqa: E731
     for cdt in CONTROL_DTS:
@@ -300,7 +360,32 @@ def main() -> None:
               f"{bare['wall_s']:.2f} s bare: {rec['wall_s'] / bare['wall_s']:.2f}x "
               f"(CPU {rec['cpu_s'] / bare['cpu_s']:.2f}x)")
     if args.json:
-        args.json.write_text(json.dumps({"machine": info, "rows": rows}, indent=1))
+        args.json.write_text(json.dumps({"machine": info, "rows": rows, "targets": targets}, indent=1))
+
+
+def _spread(values: list[float], fmt: str) -> str:
+    import statistics
+
+    return (f"median {fmt.format(statistics.median(values))} ({fmt.format(min(values))} to "
+            f"{fmt.format(max(values))} over {len(values)} rounds)")
+
+
+def _print_targets(targets: dict, info: dict) -> None:
+    """Issue 13's targets at 0.5 ms control, as measured by ``paired``."""
+    print(f"issue 13 targets, each measured in one process, reference and fsmtool alternating "
+          f"(load average {info['load_average'][0]:.2f} -> {os.getloadavg()[0]:.2f}):")
+    for n, row in targets.items():
+        if n == 1:
+            for key, name in (("cpu_s", "CPU"), ("wall_s", "wall")):
+                print(f"  one simulation, {name} time: fsmtool / raw mj_step "
+                      f"{_spread(row[f'ratio_{key}'], '{:.3f}x')}")
+        else:
+            for key, name in (("cpu_s", "CPU"), ("wall_s", "wall")):
+                share = [1 / r for r in row[f"ratio_{key}"]]
+                print(f"  n = {n} on 2 threads, {name} time: share of rollout {_spread(share, '{:.1%}')}")
+        ref, ours = row["reference"]["cpu_s"], row["fsmtool"]["cpu_s"]
+        print(f"    CPU us per simulation step, reference {' '.join(f'{x:.2f}' for x in ref)}; "
+              f"fsmtool {' '.join(f'{x:.2f}' for x in ours)}")
 
 
 if __name__ == "__main__":
