@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from fsmtool.analysis.gait import analyse
@@ -32,28 +33,43 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     analysis = analyse(run_series(run), composite=metrics.get("kind") == "composite")
     metrics["gait"] = analysis.to_metrics()
     recorded = {**ts, **phase_tables(program)}  # with what gait analysis needs to read it back
+    if video and video_size is None:
+        from fsmtool.report.video import HEIGHT, WIDTH
+
+        video_size = (WIDTH, HEIGHT)
+    # The CSV and the gait figures are numpy and zlib work, which release the GIL: on a second core they
+    # overlap the time plots (matplotlib) instead of adding to them. The files are written atomically
+    # either way, and an error in the thread is raised here, by result().
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending = pool.submit(write_extras, ts, labels, [p.stance for p in program.phases], program.channels,
+                              analysis, metrics["gait"], out)
+        written = _write_main(run, out, labels, recorded, video, progress, video_size)
+        extras = pending.result()
+    mp4, gif = ("report.mp4", "report.gif") if video else (None, None)
+    plots = [p for p in written if p.name in PLOTS]
+    written += extras
+    gait_files = [p for p in extras if p.name in GAIT_FILES]
+    written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
+                              program=program, video_size=video_size,
+                              extra=[gait_section(metrics["gait"], [p.name for p in gait_files])]))
+    return written
+
+
+def _write_main(run, out: Path, labels, recorded: dict, video: bool, progress, video_size) -> list[Path]:
+    """timeseries.npz, the time plots and with ``video`` report.mp4/.gif."""
+    program, metrics, ts = run.program, run.metrics, run.timeseries
     written = [write_timeseries(out / "timeseries.npz", recorded, labels, program.channels)]
     plots = write_plots(ts, labels, out, channels=program.channels, torque_low=run.biped.torque_low,
                         torque_high=run.biped.torque_high, phases=program.phases,
                         events=metrics.get("perturbations"), fall=metrics.get("fall"),
                         end=metrics.get("simulated_s"), at_limit=metrics.get("torque_at_limit"))
     written += plots
-    mp4 = gif = None
     if video:
-        from fsmtool.report.video import HEIGHT, WIDTH, write_run_video
+        from fsmtool.report.video import write_run_video
 
-        video_size = video_size or (WIDTH, HEIGHT)
         write_run_video(run, labels, out / "report.mp4", out / "report.gif", size=video_size,
                         progress=progress)
-        mp4, gif = "report.mp4", "report.gif"
-        written += [out / mp4, out / gif]
-    extras = write_extras(ts, labels, [p.stance for p in program.phases], program.channels, analysis,
-                          metrics["gait"], out)
-    written += extras
-    gait_files = [p for p in extras if p.name in GAIT_FILES]
-    written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
-                              program=program, video_size=video_size,
-                              extra=[gait_section(metrics["gait"], [p.name for p in gait_files])]))
+        written += [out / "report.mp4", out / "report.gif"]
     return written
 
 
