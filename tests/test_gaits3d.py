@@ -70,3 +70,12 @@ def test_the_viewer_plays_a_3d_run():
                       clock=clock, sleep=clock.sleep)
     m = simulate(load_file(MACHINES / "walk3d.yaml"), duration=1.0, observe=live).metrics
     assert not m["fell"] and viewer.syncs >= 55
+
+
+def test_turn3d_turns_a_quarter_to_the_left_and_walks_on_along_y():
+    m = simulate(load_file(MACHINES / "turn3d.yaml")).metrics
+    assert not m["fell"] and m["simulated_s"] == 20.0
+    assert abs(m["heading_drift_deg"] - 90.0) < 5.0
+    # foot placement measured in the heading's frame: after the turn it walks along +y
+    last = m["segments"][-1]
+    assert m["lateral_distance_m"] > 5.0 and last["t_end"] - last["t_start"] > 8.0

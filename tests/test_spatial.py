@@ -13,7 +13,7 @@ from fsmtool.body import load_body
 from fsmtool.body.channels import PLANAR, SPATIAL
 from fsmtool.body.played import joint_pose
 from fsmtool.check.feasibility import check_machine_feasibility
-from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine
+from fsmtool.load import check_file, check_machine_file, dump_machine, load_file, load_machine
 from fsmtool.sim import control
 from fsmtool.sim.feedback import Layout, compile_gains
 from fsmtool.sim.params import BatchParams
@@ -249,3 +249,22 @@ def test_a_3d_binding_gives_its_3d_joints_all_together(tmp_path):
     _, findings = check_machine_file(_bound(tmp_path, planar_legs))
     found = [(f.rule, f.location.json_path) for f in findings if f.rule == "semantics.model"]
     assert found == [("semantics.model", "/model/legs/left")]
+
+
+def test_a_turn_on_a_planar_body_is_a_located_error(tmp_path):
+    (tmp_path / "walk.yaml").write_text((ROOT / "machines" / "walk.yaml").read_text())
+    path = tmp_path / "turn.yaml"
+    path.write_text("version: 1\nkind: composite\nname: turn\nschedule:\n"
+                    "  - {machine: walk.yaml, until: 2.0}\n"
+                    "  - {machine: walk.yaml, until: 4.0, heading: 0.2}\n")
+    _, findings = check_file(path)
+    found = [(f.rule, f.location.line, f.location.json_path) for f in findings if f.severity.value == "error"]
+    assert found == [("composite.dimensions", 6, "/schedule/1/heading")]
+
+
+def test_foot_placement_in_3d_is_measured_along_the_heading():
+    axes = control.placement_axes(np.array([0.0, np.pi / 2]))
+    np.testing.assert_allclose([a[0] for a in axes[0]], [1.0, 0.0])  # h = 0: forward is x, left is y
+    np.testing.assert_allclose([a[0] for a in axes[1]], [0.0, 1.0])
+    np.testing.assert_allclose([a[1] for a in axes[0]], [0.0, 1.0], atol=1e-15)  # turned left: forward +y
+    np.testing.assert_allclose([a[1] for a in axes[1]], [-1.0, 0.0], atol=1e-15)

@@ -6,7 +6,8 @@ import numpy as np
 
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
-from fsmtool.spec.machine import Exit
+from fsmtool.spec.machine import GAIN_KEYS, Exit
+from fsmtool.spec.model import is_spatial, model_label
 
 # A warning when, where one segment hands over to the next, some joint target jumps by more than this
 # beyond the largest jump the next machine's own cycle makes on that joint: the PD controller then asks
@@ -37,12 +38,34 @@ def check_composite(composite: Composite) -> list[Finding]:
         previous = max(previous, segment.until)
     models = {s.machine.model for s in composite.segments}
     if len(models) > 1:
-        findings.append(error(f"segments run on different models ({', '.join(sorted(models))}); one "
+        labels = sorted(model_label(m) for m in models)
+        findings.append(error(f"segments run on different models ({', '.join(labels)}); one "
                               "composite drives one model", "composite.model-mismatch",
                               locate(source, "/schedule")))
+    findings += _planar_turns(composite)
     for index in range(last):
         findings.extend(_switch_jump(composite, index))
     return findings
+
+
+def _planar_turns(composite: Composite) -> list[Finding]:
+    """A segment's heading or 3D gains on a planar body: located errors (it has no yaw to turn)."""
+    out = []
+    for index, segment in enumerate(composite.segments):
+        if is_spatial(segment.machine.model):
+            continue
+        label = model_label(segment.machine.model)
+        if segment.heading:
+            where = locate(composite.source, f"/schedule/{index}/heading", at_key=True)
+            out.append(error(f"segment {index} ('{segment.path}') turns (heading {segment.heading:g} rad), "
+                             f"but model '{label}' is planar: it has no heading to turn",
+                             "composite.dimensions", where))
+        for key in segment.gains:
+            if key not in GAIN_KEYS:
+                out.append(error(f"segment {index} ('{segment.path}') gives gains '{key}', a 3D body's, but "
+                                 f"model '{label}' is planar", "composite.dimensions",
+                                 locate(composite.source, f"/schedule/{index}/gains/{key}", at_key=True)))
+    return out
 
 
 def _switch_jump(composite: Composite, index: int) -> list[Finding]:

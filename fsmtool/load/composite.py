@@ -10,7 +10,7 @@ from fsmtool.load.reading import examine, identity
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.spec.composite import Composite, Ramp, Segment, SwitchRule
-from fsmtool.spec.machine import GAIN_KEYS, Gains
+from fsmtool.spec.machine import ALL_GAIN_KEYS, Gains
 from fsmtool.spec.source import SourceMap
 
 SCHEMA = "composite"
@@ -44,7 +44,8 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
             durations=_ramp(raw.get("durations")),
             gain_scale=_ramp(raw.get("gain_scale")),
             gains={k: Gains(float(v["kp"]), float(v["kd"])) for k, v in (raw.get("gains") or {}).items()
-                   if k in GAIN_KEYS},  # an unknown key is a finding already, ignored by the build
+                   if k in ALL_GAIN_KEYS},  # an unknown key is a finding already, ignored by the build
+            heading=float(raw.get("heading", 0.0)),
         ))
     if any(f.severity is Severity.ERROR for f in findings):
         return None, sort_findings(findings)

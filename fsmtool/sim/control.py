@@ -50,6 +50,15 @@ def balance_offset(cd, cv, com_x, stance_ankle_x, com_vx):
     return cd * (com_x - stance_ankle_x) + cv * com_vx
 
 
+def placement_axes(heading: np.ndarray) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """The horizontal unit vectors (x, y components) a 3D body's foot placement measures d and v along:
+    forward (cos h, sin h) for the sagittal plane (axis 0), left (-sin h, cos h) for the coronal (axis 1),
+    in the frame of the heading target h [rad], so that a walker turned to another heading balances as
+    it did along x. At h = 0 they are the world's x and y."""
+    c, s = np.cos(heading), np.sin(heading)
+    return {0: (c, s), 1: (-s, c)}
+
+
 def linear_form(kp, kd, hip_world, hip_stance, stance_share, channels: ChannelSet = PLANAR):
     """The law above as matrices: simbicon_torques(a, v, t, ...) = T @ t - A @ a - V @ v.
 

@@ -135,15 +135,24 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
     stance_ankle = biped.ankle_pos[per_phase(program.stance_side)]
     sims = np.arange(m)
     feedback = {0: (params.cd, params.cv), 1: (params.cd_lateral, params.cv_lateral)}
+    if channels.spatial:  # d and v along the heading target's forward and left (control.placement_axes)
+        axes = control.placement_axes(flat(params.target)[:, channels.index("heading")])
     for plane in channels.planes:
         if plane.balance_axis is None:
             continue
         axis = plane.balance_axis
         hip_gain = np.einsum("mjc,mc->mj", targets[:, :, list(plane.hips)], hip_world)
         cd, cv = (flat(f)[:, None] for f in feedback[axis])
-        gains[:, :, layout.sensor + biped.com + axis] += cd * hip_gain
-        gains[sims, :, layout.sensor + stance_ankle + axis] -= cd * hip_gain
-        gains[:, :, layout.sensor + biped.com_vel + axis] += cv * hip_gain
+        if not channels.spatial:  # a planar body: along x, as it always was
+            gains[:, :, layout.sensor + biped.com] += cd * hip_gain
+            gains[sims, :, layout.sensor + stance_ankle] -= cd * hip_gain
+            gains[:, :, layout.sensor + biped.com_vel] += cv * hip_gain
+            continue
+        for k, u in enumerate(axes[axis]):  # the x and y components of the plane's direction
+            u = u[:, None]
+            gains[:, :, layout.sensor + biped.com + k] += cd * u * hip_gain
+            gains[sims, :, layout.sensor + stance_ankle + k] -= cd * u * hip_gain
+            gains[:, :, layout.sensor + biped.com_vel + k] += cv * u * hip_gain
     start = flat(params.target)
     gains[:, :, layout.one] = np.einsum("mjc,mc->mj", targets, start)
     gains[:, :, layout.blend] = np.einsum("mjc,mc->mj", targets, flat(params.target_next) - start)

@@ -130,6 +130,9 @@ def compile_program(spec: Machine | Composite) -> Program:
             state = machine.states[i]
             stance = state.stance.mirrored() if mirrored else state.stance
             tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
+            if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
+                turned = [channels.index("heading"), *channels.planes[2].hips]
+                tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
             balance = machine.balance_for(state)
             for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
                                ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),

@@ -59,14 +59,23 @@ def timeseries(run: Setup, done: int, stopped_at: np.ndarray, obs: np.ndarray, p
     target = start_pose + flat(blend)[:, None] * (params.target_next[rows, phase_flat] - start_pose)
     stance = np.arange(len(rows)), program.stance_side[phase_flat]
     feedback = {0: (params.cd, params.cv), 1: (params.cd_lateral, params.cv_lateral)}
-    for plane in program.channel_set.planes:
+    channels = program.channel_set
+    if channels.spatial:
+        axes = control.placement_axes(params.target[rows, phase_flat, channels.index("heading")])
+    for plane in channels.planes:
         hips = list(plane.hips)
         angle[:, hips] += hip_world * angle[:, plane.trunk:plane.trunk + 1]
         if plane.balance_axis is not None:
             axis = plane.balance_axis
             cd, cv = (f[rows, phase_flat] for f in feedback[axis])
-            ankle = sensors[:, biped.ankle_pos + axis][stance]
-            offset = control.balance_offset(cd, cv, com[:, axis], ankle, com_vel[:, axis])
+            if channels.spatial:  # d and v along the heading target's forward and left
+                ux, uy = axes[axis]
+                ankle = sensors[:, biped.ankle_pos][stance], sensors[:, biped.ankle_pos + 1][stance]
+                d = ux * (com[:, 0] - ankle[0]) + uy * (com[:, 1] - ankle[1])
+                offset = cd * d + cv * (ux * com_vel[:, 0] + uy * com_vel[:, 1])
+            else:
+                ankle = sensors[:, biped.ankle_pos + axis][stance]
+                offset = control.balance_offset(cd, cv, com[:, axis], ankle, com_vel[:, axis])
             target[:, hips] += hip_world * offset[:, None]
         # a stance hip has no target of its own (it takes the trunk's torque): NaN, not a fake 0
         target[:, hips] = np.where(program.hip_stance[phase_flat] > 0, np.nan, target[:, hips])

@@ -37,6 +37,8 @@ class Segment:
     durations: Ramp | None = None  # [s] every timeout state's duration, from -> to
     gain_scale: Ramp | None = None  # [-] factor on every kp and kd, from -> to
     gains: Mapping[str, Gains] = field(default_factory=dict)  # overrides of the machine's gains
+    # [rad] a 3D body's turn: added to the heading target of every state of the segment (0: none)
+    heading: float = 0.0
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "gains", MappingProxyType(dict(self.gains)))
