@@ -36,6 +36,7 @@ NUMBERS = {
         "/properties/schedule/items/properties/until": TIME,
         "/properties/schedule/items/properties/durations/properties/*": TIME,
         "/properties/schedule/items/properties/gain_scale/properties/*": (L.MIN_GAIN_SCALE, L.MAX_GAIN_SCALE),
+        "/properties/schedule/items/properties/heading": (-L.MAX_ANGLE, L.MAX_ANGLE),
         "/properties/schedule/items/properties/gains/properties/*/properties/kp": KP,
         "/properties/schedule/items/properties/gains/properties/*/properties/kd": KD,
     },

@@ -125,7 +125,7 @@ def _dimension_problems(binding: ModelBinding) -> list[tuple[str, str]]:
     for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
         if binding.spatial and not leg.spatial_joints():
             out.append((f"/model/legs/{side}", f"the {side} leg has no hip_roll, ankle_roll, hip_yaw, but "
-                        "the root is 3D (lateral, yaw, roll): a 3D binding gives every leg its three 3D hinges"))
+                        "the root is 3D (lateral, yaw, roll): every leg of a 3D binding has all three"))
         elif not binding.spatial and leg.spatial_joints():
             out.append((f"/model/legs/{side}/hip_roll", f"the {side} leg has 3D hinges, but the root has no "
                         "lateral, yaw, roll: a planar binding's legs have hip, knee and ankle only"))

@@ -86,7 +86,6 @@ def _spatial_limits(machine: Machine) -> list[Finding]:
     on either side, within its range."""
     from fsmtool.body.limits import channel_limits
     from fsmtool.body.played import joint_pose
-
     from fsmtool.errors import ModelError
 
     try:

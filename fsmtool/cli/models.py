@@ -12,7 +12,6 @@ def add_parser(parser) -> None:
 def run(args) -> int:
     from fsmtool.body.locate import bundled_names as list_models
     from fsmtool.body.locate import bundled_path as model_path
-
     from fsmtool.spec.model import is_spatial
 
     rows = [{"name": name, "kind": "3d" if is_spatial(name) else "planar", "path": str(model_path(name))}

@@ -50,10 +50,9 @@ def run(args) -> int:
     from fsmtool.cli.search import run_search, run_search_file
     from fsmtool.optimize.quick import flags_of, quick_search
     from fsmtool.optimize.record import files_read
-    from fsmtool.optimize.space import DEFAULT_RANGE
     from fsmtool.spec import Composite, Machine
     from fsmtool.spec.scenario import Scenario
-    from fsmtool.spec.search import Search
+    from fsmtool.spec.search import DEFAULT_RANGE, Search
 
     given = {k: getattr(args, k) for k in DEFAULTS if getattr(args, k) is not None}
     for key, value in DEFAULTS.items():

@@ -21,6 +21,7 @@ from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Machine
 from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.search import (
+    DEFAULT_RANGE,
     TERMS,
     Parameter,
     PathError,
@@ -132,7 +133,6 @@ def _parameters(spec: Machine | Composite, entries: list[dict], source: SourceMa
     return tuple(out.values())
 
 
-DEFAULT_RANGE = 4.0  # [-] a log-scaled parameter without bounds: within a factor of 4 (the CLI's default)
 
 
 def _parameter(spec, path: str, raw: dict, source: SourceMap, at: str, findings: list[Finding]):

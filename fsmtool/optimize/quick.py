@@ -11,10 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from fsmtool.errors import UsageError
-from fsmtool.optimize.space import DEFAULT_RANGE
-from fsmtool.spec.machine import GAIN_KEYS
+from fsmtool.spec.machine import ALL_GAIN_KEYS
 from fsmtool.spec.scenario import Scenario
-from fsmtool.spec.search import Parameter, Scale, ScenarioRef, Search, limits_of, value_at
+from fsmtool.spec.search import DEFAULT_RANGE, Parameter, Scale, ScenarioRef, Search, limits_of, value_at
 
 FLAT = "flat"  # the training set of a run without --scenario: level ground, nothing happens
 # The flags a search file states otherwise, as a resume's message names them.
@@ -24,7 +23,7 @@ FLAG_NAMES = {"gain_range": "--gain-range", "min_speed": "--min-speed", "scenari
 def gain_parameters(machine, gain_range: float = DEFAULT_RANGE) -> tuple[Parameter, ...]:
     """Every kp and kd of the default gain table within a factor ``gain_range``; a gain of 0 is refused
     with its name (a factor of 0 stays 0)."""
-    paths = [f"gains.{k}.{p}" for k in machine.gains for p in ("kp", "kd") if k in GAIN_KEYS]
+    paths = [f"gains.{k}.{p}" for k in machine.gains for p in ("kp", "kd") if k in ALL_GAIN_KEYS]
     zero = [path for path in paths if value_at(machine, path) <= 0]
     if zero:
         raise UsageError(f"cannot search gains that are 0 (a factor of 0 stays 0): {', '.join(zero)}")

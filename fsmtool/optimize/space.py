@@ -12,8 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.spec.search import DEFAULT_RANGE
+
 # Gains move multiplicatively (x = log(k / k0)): a kp of 30 and one of 1000 are searched alike.
-DEFAULT_RANGE = 4.0  # [-] each gain stays within [k0 / range, k0 * range]
 # A linear parameter's range spans as many search units as a gain searched within a factor of 4 (ln 16).
 LINEAR_SPAN = 2 * math.log(DEFAULT_RANGE)  # [search units]
 SIGNIFICANT = 5  # digits a searched value keeps: best.yaml holds exactly what was simulated
