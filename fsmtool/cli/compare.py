@@ -21,7 +21,12 @@ def run(args) -> int:
 
     if not 2 <= len(args.runs) <= MAX_RUNS:
         raise UsageError(f"compare takes 2 to {MAX_RUNS} run folders, got {len(args.runs)}")
-    runs = [read_run(folder) for folder in args.runs]  # every folder checked before anything is written
+    # every folder read and checked before anything is written; in threads, since most of a read is zlib
+    # decompressing timeseries.npz, which releases the GIL (a UsageError of one is raised here as is)
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        runs = list(pool.map(read_run, args.runs))
     items = entries(runs)
     name = "compare_" + "_".join(e.figures["machine"] for e in items[:2])
     out = Path(args.out) if args.out else default_out(name)
