@@ -3,8 +3,8 @@
 Python prepares the run exactly as the numpy loop does (fsmtool.sim.run.Setup), hands the C step the
 compiled tables, and advances the batch in chunks of many control steps with one ``Batch.step`` each.
 Chunks end where the world has something to do (a push, a throw, a video frame, progress). After a chunk
-Python replays the C step's log (transitions, contact changes) into the metrics, step by step, with the
-metrics' own methods, and settles what it must decide:
+Python replays the C step's log (transitions, contact changes) into the metrics in the numpy loop's order,
+with the metrics' own methods, and settles what it must decide:
 
 - a fall found by the C step's screens: Python's exact test (metrics.falls) names it, and the fallen
   simulation gets back the state the C step kept at its fall, so that it is left where the numpy loop

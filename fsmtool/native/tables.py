@@ -58,9 +58,6 @@ class State:
     def stop_step(self) -> np.ndarray:
         return self.istate[:, self.icol["stop_step"]]
 
-    def stop_step_of(self, rows) -> np.ndarray:
-        return rows[0][:, self.icol["stop_step"]]
-
     def effort(self) -> np.ndarray:
         """(n, 6) the effort integral so far (|joint velocity| summed over control steps)."""
         total, block = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK
@@ -86,9 +83,6 @@ class State:
 
     def snapshot(self, sims) -> Snapshot:
         return Snapshot(sims.state.copy(), sims.warning.copy(), tuple(a.copy() for a in self._arrays()))
-
-    def rows(self, sims: np.ndarray) -> tuple:
-        return tuple(a[sims].copy() for a in self._arrays())
 
     def put_rows(self, sims: np.ndarray, rows: tuple) -> None:
         for a, values in zip(self._arrays(), rows, strict=True):
