@@ -96,7 +96,11 @@ def test_every_shipped_machine_runs_alike_on_both_steps(monkeypatch, path):
 
 
 def _machine_for(scenario: Path) -> Path:
-    return ROOT / "machines" / ("stand.yaml" if scenario.name.startswith("stand") else "walk.yaml")
+    """The stand's scenarios with the stand, the others with the walk; sideways pushes on the 3D ones."""
+    lateral = any(push.lateral for push in load_file(scenario).pushes)
+    stand = scenario.name.startswith("stand")
+    name = ("stand3d" if stand else "walk3d") if lateral else ("stand" if stand else "walk")
+    return ROOT / "machines" / f"{name}.yaml"
 
 
 @needs_native
@@ -140,6 +144,31 @@ def test_a_batch_with_falls_at_different_steps_runs_alike_on_both_steps(monkeypa
         other = native_batch.timeseries[key]
         atol = _torque_tolerance(program) * 2 if key == "torque" else TOLERANCE  # gains up to 1.6x
         assert np.allclose(series, other, rtol=0, atol=atol, equal_nan=True), key
+
+
+@needs_native
+@pytest.mark.physics
+@pytest.mark.parametrize("side", [90.0, -90.0])
+def test_a_3d_body_falling_sideways_falls_alike_on_both_steps(monkeypatch, side):
+    """The C step's exact fall rules include a 3D body's roll: a walk3d pushed hard from the side."""
+    from fsmtool.sim.world import World
+    from fsmtool.spec.scenario import Push, Scenario
+
+    spec = load_file(ROOT / "machines" / "walk3d.yaml")
+    program, body = compile_program(spec), body_of(spec)
+    params = BatchParams.repeat(program, 2)
+    params.kp[1] *= 0.8  # a second candidate, falling at another step
+    scenario = Scenario(pushes=(Push(at=1.0, force=600.0, duration=0.2, angle=side),))
+
+    def run():
+        world = World(scenario, body, 4.0)
+        return run_batch(program, params, world.biped, RunOptions(duration=4.0, nthread=2), world=world)
+
+    numpy_batch, native_batch = _both(monkeypatch, run)
+    assert all(s.fell for s in numpy_batch.sims)
+    assert ("left" if side > 0 else "right") in {s.fall["direction"] for s in numpy_batch.sims}
+    for a, b in zip(numpy_batch.sims, native_batch.sims, strict=True):
+        assert not _close(a.to_dict(), b.to_dict())
 
 
 @needs_native

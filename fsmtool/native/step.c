@@ -23,21 +23,21 @@
 enum {
   S_N, S_P, S_S, S_WIDTH, S_NQ, S_NV, S_NSENS, S_NU, S_K, S_NFORWARD, S_NCONTROL, S_NRULE, S_NNONFOOT,
   S_HAS_BLENDS, S_RAMPS, S_CLIP, S_RECORD, S_LOGCAP, S_PITCH_Q, S_ROOT_Z, S_EFFORT_RING, S_COM_COL,
-  S_NSTATE, S_STATE_SIG, S_SENS_STRIDE, S_COUNT
+  S_NSTATE, S_STATE_SIG, S_SENS_STRIDE, S_NTAU, S_ROLL_Q, S_COUNT
 };
 static const char* SCALAR_NAMES[] = {
   "n", "P", "S", "width", "nq", "nv", "nsens", "nu", "k", "nforward", "n_control", "n_rule", "n_nonfoot",
   "has_blends", "ramps", "clip", "record", "log_capacity", "pitch_qpos", "height_qpos", "effort_ring", "com_col",
-  "nstate", "state_sig", "prevsens_stride"};
+  "nstate", "state_sig", "prevsens_stride", "n_tau", "roll_qpos"};
 
 /* Real scalars, in the order of REALS. */
 enum {
   R_DT, R_TOL, R_TOKEN, R_PITCH_SIGN, R_PITCH_OFFSET, R_ROOT_Z0, R_HIP_HEIGHT, R_LEVER_FWD, R_LEVER_UP,
-  R_FALL_HIP, R_FALL_PITCH, R_COUNT
+  R_FALL_HIP, R_FALL_PITCH, R_ROLL_SIGN, R_ROLL_OFFSET, R_COUNT
 };
 static const char* REAL_NAMES[] = {
   "dt", "time_tolerance", "token", "pitch_sign", "pitch_offset", "height_qpos0", "hip_height", "lever_forward",
-  "lever_up", "fall_hip", "fall_pitch"};
+  "lever_up", "fall_hip", "fall_pitch", "roll_sign", "roll_offset"};
 
 /* Arrays, in the order of POINTERS: (name, element kind, element count as a product of scalars). */
 enum {
@@ -60,14 +60,16 @@ static const char* POINTER_NAMES[] = {
 enum { I_PHASE, I_ENTRY_STEP, I_TOUCH, I_STATUS, I_STOP_STEP, I_CALLS, I_FEET0, I_FEET1, I_COLS };
 static const char* ICOL_NAMES[] = {"phase", "entry_step", "touch_foot", "status", "stop_step", "calls",
                                    "feet0", "feet1"};
-enum { D_ENTRY_TIME, D_SEG_START, D_DURATION, D_DEADLINE, D_DUE, D_WAKE, D_EFF_TOTAL, D_EFF_BLOCK = 12,
-       D_COLS = 24 };
+/* The effort integral and its block take MAX_TAU columns each: the torques of a planar body (6) or a 3D
+ * one (12). */
+#define MAX_TAU 12
+enum { D_ENTRY_TIME, D_SEG_START, D_DURATION, D_DEADLINE, D_DUE, D_WAKE, D_EFF_TOTAL,
+       D_EFF_BLOCK = D_EFF_TOTAL + MAX_TAU, D_COLS = 32 };
 static const char* DCOL_NAMES[] = {"entry_time", "segment_start", "duration", "deadline", "due_time",
                                    "wake", "effort_total", "effort_block"};
 enum { RUNNING = 0, FELL = 1, STOPPED = 2 };
 enum { LOG_TRANSITION = 0, LOG_CONTACT = 1, LOG_COLS = 4 };
 #define NO_FOOT 2
-#define N_TAU 6
 #define MAX_WIDTH 4096
 #define MAX_RULES 64
 
@@ -146,9 +148,10 @@ static double dot(const double* row, const double* obs, int64_t w, const int64_t
 
 static void product(const Context* c, int64_t i, int64_t phase, const double* obs, double* tau, int finite) {
   int64_t w = c->s[S_WIDTH], at = i * c->s[S_P] + phase;
-  const double* g = F64(A_GAINS) + at * N_TAU * w;
+  const int64_t ntau = c->s[S_NTAU];
+  const double* g = F64(A_GAINS) + at * ntau * w;
   const int64_t* cols = I64(A_GAIN_COLS) + at * w;
-  for (int j = 0; j < N_TAU; j++, g += w) tau[j] = dot(g, obs, w, cols, I64(A_GAIN_NCOLS)[at], finite);
+  for (int j = 0; j < ntau; j++, g += w) tau[j] = dot(g, obs, w, cols, I64(A_GAIN_NCOLS)[at], finite);
 }
 
 /* metrics.falls' exact rules, run only where a fall screen fired. */
@@ -163,7 +166,9 @@ static int fell(const Context* c, const double* obs) {
                  + c->r[R_LEVER_FWD] * sin(pitch) + c->r[R_LEVER_UP] * cos(pitch);
   double za = obs[I64(A_ANKLE_Z_COL)[0]], zb = obs[I64(A_ANKLE_Z_COL)[1]];
   if (hip_z - (za < zb ? za : zb) < c->r[R_FALL_HIP]) return 1;
-  return fabs(pitch) > c->r[R_FALL_PITCH];
+  if (fabs(pitch) > c->r[R_FALL_PITCH]) return 1;
+  if (c->s[S_ROLL_Q] < 0) return 0; /* a planar body: no roll */
+  return fabs(c->r[R_ROLL_SIGN] * (obs[c->s[S_ROLL_Q]] - c->r[R_ROLL_OFFSET])) > c->r[R_FALL_PITCH];
 }
 
 static void log_event(const Context* c, int64_t step, int64_t i, int64_t kind, int64_t value, double com) {
@@ -192,7 +197,8 @@ static void control(const Context* c, int64_t i, int64_t step, const mjModel* m,
   }
   double blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
   if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend;
-  double tau[N_TAU];
+  const int64_t ntau = c->s[S_NTAU];
+  double tau[MAX_TAU];
   int finite = all_finite(obs, w);
   product(c, i, is[I_PHASE], obs, tau, finite);
   int quiet = finite; /* a non-finite row makes every screen NaN, and NaN <= bound is false */
@@ -235,9 +241,9 @@ static void control(const Context* c, int64_t i, int64_t step, const mjModel* m,
   if (c->s[S_RAMPS]) {
     const double* ramp = F64(A_SEG_GRAMP) + 2 * I64(A_SEGMENT)[is[I_PHASE]];
     double scale = ramp[0] + (ramp[1] - ramp[0]) * progress;
-    for (int j = 0; j < N_TAU; j++) tau[j] *= scale;
+    for (int j = 0; j < ntau; j++) tau[j] *= scale;
   }
-  for (int j = 0; j < N_TAU; j++) {
+  for (int j = 0; j < ntau; j++) {
     if (c->s[S_CLIP]) { /* np.clip: max then min */
       double lo = F64(A_CTRL_LOW)[j], hi = F64(A_CTRL_HIGH)[j];
       tau[j] = tau[j] < lo ? lo : tau[j];
@@ -247,13 +253,13 @@ static void control(const Context* c, int64_t i, int64_t step, const mjModel* m,
   }
   double* total = ds + D_EFF_TOTAL;
   double* block = ds + D_EFF_BLOCK;
-  for (int j = 0; j < N_TAU; j++) block[j] += fabs(obs[I64(A_EFFORT_COL)[j]]);
+  for (int j = 0; j < ntau; j++) block[j] += fabs(obs[I64(A_EFFORT_COL)[j]]);
   if ((step + 1) % c->s[S_EFFORT_RING] == 0)
-    for (int j = 0; j < N_TAU; j++) total[j] += block[j], block[j] = 0.0;
+    for (int j = 0; j < ntau; j++) total[j] += block[j], block[j] = 0.0;
   if (c->s[S_RECORD]) {
     int64_t at = step * c->s[S_N] + i;
     memcpy(F64(A_REC_OBS) + at * w, obs, w * sizeof(double));
-    memcpy(F64(A_REC_TAU) + at * N_TAU, tau, sizeof tau);
+    memcpy(F64(A_REC_TAU) + at * ntau, tau, ntau * sizeof(double));
     I64(A_REC_PHASE)[at] = is[I_PHASE];
     F64(A_REC_BLEND)[at] = blend;
   }
@@ -335,15 +341,19 @@ static int check_tables(const Context* c) {
   if (s[S_COM_COL] < 0 || s[S_COM_COL] >= s[S_WIDTH]) REFUSE("centre-of-mass column out of range");
   if (s[S_SENS_STRIDE] < s[S_NSENS]) REFUSE("sensor rows of %lld numbers are too short", (long long)s[S_SENS_STRIDE]);
   if (s[S_NSTATE] < s[S_NQ] + s[S_NV]) REFUSE("a state row of %lld numbers is too short", (long long)s[S_NSTATE]);
-  if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_NQ] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ])
-    REFUSE("pitch or height qpos index out of range");
+  if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_NQ] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ]
+      || s[S_ROLL_Q] < -1 || s[S_ROLL_Q] >= s[S_NQ])
+    REFUSE("pitch, roll or height qpos index out of range");
+  if (s[S_NTAU] < 1 || s[S_NTAU] > MAX_TAU)
+    REFUSE("%lld leg torques: fsmtool's native step drives 1 to %d", (long long)s[S_NTAU], MAX_TAU);
+  const int64_t ntau = s[S_NTAU];
   int64_t np = s[S_N] * s[S_P], sensor = s[S_NQ] + s[S_NV];
   if (check_index(c, A_SUCCESSOR, s[S_P], 0, s[S_P]) || check_index(c, A_SEGMENT, s[S_P], 0, s[S_S])
       || check_index(c, A_SEG_FIRST, s[S_S], 0, s[S_P]) || check_index(c, A_TOUCH_FOOT, s[S_P], 0, 3)
       || check_index(c, A_TIMED, s[S_P], 0, 2) || check_index(c, A_NEVER, s[S_P], 0, 2)
       || check_index(c, A_CYCLE_END, s[S_P], 0, 2) || check_index(c, A_RAMPED, s[S_P], 0, 2)
-      || check_index(c, A_SEG_IMMEDIATE, s[S_S], 0, 2) || check_index(c, A_LEG_CTRL, N_TAU, 0, s[S_NU])
-      || check_index(c, A_FOOT_COL, 2, 0, s[S_NSENS]) || check_index(c, A_EFFORT_COL, N_TAU, 0, s[S_WIDTH])
+      || check_index(c, A_SEG_IMMEDIATE, s[S_S], 0, 2) || check_index(c, A_LEG_CTRL, ntau, 0, s[S_NU])
+      || check_index(c, A_FOOT_COL, 2, 0, s[S_NSENS]) || check_index(c, A_EFFORT_COL, ntau, 0, s[S_WIDTH])
       || check_index(c, A_NONFOOT_COL, s[S_NNONFOOT], sensor, sensor + s[S_NSENS])
       || check_index(c, A_ANKLE_Z_COL, 2, sensor, sensor + s[S_NSENS])
       || check_index(c, A_GAIN_COLS, np * s[S_WIDTH], 0, s[S_WIDTH])
@@ -351,8 +361,8 @@ static int check_tables(const Context* c) {
       || check_index(c, A_RULE_COLS, s[S_NRULE] * s[S_WIDTH], 0, s[S_WIDTH])
       || check_index(c, A_RULE_NCOLS, s[S_NRULE], 0, s[S_WIDTH] + 1))
     return -1;
-  if (check_finite(c, A_GAINS, np * N_TAU * s[S_WIDTH]) || check_finite(c, A_RULES, s[S_NRULE] * s[S_WIDTH])
-      || check_finite(c, A_CTRL_LOW, N_TAU) || check_finite(c, A_CTRL_HIGH, N_TAU))
+  if (check_finite(c, A_GAINS, np * ntau * s[S_WIDTH]) || check_finite(c, A_RULES, s[S_NRULE] * s[S_WIDTH])
+      || check_finite(c, A_CTRL_LOW, ntau) || check_finite(c, A_CTRL_HIGH, ntau))
     return -1;
   const double* dur = F64(A_DURATIONS);
   for (int64_t k = 0; k < np; k++)
@@ -454,6 +464,6 @@ PyMODINIT_FUNC PyInit__step(void) {
   PyModule_AddIntConstant(mod, "STOPPED", STOPPED);
   PyModule_AddIntConstant(mod, "LOG_TRANSITION", LOG_TRANSITION);
   PyModule_AddIntConstant(mod, "LOG_CONTACT", LOG_CONTACT);
-  PyModule_AddIntConstant(mod, "N_TAU", N_TAU);
+  PyModule_AddIntConstant(mod, "MAX_TAU", MAX_TAU);
   return mod;
 }

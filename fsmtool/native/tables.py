@@ -32,6 +32,7 @@ class State:
 
         self.step = _step
         n, clocks = run.n, run.clocks
+        self.n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D (at most _step.MAX_TAU)
         self.icol = {name: k for k, name in enumerate(_step.ICOLS)}
         self.istate = _lines(n, len(_step.ICOLS), np.int64)
         self.dstate = _lines(n, _step.D_COLS)
@@ -59,9 +60,9 @@ class State:
         return self.istate[:, self.icol["stop_step"]]
 
     def effort(self) -> np.ndarray:
-        """(n, 6) the effort integral so far (|joint velocity| summed over control steps)."""
-        total, block = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK
-        return self.dstate[:, total:total + 6] + self.dstate[:, block:block + 6]
+        """(n, L) the effort integral so far (|joint velocity| summed over control steps), per leg channel."""
+        total, block, legs = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK, self.n_tau
+        return self.dstate[:, total:total + legs] + self.dstate[:, block:block + legs]
 
     def allocate_log(self, capacity: int) -> None:
         self.log_capacity = capacity
@@ -167,6 +168,9 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         raise FsmtoolError(f"the batch's state rows hold {state.fall_state.shape[1]} numbers, "
                            f"mjSTATE_INTEGRATION {mujoco.mj_stateSize(model, sig)}")
     state.allocate_log(2 * n * chunk + 16)  # at most one transition and one contact change per step
+    n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D
+    channels = biped.channel_set
+    roll = channels.index("torso_roll") if channels.spatial else None  # a 3D body's roll is a fall too
     record = bool(run.options.record)
     gain_cols, gain_ncols = nonzero_columns(run.every_gain)
     rule_cols, rule_ncols = nonzero_columns(acc.rules.T[:, None, :])
@@ -180,14 +184,14 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "leg_ctrl": _i64(biped.leg_ctrl), "ctrl_low": _f64(biped.ctrl_low),
         "ctrl_high": _f64(biped.ctrl_high),
         "foot_col": _i64(biped.foot_contact),
-        "effort_col": _i64(np.sort(biped.channel_dof[1:]) + layout.qvel),
+        "effort_col": _i64(np.sort(biped.channel_dof[list(biped.channel_set.legs)]) + layout.qvel),
         "nonfoot_col": _i64(layout.sensor + np.asarray(biped.nonfoot_contact, np.int64)),
         "ankle_z_col": _i64(layout.sensor + biped.ankle_pos + 2),
         "istate": state.istate, "dstate": state.dstate, "prevsens": state.prevsens, "obs": state.obs,
         "log": state.log, "log_com": state.log_com, "log_count": state.log_count,
         "fall_state": state.fall_state, "get_state": get_state_address(),
         "gain_cols": gain_cols, "gain_ncols": gain_ncols, "rule_cols": rule_cols, "rule_ncols": rule_ncols,
-        "rec_obs": np.zeros((*shape, layout.width)), "rec_tau": np.zeros((*shape, 6)),
+        "rec_obs": np.zeros((*shape, layout.width)), "rec_tau": np.zeros((*shape, n_tau)),
         "rec_phase": np.zeros(shape, np.int64), "rec_blend": np.zeros(shape),
     }
     if not record:
@@ -204,6 +208,7 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING, "com_col": layout.sensor + biped.com,
         "nstate": state.fall_state.shape[1], "state_sig": sig,
         "prevsens_stride": state.prevsens.strides[0] // state.prevsens.itemsize,
+        "n_tau": n_tau, "roll_qpos": biped.channel_qpos[roll] if roll is not None else -1,
     }
     forward, up = biped.hip_lever
     reals = {
@@ -211,5 +216,7 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "pitch_sign": biped.channel_sign[0], "pitch_offset": biped.channel_offset[0],
         "height_qpos0": biped.root_z0, "hip_height": biped.hip_height, "lever_forward": forward,
         "lever_up": up, "fall_hip": acc.fall_hip, "fall_pitch": metrics.FALL_TORSO_PITCH,
+        "roll_sign": biped.channel_sign[roll] if roll is not None else 1.0,
+        "roll_offset": biped.channel_offset[roll] if roll is not None else 0.0,
     }
     return Tables(scalars, reals, arrays)

@@ -88,8 +88,7 @@ def run_batch(program: Program, params: BatchParams, biped: Biped, options: RunO
     The quiet steps run in C (fsmtool/native) when the extension is built and nothing is observed; the
     numpy loop below is the same law step by step, and the reference the native step is tested against.
     """
-    # the native step is compiled for a planar body's six leg torques (N_TAU in step.c)
-    if observe is None and not program.channel_set.spatial:
+    if observe is None:
         from fsmtool.native import driver
 
         result = driver.run(program, params, biped, options, world)
