@@ -14,7 +14,8 @@ import pytest
 from fsmtool.errors import UsageError
 from fsmtool.report.colours import FALL, PALETTE, state_colours
 from fsmtool.sim.explain import AT_LIMIT_TOLERANCE, LIMIT_SHARE_WARN, fall_details, torque_limit_share
-from fsmtool.sim.metrics import FALL_TORSO_PITCH, SimResult
+from fsmtool.sim.falls import FALL_TORSO_PITCH
+from fsmtool.sim.metrics import SimResult
 
 CHANNELS = ("torso", "a_l", "a_r", "b_l", "b_r", "c_l", "c_r")  # any names: reports read them from here
 PHASES = (SimpleNamespace(machine="walk", state="lift", stance="left"),

@@ -1,6 +1,6 @@
 /* fsmtool's quiet control step in C: a MuJoCo control callback that reads the compiled Program's tables.
  *
- * Python compiles everything (fsmtool/sim/program.py, feedback.py, fsm.tables, metrics.fall_rules) and hands
+ * Python compiles everything (fsmtool/sim/program.py, feedback.py, fsm.tables, falls.fall_rules) and hands
  * this module the addresses of its numpy arrays; the callback only indexes them. Per simulation and per
  * control step it builds the observation row, applies the phase's gain matrix, runs the FSM's exits and
  * switches by table lookup, screens for falls, integrates the effort and logs every transition and contact

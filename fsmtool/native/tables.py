@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from fsmtool.errors import FsmtoolError
-from fsmtool.sim import fsm, metrics
+from fsmtool.sim import falls, fsm, metrics
 from fsmtool.sim.feedback import aligned_zeros, has_blends
 
 
@@ -215,7 +215,7 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
         "dt": run.dt, "time_tolerance": fsm.TIME_TOLERANCE, "token": token,
         "pitch_sign": biped.channel_sign[0], "pitch_offset": biped.channel_offset[0],
         "height_qpos0": biped.root_z0, "hip_height": biped.hip_height, "lever_forward": forward,
-        "lever_up": up, "fall_hip": acc.fall_hip, "fall_pitch": metrics.FALL_TORSO_PITCH,
+        "lever_up": up, "fall_hip": acc.fall_hip, "fall_pitch": falls.FALL_TORSO_PITCH,
         "roll_sign": biped.channel_sign[roll] if roll is not None else 1.0,
         "roll_offset": biped.channel_offset[roll] if roll is not None else 0.0,
     }
