@@ -133,8 +133,9 @@ def joint_pose(state: State, stance: Stance, spatial: bool = False) -> dict[str,
 
     The stance hip follows from the stance foot lying flat: torso = -(stance hip + knee + ankle). The
     swing hip target is the thigh's world angle, so its joint angle is that minus the torso pitch. On a
-    3D body the same holds about the roll axis (the sole flat sideways too) and about the yaw axis (the
-    stance foot keeps heading 0; the swing thigh's yaw is written relative to the heading).
+    3D body the same holds about the roll axis (the sole flat sideways too); about the yaw axis the
+    stance foot points along the heading (a walker that turns sets its feet down turned), so the stance
+    hip's rotation is 0 and the swing thigh's is its toe-out, written relative to the heading.
     """
     t = state.targets
     torso = float(t.get("torso", 0.0))
@@ -160,7 +161,7 @@ def _spatial_pose(t, stance: Stance, st: int, sw: int) -> dict[str, float]:
         ankle_roll = value("stance_ankle_roll", side)
         pose[channel_name("ankle_roll", side)] = ankle_roll
         pose[channel_name("hip_roll", side)] = -(roll + ankle_roll)
-        pose[channel_name("hip_yaw", side)] = -heading
+        pose[channel_name("hip_yaw", side)] = 0.0
     if sw >= 0:
         pose[channel_name("ankle_roll", sw)] = value("swing_ankle_roll", sw)
         pose[channel_name("hip_roll", sw)] = value("swing_hip_roll", sw) - roll

@@ -127,14 +127,13 @@ def _pose_finding(machine: Machine, i: int, stance: Stance, pose: dict, limits: 
 
 def _responsible(state, stance: Stance, kind: str, side: str) -> str:
     """The target that sets joint ``kind`` of leg ``side`` under ``stance``: the swing leg's own role, the
-    stance ankle's, or for the stance hip (which follows from the sole lying flat) the torso's lean."""
+    stance ankle's, or for the stance hip's roll (which follows from the sole lying flat) the torso's
+    lean; the stance hip's rotation is 0 (played.joint_pose), never out of range."""
     swinging = stance is not Stance.BOTH and side != {Stance.LEFT: "l", Stance.RIGHT: "r"}[stance]
     if swinging:
         return f"swing_{kind}"
     if kind == "ankle_roll":
         return "stance_ankle_roll"
-    if kind == "hip_yaw":
-        return "heading"
     return "torso_roll" if state.targets.get("torso_roll") else "stance_ankle_roll"
 
 
