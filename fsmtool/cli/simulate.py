@@ -179,7 +179,8 @@ def summary(metrics: dict, out: Path, report: bool = False) -> str:
         f"{metrics['physics_steps']} physics steps in {metrics['wall_s']:.1f} s wall",
     ]
     if "lateral_distance_m" in metrics:  # a 3D body
-        lines.insert(2, f"  sideways {metrics['lateral_distance_m']:+.2f} m (left +), heading drift "
+        side, speed = metrics["lateral_distance_m"], metrics["lateral_speed_mps"]
+        lines.insert(2, f"  sideways {side:+.2f} m ({speed:+.2f} m/s, left +), heading drift "
                         f"{metrics['heading_drift_deg']:+.1f} deg (left +)")
     for seg in metrics.get("segments", []):
         lines.append(f"  {seg['t_start']:6.2f}-{seg['t_end']:6.2f} s  {seg['machine']:<12} "

@@ -43,6 +43,7 @@ class SimResult:
     # a 3D body's (None on a planar one, and then not in metrics.json): the centre of mass's sideways
     # travel (+y, left) and the trunk's heading at the end against its start
     lateral_distance_m: float | None = None
+    lateral_speed_mps: float | None = None  # lateral_distance_m over the time survived
     heading_drift_deg: float | None = None
 
     @property
@@ -61,7 +62,7 @@ class SimResult:
         return out
 
 
-SPATIAL_ONLY = ("lateral_distance_m", "heading_drift_deg")
+SPATIAL_ONLY = ("lateral_distance_m", "lateral_speed_mps", "heading_drift_deg")
 
 
 class MetricsAccumulator:
@@ -304,6 +305,7 @@ class MetricsAccumulator:
                 segments=segments,
                 fall=at_fall(self.fall_info[i], elapsed, self.timeline[i]) if fell else None,
                 lateral_distance_m=None if lateral is None else float(lateral[i]),
+                lateral_speed_mps=None if lateral is None else float(lateral[i]) / max(elapsed, 1e-9),
                 heading_drift_deg=None if heading is None else
                 float(np.degrees(heading[i] - self.heading0[i])),
             ))
