@@ -108,6 +108,32 @@ def _played_machine(segment: Segment) -> Machine:
     return replace(segment.machine, gains={**segment.machine.gains, **segment.gains})
 
 
+def _lay_out_segment(s: int, seg: Segment, channels: ChannelSet, rows: dict, infos: list) -> int:
+    """Append segment ``s``'s phases to ``rows`` and ``infos``; returns the index of its first phase."""
+    machine = _played_machine(seg)
+    phases, successors, initial = expand(machine)
+    offset = len(infos)
+    for (i, mirrored), succ in zip(phases, successors, strict=True):
+        state = machine.states[i]
+        stance = state.stance.mirrored() if mirrored else state.stance
+        tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
+        if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
+            turned = [channels.index("heading"), *channels.planes[2].hips]
+            tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
+        balance = machine.balance_for(state)
+        for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
+                           ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
+                           ("stance_side", st), ("swing_side", sw), ("cd", balance.cd),
+                           ("cv", balance.cv), ("cd_lateral", balance.cd_lateral),
+                           ("cv_lateral", balance.cv_lateral), ("duration", state.duration),
+                           ("exit", EXIT_CODES[state.exit]), ("successor", offset + succ),
+                           ("cycle_end", succ == initial), ("segment", s),
+                           ("linear", machine.interpolation is Interpolation.LINEAR)):
+            rows[key].append(value)
+        infos.append(PhaseInfo(machine.name, state.name, stance.value, s, mirrored))
+    return offset + initial
+
+
 def compile_program(spec: Machine | Composite) -> Program:
     """Lay out every segment's phases one after another and resolve successors and switches.
 
@@ -122,28 +148,7 @@ def compile_program(spec: Machine | Composite) -> Program:
     seg_first = []
     channels = channel_set(segments[0].machine.model)  # one body per run (fsmtool.body.body_of)
     for s, seg in enumerate(segments):
-        machine = _played_machine(seg)
-        phases, successors, initial = expand(machine)
-        offset = len(infos)
-        seg_first.append(offset + initial)
-        for (i, mirrored), succ in zip(phases, successors, strict=True):
-            state = machine.states[i]
-            stance = state.stance.mirrored() if mirrored else state.stance
-            tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
-            if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
-                turned = [channels.index("heading"), *channels.planes[2].hips]
-                tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
-            balance = machine.balance_for(state)
-            for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
-                               ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
-                               ("stance_side", st), ("swing_side", sw), ("cd", balance.cd),
-                               ("cv", balance.cv), ("cd_lateral", balance.cd_lateral),
-                               ("cv_lateral", balance.cv_lateral), ("duration", state.duration),
-                               ("exit", EXIT_CODES[state.exit]), ("successor", offset + succ),
-                               ("cycle_end", succ == initial), ("segment", s),
-                               ("linear", machine.interpolation is Interpolation.LINEAR)):
-                rows[key].append(value)
-            infos.append(PhaseInfo(machine.name, state.name, stance.value, s, mirrored))
+        seg_first.append(_lay_out_segment(s, seg, channels, rows, infos))
     arrays = {k: np.array(v) for k, v in rows.items()}
     target = arrays["target"].astype(float)
     succ = arrays["successor"]
