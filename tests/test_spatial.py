@@ -199,6 +199,7 @@ def test_a_side_push_moves_the_3d_body_sideways_and_is_reported_with_its_angle(t
     run = simulate(load_machine(STAND3D), duration=1.5, scenario=load_file(scenario_path))
     metrics = run.metrics
     assert metrics["lateral_distance_m"] > 0.005 and not metrics["fell"]
+    assert metrics["lateral_speed_mps"] == pytest.approx(metrics["lateral_distance_m"] / 1.5)
     assert metrics["perturbations"][0]["angle_deg"] == 90.0
     assert "lateral_distance_m" not in simulate(load_machine(ROOT / "machines" / "stand.yaml"),
                                                 duration=0.2).metrics

@@ -12,9 +12,10 @@ import numpy as np
 
 from fsmtool.body import assemble
 from fsmtool.body.biped import Biped
-from fsmtool.body.channels import BODY_PARTS, LEG_KINDS, PLANAR, SPATIAL
+from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
 from fsmtool.body.check import axis_sign, binding_problems, convention_axis, leg_actuators, world_axis
 from fsmtool.body.locate import model_file
+from fsmtool.body.played import channel_set
 from fsmtool.errors import ModelError
 from fsmtool.spec.model import (
     BUNDLED_SPATIAL,
@@ -154,7 +155,7 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
 
     found = assemble.find_sensors(model, needs)
     joint = lambda ref: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, ref.joint)  # noqa: E731
-    channels = SPATIAL if binding.spatial else PLANAR
+    channels = channel_set(binding)
     pairs = channel_refs(binding)
     refs = [r for r, _ in pairs]
     ids = [joint(r) for r in refs]

@@ -14,14 +14,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fsmtool.spec.machine import TRUNK_ROLES
+
 # The planar channels: the torso is a virtual channel; the six others are leg hinges.
 CHANNELS = ("torso", "hip_l", "hip_r", "knee_l", "knee_r", "ankle_l", "ankle_r")
-LEG_CHANNELS = CHANNELS[1:]
-N_CHANNEL = len(CHANNELS)
 SIDES = ("l", "r")  # index 0 is the left leg
 LEG_KINDS = ("hip", "knee", "ankle")  # the sagittal leg hinges, which every body has
-SPATIAL_LEG_KINDS = ("hip_roll", "ankle_roll", "hip_yaw")  # what a 3D leg adds
-HIPS = slice(1, 3)  # the sagittal hip channels, left then right
 # The body parts a scenario may push: the torso (the body the root pitch hinge moves), then per leg the
 # bodies its hip, knee and ankle hinges move (the foot: the bound foot body).
 BODY_PARTS = ("torso", "thigh_l", "thigh_r", "shank_l", "shank_r", "foot_l", "foot_r")
@@ -78,8 +76,8 @@ SPATIAL = ChannelSet(
     CHANNELS + ("torso_roll", "hip_roll_l", "hip_roll_r", "ankle_roll_l", "ankle_roll_r",
                 "heading", "hip_yaw_l", "hip_yaw_r"),
     (SAGITTAL, Plane("coronal", 7, (8, 9), (10, 11), 1), Plane("transverse", 12, (13, 14), (), None)))
-# The 3D trunk channels as the format names them: roll about +x, and the heading (yaw about +z).
-TRUNK_ROLES = {"torso": 0, "torso_roll": 7, "heading": 12}
+# The trunk channels are named as the format's trunk roles (torso, torso_roll, heading): role -> channel.
+TRUNK_CHANNELS = {role: SPATIAL.index(role) for role in TRUNK_ROLES}
 
 
 def channel_labels() -> tuple[str, ...]:

@@ -11,11 +11,11 @@ import xml.etree.ElementTree as ET
 from functools import cache
 from pathlib import Path
 
-from fsmtool.body.channels import PLANAR, SPATIAL
 from fsmtool.body.locate import bundled_path
+from fsmtool.body.played import channel_set
 from fsmtool.errors import ModelError
 from fsmtool.findings import quote
-from fsmtool.spec.model import ModelRef, Physics, is_spatial
+from fsmtool.spec.model import ModelRef, Physics
 
 
 @cache
@@ -48,7 +48,7 @@ def channel_limits(model: ModelRef, physics: Physics) -> dict[str, tuple[str, fl
 
     Bundled models name their joints like the channels and follow the convention (sign +1, offset 0).
     """
-    channels = SPATIAL if is_spatial(model) else PLANAR
+    channels = channel_set(model)
     if isinstance(model, str):
         raw = xml_joint_limits(bundled_path(model))
         return {ch: (ch, *raw[ch]) for ch in channels.leg_names if ch in raw}

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from fsmtool.body.channels import PLANAR, SPATIAL, TRUNK_ROLES, ChannelSet, channel_name
+from fsmtool.body.channels import PLANAR, SPATIAL, TRUNK_CHANNELS, ChannelSet, channel_name
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, role_kind
 from fsmtool.spec.model import ModelRef, is_spatial
 
@@ -90,14 +90,15 @@ def legs_of(stance: Stance) -> tuple[int, int]:
 
 
 def channel_set(model: ModelRef) -> ChannelSet:
-    """The channels a model is driven through: the planar seven, or the 3D fifteen."""
+    """The channels a model (a bundled name or a binding) is driven through: the planar seven, or the 3D
+    fifteen."""
     return SPATIAL if is_spatial(model) else PLANAR
 
 
 def role_channels(role: str, stance: Stance, channels: ChannelSet = PLANAR) -> tuple[int, ...]:
     """The channels a role drives under ``stance``; a stance role drives both legs in double support."""
-    if role in TRUNK_ROLES:
-        return (TRUNK_ROLES[role],)
+    if role in TRUNK_CHANNELS:
+        return (TRUNK_CHANNELS[role],)
     leg, kind = role.split("_", 1)[0], role_kind(role)
     if stance is Stance.BOTH:
         return (channels.leg(kind, 0), channels.leg(kind, 1)) if leg == "stance" else ()

@@ -59,6 +59,11 @@ def placement_axes(heading: np.ndarray) -> dict[int, tuple[np.ndarray, np.ndarra
     return {0: (c, s), 1: (-s, c)}
 
 
+def along(direction: tuple[np.ndarray, np.ndarray], xy: np.ndarray) -> np.ndarray:
+    """The components of horizontal vectors ``xy`` (n, >= 2) along ``direction`` (x, y components)."""
+    return direction[0] * xy[:, 0] + direction[1] * xy[:, 1]
+
+
 def linear_form(kp, kd, hip_world, hip_stance, stance_share, channels: ChannelSet = PLANAR):
     """The law above as matrices: simbicon_torques(a, v, t, ...) = T @ t - A @ a - V @ v.
 

@@ -69,10 +69,10 @@ def timeseries(run: Setup, done: int, stopped_at: np.ndarray, obs: np.ndarray, p
             axis = plane.balance_axis
             cd, cv = (f[rows, phase_flat] for f in feedback[axis])
             if channels.spatial:  # d and v along the heading target's forward and left
-                ux, uy = axes[axis]
-                ankle = sensors[:, biped.ankle_pos][stance], sensors[:, biped.ankle_pos + 1][stance]
-                d = ux * (com[:, 0] - ankle[0]) + uy * (com[:, 1] - ankle[1])
-                offset = cd * d + cv * (ux * com_vel[:, 0] + uy * com_vel[:, 1])
+                u = axes[axis]
+                ankle = np.stack([sensors[:, biped.ankle_pos + k][stance] for k in (0, 1)], axis=1)
+                offset = control.balance_offset(cd, cv, control.along(u, com), control.along(u, ankle),
+                                                control.along(u, com_vel))
             else:
                 ankle = sensors[:, biped.ankle_pos + axis][stance]
                 offset = control.balance_offset(cd, cv, com[:, axis], ankle, com_vel[:, axis])
