@@ -23,6 +23,10 @@ from fsmtool.report.files import temporary_name, write_json
 RUNS = Path("runs")  # where a run goes without --out: runs/<name>
 MANIFEST = "fsmtool-run.json"
 _STAGING = ".fsmtool-"  # hidden siblings: .<folder>.fsmtool-<pid>-<random> (new), ...-old-... (replaced)
+# The file fsmtool puts in every hidden sibling it makes: a stale sibling is removed only when it holds
+# this marker and nothing but files fsmtool writes (a user's folder of that name is never touched).
+MARKER = ".fsmtool-staging"
+_OLD_RUN = "run"  # in an ...-old-... sibling: the replaced run folder
 
 
 def default_out(name: str, suffix: str = "") -> Path:
@@ -56,7 +60,9 @@ def _real(path: str | Path) -> Path:
 
 
 def _ours(name: str, outputs: tuple[str, ...]) -> bool:
-    return name == MANIFEST or name in outputs or name in {temporary_name(o) for o in (*outputs, MANIFEST)}
+    """A name fsmtool writes in a run folder (the marker too: a run killed just after its swap leaves it)."""
+    return name in (MANIFEST, MARKER) or name in outputs or \
+        name in {temporary_name(o) for o in (*outputs, MANIFEST)}
 
 
 def check_replaceable(out: Path, outputs: tuple[str, ...], shown: str | Path) -> None:
@@ -99,7 +105,7 @@ class RunFolder:
         check_replaceable(self.out, outputs, self.shown)
         try:
             self.out.parent.mkdir(parents=True, exist_ok=True)
-            _remove_stale(self.out)
+            _remove_stale(self.out, outputs)
             self.staging = _sibling(self.out, "")
         except OSError as exc:
             raise UsageError(f"cannot create output folder '{self.shown}': {exc.strerror or exc}") from None
@@ -114,11 +120,13 @@ class RunFolder:
         old = None
         if self.out.exists() and any(self.out.iterdir()):
             old = _sibling(self.out, "old-")
-            os.replace(self.out, old / "run")
+            os.replace(self.out, old / _OLD_RUN)
         os.replace(self.staging, self.out)  # an empty folder is replaced in one step
         self.staging = None
+        os.unlink(self.out / MARKER)
         if old is not None:
-            _remove_known(old / "run", self.outputs)
+            _remove_known(old / _OLD_RUN, self.outputs)
+            os.unlink(old / MARKER)
             os.rmdir(old)
 
     def discard(self) -> None:
@@ -128,9 +136,12 @@ class RunFolder:
 
 
 def _sibling(out: Path, kind: str) -> Path:
-    """A new hidden folder beside ``out`` (mode as the umask says, like any folder of the user's)."""
+    """A new hidden folder beside ``out`` (mode as the umask says, like any folder of the user's), marked
+    as fsmtool's by MARKER."""
     path = out.with_name(f".{out.name}{_STAGING}{kind}{os.getpid()}-{secrets.token_hex(4)}")
     os.mkdir(path)
+    with open(path / MARKER, "x", encoding="utf-8") as f:
+        f.write("a hidden folder of a fsmtool run; removed by the next run into the folder beside it\n")
     return path
 
 
@@ -142,13 +153,40 @@ def _remove_known(folder: Path, outputs: tuple[str, ...]) -> None:
     os.rmdir(folder)
 
 
-def _remove_stale(out: Path) -> None:
-    """Hidden siblings left by runs into ``out`` that were killed (their process is gone)."""
-    pattern = re.compile(re.escape(f".{out.name}{_STAGING}") + r"(?:old-)?(\d+)-[^/]*")
+def _remove_stale(out: Path, outputs: tuple[str, ...]) -> None:
+    """Hidden siblings left by runs into ``out`` that were killed (their process is gone).
+
+    Only a folder of exactly fsmtool's name that holds its MARKER and nothing but files a run writes (an
+    ...-old-... one also the replaced run folder, holding only such files) is removed; anything else is
+    left whole, and a sweep that fails is left for the next run.
+    """
+    pattern = re.compile(re.escape(f".{out.name}{_STAGING}") + r"(old-)?(\d{1,10})-[0-9a-f]{8}")
     for entry in os.scandir(out.parent):
         match = pattern.fullmatch(entry.name)
-        if match and entry.is_dir(follow_symlinks=False) and not _alive(int(match.group(1))):
-            shutil.rmtree(entry.path, ignore_errors=True)
+        if not match or not entry.is_dir(follow_symlinks=False) or _alive(int(match.group(2))):
+            continue
+        folder = Path(entry.path)
+        inner = _OLD_RUN if match.group(1) else None
+        try:
+            if not os.path.isfile(folder / MARKER) or not _only_ours(folder, outputs, inner):
+                continue
+            if inner is not None and os.path.lexists(folder / inner):
+                if not _only_ours(folder / inner, outputs, None):
+                    continue
+                _remove_known(folder / inner, outputs)
+            _remove_known(folder, outputs)
+        except OSError:
+            continue
+
+
+def _only_ours(folder: Path, outputs: tuple[str, ...], inner: str | None) -> bool:
+    """Whether ``folder`` holds only regular files fsmtool writes (and a real folder named ``inner``)."""
+    for e in os.scandir(folder):
+        if e.name == inner and e.is_dir(follow_symlinks=False):
+            continue
+        if not (_ours(e.name, outputs) and e.is_file(follow_symlinks=False)):
+            return False
+    return True
 
 
 def _alive(pid: int) -> bool:
