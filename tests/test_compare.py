@@ -10,6 +10,7 @@ import re
 import subprocess
 import sys
 import zipfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -20,7 +21,7 @@ from fsmtool.analysis.folder import read_run
 from fsmtool.body.channels import channel_labels
 from fsmtool.cli.outputs import MANIFEST, manifest
 from fsmtool.errors import UsageError
-from fsmtool.report.compare import COMPARE_FILES, entries, write_compare
+from fsmtool.report.compare import COMPARE_FILES, entries, run_figures, table, write_compare
 from fsmtool.report.files import write_json
 from fsmtool.report.timeseries import write_timeseries
 
@@ -141,6 +142,72 @@ def test_a_hostile_or_broken_timeseries_is_refused_before_it_is_loaded(two):
     assert "not a readable timeseries.npz" in _refusal(good)
     (good / "metrics.json").write_text("{not json")
     assert "is not JSON" in _refusal(good)
+
+
+@pytest.mark.parametrize(("edit", "words"), [
+    ({"fell": "no"}, "'fell' must be true or false, got 'no'"),
+    ({"simulated_s": "10"}, "'simulated_s' must be a number from 0 to 3600, got '10'"),
+    ({"simulated_s": None}, "lacks 'simulated_s'"),
+    ({"machine": "walk\ud800"}, "'machine' must be a plain name"),
+    ({"machine": ["walk"]}, "'machine' must be a plain name (1-64 letters, digits, '_', '.' or '-'), got a "
+                            "list"),
+    ({"sum_abs_joint_velocity": 1e308}, "'sum_abs_joint_velocity' must be a number from 0 to 1e+12"),
+    ({"distance_m": -1e7}, "'distance_m' must be a number"),
+    ({"mean_speed_mps": True}, "'mean_speed_mps' must be a number"),
+    ({"kind": "search"}, "'kind' must be 'machine' or 'composite'"),
+    ({"model": "m\x1b[2J"}, "'model' must be a line of at most 64 printable characters"),
+])
+def test_each_figure_of_metrics_json_is_checked(two, edit, words):
+    good, _ = two
+    metrics = json.loads((good / "metrics.json").read_text())
+    metrics.update(edit)
+    if None in edit.values():
+        metrics = {k: v for k, v in metrics.items() if v is not None}
+    (good / "metrics.json").write_text(json.dumps(metrics))
+    assert words in _refusal(good)
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ('{"machine": "w", "steps": ' + "9" * 5000 + "}", "an integer of 5000 digits; at most 100 are read"),
+    ('{"x": ' + "[" * 100_000 + "]" * 100_000 + "}", "nested deeper than the JSON reader goes"),
+    ('{"distance_m": NaN}', "NaN is not a JSON number"),
+])
+def test_metrics_json_beyond_json_is_refused(two, text, words):
+    good, _ = two
+    (good / "metrics.json").write_text(text)
+    assert words in _refusal(good)
+
+
+def test_figures_that_overflow_together_are_unknown_not_inf(two):
+    """Within the bounds, a ratio or a change against run 1 that overflows is shown as unknown ("-")."""
+    items = entries([read_run(p) for p in two])
+    tiny = {**items[0].metrics, "distance_m": 1e-310, "simulated_s": 1e-310, "sum_abs_joint_velocity": 1e12,
+            "mean_speed_mps": 1e-310}
+    figures = run_figures(tiny, {})
+    assert figures["effort_per_m"] is None and figures["effort_per_s"] is None
+    fast = {**items[1].metrics, "mean_speed_mps": 1e4}
+    shown = table([replace(items[0], figures=figures), replace(items[1], figures=run_figures(fast, {}))])
+    assert "10000.000</td>" in shown and "inf" not in shown and "nan" not in shown  # no change shown
+
+
+@pytest.mark.parametrize(("key", "value", "words"), [
+    ("time", lambda a: np.full_like(a, np.nan), "array 'time' must hold finite numbers"),
+    ("angle", lambda a: np.full_like(a, np.inf), "array 'angle' must hold finite numbers"),
+    ("com", lambda a: a + 1e7, "array 'com' must hold finite numbers within +-1e+06"),
+    ("angle", lambda a: a.view("V8"), "array 'angle' must hold numbers, not |V8"),
+    ("time", lambda a: a.astype(str), "array 'time' must hold numbers"),
+    ("time", lambda a: a[::-1].copy(), "array 'time' must run forward"),
+    ("contact", lambda a: a.astype(int) * 2, "array 'contact' must hold booleans"),
+    ("segment_names", lambda a: np.array(["walk\nx.yaml:1:1: error: forged"]), "must hold plain names"),
+    ("channels", lambda a: a.astype("V28"), "array 'channels' must hold plain names"),
+])
+def test_each_array_holds_what_a_recording_holds(two, key, value, words):
+    good, _ = two
+    npz = good / "timeseries.npz"
+    with np.load(npz) as data:
+        arrays = {k: data[k] for k in data.files}
+    _npz_with(npz, {**arrays, key: value(arrays[key])})
+    assert words in _refusal(good)
 
 
 def test_a_fifo_is_not_read(two):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +18,10 @@ import numpy as np
 
 from fsmtool.body.channels import LEG_KINDS, channel, leg_names
 from fsmtool.errors import UsageError
+from fsmtool.findings import excerpt, printable, quote
 from fsmtool.load.reading import read_limited
+from fsmtool.load.scalars import MAX_INT_DIGITS
+from fsmtool.spec import limits as L
 
 MANIFEST = "fsmtool-run.json"  # fsmtool/cli/outputs.py writes it (not imported: that module is the CLI's)
 MAX_JSON_BYTES = 64 * 1024 * 1024  # [bytes] a metrics.json; an hour's timeline is about 2 MB
@@ -27,6 +31,18 @@ MAX_ARRAY_BYTES = 4 * 1024 ** 3  # [bytes] all its arrays unpacked (about 1.6 GB
 # one a channel, "legs": one a leg channel, as the recorded channel names say: a 3D body has more).
 NEEDED = {"time": None, "phase": None, "angle": "channels", "torque": "legs", "com": 3, "com_vel": 3,
           "contact": 2, "channels": None, "phase_segment": None, "phase_hip_world": 2, "segment_names": None}
+# What each array holds: numbers within +-L.MAX_RECORDED ("real"), indices ("index"), names ("names"),
+# foot contacts (booleans or 0/1). Nothing else is read: a `V8` or a string where numbers belong is refused.
+KINDS = {"time": "real", "phase": "index", "angle": "real", "torque": "real", "com": "real",
+         "com_vel": "real", "contact": "contact", "channels": "names", "phase_segment": "index",
+         "phase_hip_world": "real", "segment_names": "names"}
+# metrics.json's fields that compare reads: (required, what it must be, its bound); any other is not read
+METRICS = {"machine": (True, "name", None), "fell": (True, "bool", None),
+           "simulated_s": (True, "number", (0.0, L.MAX_DURATION)),
+           "kind": (False, ("machine", "composite"), None), "model": (False, "text", None),
+           "mean_speed_mps": (False, "number", (-L.MAX_RUN_SPEED, L.MAX_RUN_SPEED)),
+           "distance_m": (False, "number", (-L.MAX_RUN_DISTANCE, L.MAX_RUN_DISTANCE)),
+           "sum_abs_joint_velocity": (False, "number", (0.0, L.MAX_RUN_EFFORT))}
 
 
 @dataclass(frozen=True)
@@ -47,14 +63,70 @@ def _read(path: Path, limit: int, shown: str) -> bytes:
     raise UsageError(f"'{shown}' {problem.message}")
 
 
+def _no_constant(word: str):
+    raise ValueError(f"{word} is not a JSON number")
+
+
+def _integer(text: str) -> int:
+    """An integer of the file, refused beyond the YAML reader's digits (Python refuses 4300 only)."""
+    if len(text.lstrip("-")) > MAX_INT_DIGITS:
+        raise ValueError(f"an integer of {len(text.lstrip('-'))} digits; at most {MAX_INT_DIGITS} are read")
+    return int(text)
+
+
 def _json(path: Path, shown: str) -> dict:
     try:
-        value = json.loads(_read(path, MAX_JSON_BYTES, shown).decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise UsageError(f"'{shown}' is not JSON ({exc})") from None
+        value = json.loads(_read(path, MAX_JSON_BYTES, shown).decode("utf-8"), parse_constant=_no_constant,
+                           parse_int=_integer)
+    except (UnicodeDecodeError, ValueError) as exc:  # JSONDecodeError, NaN, too many digits
+        raise UsageError(f"'{shown}' is not JSON ({printable(str(exc))[:200]})") from None
+    except RecursionError:
+        raise UsageError(f"'{shown}' is not JSON (nested deeper than the JSON reader goes)") from None
     if not isinstance(value, dict):
         raise UsageError(f"'{shown}' is not a JSON object")
     return value
+
+
+def _shown(value) -> str:
+    """A value of a file in a message: quoted and cut if a string or a number, its type otherwise."""
+    if isinstance(value, bool) or value is None:
+        return json.dumps(value)
+    if isinstance(value, list | dict):
+        return "a list" if isinstance(value, list) else "an object"
+    if isinstance(value, str):
+        return quote(value)
+    shown, cut = excerpt(repr(value))
+    return f"{shown}... ({len(repr(value))} digits)" if cut else shown
+
+
+def _field_problem(value, want, bound) -> str | None:
+    """What is wrong with one field of metrics.json, or None."""
+    if want == "bool" and not isinstance(value, bool):
+        return "must be true or false"
+    if want == "number" and not L.finite_within(value, *bound):
+        return f"must be a number from {bound[0]:g} to {bound[1]:g}"
+    if want == "name" and not (isinstance(value, str) and re.search(L.NAME_PATTERN, value)):
+        return "must be a plain name (1-64 letters, digits, '_', '.' or '-')"
+    if want == "text" and not (isinstance(value, str) and 0 < len(value) <= L.MAX_NAME_LENGTH
+                               and value.isprintable()):
+        return f"must be a line of at most {L.MAX_NAME_LENGTH} printable characters"
+    if isinstance(want, tuple) and value not in want:
+        return "must be " + " or ".join(f"'{w}'" for w in want)
+    return None
+
+
+def check_metrics(metrics: dict, shown: str) -> dict:
+    """``metrics`` (a run's metrics.json) when every field compare reads has its type and range."""
+    for key, (required, want, bound) in METRICS.items():
+        if key not in metrics or (metrics[key] is None and not required):
+            if required:
+                raise UsageError(f"'{shown}' lacks '{key}': it was written by an older fsmtool or by hand; "
+                                 "simulate the machine again")
+            continue
+        problem = _field_problem(metrics[key], want, bound)
+        if problem:
+            raise UsageError(f"'{shown}': '{key}' {problem}, got {_shown(metrics[key])}")
+    return metrics
 
 
 def _header(member, name: str, shown: str) -> tuple[tuple, np.dtype]:
@@ -83,7 +155,35 @@ def _npz(path: Path, shown: str) -> dict[str, np.ndarray]:
         with np.load(io.BytesIO(data), allow_pickle=False) as npz:
             return {k: npz[k] for k in npz.files if k in NEEDED}
     except (ValueError, OSError, zipfile.BadZipFile, EOFError) as exc:
-        raise UsageError(f"'{shown}' is not a readable timeseries.npz: {exc}") from None
+        raise UsageError(f"'{shown}' is not a readable timeseries.npz: {printable(str(exc))[:200]}") from None
+
+
+def _kind_problem(value: np.ndarray, kind: str) -> str | None:
+    """What is wrong with the values of one array of kind ``kind`` (KINDS), or None."""
+    if kind == "names":
+        if value.dtype.kind != "U" or not all(re.search(L.NAME_PATTERN, n) for n in value.ravel().tolist()):
+            return "must hold plain names (1-64 letters, digits, '_', '.' or '-')"
+    elif kind == "contact":
+        if value.dtype.kind not in "biu" or (value.size and not np.isin(value, (0, 1)).all()):
+            return "must hold booleans"
+    elif value.dtype.kind not in "iu" + ("f" if kind == "real" else ""):
+        return f"must hold {'numbers' if kind == 'real' else 'integers'}, not {value.dtype.str}"
+    elif kind == "real" and value.size and not (np.isfinite(value).all()
+                                                and np.abs(value).max() <= L.MAX_RECORDED):
+        return f"must hold finite numbers within +-{L.MAX_RECORDED:g}"
+    return None
+
+
+def _check_kinds(arrays: dict, shown: str) -> None:
+    """Each array holds what a recording holds (KINDS); time runs forward within MAX_DURATION."""
+    for key, kind in KINDS.items():
+        problem = _kind_problem(arrays[key], kind)
+        if problem:
+            raise UsageError(f"'{shown}': array '{key}' {problem}")
+    time = arrays["time"]
+    if time.ndim == 1 and time.size and (time.min() < 0 or time.max() > L.MAX_DURATION
+                                         or (np.diff(time) <= 0).any()):
+        raise UsageError(f"'{shown}': array 'time' must run forward from 0 to at most {L.MAX_DURATION:g} s")
 
 
 def _check_arrays(arrays: dict, shown: str) -> None:
@@ -91,6 +191,7 @@ def _check_arrays(arrays: dict, shown: str) -> None:
     if missing:
         raise UsageError(f"'{shown}' lacks {', '.join(missing)}: it was written by an older fsmtool; "
                          "simulate the machine again")
+    _check_kinds(arrays, shown)
     steps = arrays["time"].shape[0] if arrays["time"].ndim == 1 else -1
     if steps < 2:
         raise UsageError(f"'{shown}' records {max(steps, 0)} control steps; a run has at least two")
@@ -117,23 +218,23 @@ def _check_arrays(arrays: dict, shown: str) -> None:
 
 def read_run(folder: str | Path) -> RunFolder:
     """The run in ``folder`` (a `fsmtool simulate --out` folder with its report); UsageError otherwise."""
-    path = Path(folder)
+    path, name = Path(folder), str(folder)
     if not path.is_dir():
-        raise UsageError(f"'{folder}' is not a folder; compare reads run folders "
+        raise UsageError(f"'{name}' is not a folder; compare reads run folders "
                          "(fsmtool simulate --out DIR)")
     if not (path / MANIFEST).exists():
-        raise UsageError(f"'{folder}' is not an fsmtool run folder: it has no {MANIFEST} "
+        raise UsageError(f"'{name}' is not an fsmtool run folder: it has no {MANIFEST} "
                          "(fsmtool simulate --out DIR writes one)")
-    manifest = _json(path / MANIFEST, f"{folder}/{MANIFEST}")
+    manifest = _json(path / MANIFEST, f"{name}/{MANIFEST}")
     verb = manifest.get("verb")
     if verb != "simulate":
-        hint = f"; simulate its best machine: fsmtool simulate {folder}/best.yaml --out DIR" \
+        hint = f"; simulate its best machine: fsmtool simulate {name}/best.yaml --out DIR" \
             if verb == "optimize" else ""
-        raise UsageError(f"'{folder}' is a folder of 'fsmtool {verb}', not of a simulation{hint}")
+        raise UsageError(f"'{name}' is a folder of 'fsmtool {verb}', not of a simulation{hint}")
+    metrics = check_metrics(_json(path / "metrics.json", f"{name}/metrics.json"), f"{name}/metrics.json")
     if not (path / "timeseries.npz").exists():
-        raise UsageError(f"'{folder}' holds no timeseries.npz: it was simulated with --no-report; "
+        raise UsageError(f"'{name}' holds no timeseries.npz: it was simulated with --no-report; "
                          "simulate it again without --no-report")
-    metrics = _json(path / "metrics.json", f"{folder}/metrics.json")
-    arrays = _npz(path / "timeseries.npz", f"{folder}/timeseries.npz")
-    _check_arrays(arrays, f"{folder}/timeseries.npz")
+    arrays = _npz(path / "timeseries.npz", f"{name}/timeseries.npz")
+    _check_arrays(arrays, f"{name}/timeseries.npz")
     return RunFolder(path, metrics, arrays)

@@ -4,6 +4,7 @@ cycles and time series overlaid (fsmtool compare)."""
 from __future__ import annotations
 
 import html
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,33 +59,38 @@ class Entry:
 
 
 def _number(value) -> float | None:
+    """A finite float, or None (what a table cell shows as "-")."""
     return float(value) if isinstance(value, int | float) and not isinstance(value, bool) \
-        and np.isfinite(value) else None
+        and math.isfinite(value) else None
+
+
+def _ratio(top: float | None, bottom: float | None) -> float | None:
+    """top / bottom, or None where either is unknown, bottom is 0 or the quotient overflows."""
+    return _number(top / bottom) if top is not None and bottom else None
 
 
 def run_figures(metrics: dict, gait: dict) -> dict:
-    """The table's figures of one run: metrics.json's and the gait analysis's."""
-    fell = bool(metrics.get("fell"))
-    simulated = _number(metrics.get("simulated_s")) or _number(
-        metrics.get("fall_time_s") if fell else metrics.get("duration_s"))
+    """The table's figures of one run: metrics.json's (fsmtool.analysis.folder.check_metrics checked them)
+    and the gait analysis's."""
+    fell, simulated = metrics["fell"], _number(metrics["simulated_s"])
     distance, effort = _number(metrics.get("distance_m")), _number(metrics.get("sum_abs_joint_velocity"))
     return {
-        "machine": str(metrics.get("machine", "?")), "model": str(metrics.get("model", "?")), "fell": fell,
+        "machine": metrics["machine"], "model": str(metrics.get("model") or "?"), "fell": fell,
         "simulated_s": simulated, "mean_speed_mps": _number(metrics.get("mean_speed_mps")),
         "distance_m": distance,
         "stride_length_m": (gait.get("stride_length_m") or {}).get("mean"),
         "stride_time_s": (gait.get("stride_time_s") or {}).get("mean"),
         "cadence_steps_per_min": gait.get("cadence_steps_per_min"),
         "double_support_share": gait.get("double_support_share"), "flight_share": gait.get("flight_share"),
-        "effort_per_m": effort / abs(distance) if effort is not None and distance else None,
-        "effort_per_s": effort / simulated if effort is not None and simulated else None,
+        "effort_per_m": _ratio(effort, abs(distance) if distance is not None else None),
+        "effort_per_s": _ratio(effort, simulated),
         "naturalness": gait.get("naturalness"),
     }
 
 
 def entries(runs: list[RunFolder]) -> list[Entry]:
     """Each run analysed and labelled by its machine (and its folder where machines repeat)."""
-    names = [str(r.metrics.get("machine", "?")) for r in runs]
+    names = [r.metrics["machine"] for r in runs]
     out = []
     for run, name in zip(runs, names, strict=True):
         label = f"{name} ({run.path.name})" if names.count(name) > 1 else name
@@ -130,7 +136,8 @@ def _cell(value, fmt: str, base, marked: str | None) -> str:
         return '<td class="fell">yes</td>' if value else '<td class="ok">no</td>'
     if value is None:
         return "<td>-</td>"
-    diff = f' <span class="tag">{100 * (value - base) / abs(base):+.0f} %</span>' if base else ""
+    change = _ratio(100 * (value - base), abs(base)) if base else None
+    diff = f' <span class="tag">{change:+.0f} %</span>' if change is not None else ""
     cls = f' class="{marked}"' if marked else ""
     return f"<td{cls}>{format(value, fmt)}{diff}</td>"
 

@@ -109,6 +109,15 @@ MAX_ALLOWANCE = 100.0  # [m] a stand's drift allowance: farther is walking
 NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}(?!\n)$"
 MAX_NAME_LENGTH = 64  # [characters] of a state's name (and `next`, `initial`): messages quote it
 
+# -- run folders read back (fsmtool compare; fsmtool/analysis/folder.py) --------------------------------
+# A run folder is as untrusted as any file. Its figures are held to bounds far beyond any run within
+# MAX_DURATION and far enough inside a float's range that no difference, ratio or percentage compare
+# takes of two of them can overflow.
+MAX_RUN_DISTANCE = 1e6  # [m] |distance_m|: 1000 km, 280 m/s for an hour
+MAX_RUN_SPEED = 1e4  # [m/s] |mean_speed_mps|
+MAX_RUN_EFFORT = 1e12  # [rad] sum_abs_joint_velocity: 3e8 rad/s for an hour
+MAX_RECORDED = 1e6  # [m, m/s, rad, N m] |any value| timeseries.npz records (com, speeds, angles, torques)
+
 
 def finite_within(value: object, low: float, high: float) -> bool:
     """Whether ``value`` is a real number (not a bool) in [low, high] (nan and inf never are)."""
