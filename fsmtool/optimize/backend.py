@@ -29,7 +29,7 @@ class BatchTask:
     duration: float  # [s]
     seed: int
     control_dt: float | None = None  # [s]
-    naturalness: bool = False  # record the run and measure its naturalness (fsmtool.analysis)
+    naturalness: bool = False  # record the run; measure its naturalness and walk figures (fsmtool.analysis)
 
 
 def run_batch_task(task: BatchTask) -> list[dict]:
@@ -55,9 +55,14 @@ def run_batch_task(task: BatchTask) -> list[dict]:
     out = [figures(sim) for sim in result.sims]
     if task.naturalness:
         from fsmtool.analysis.gait import batch_naturalness
+        from fsmtool.analysis.walk_terms import batch_figures
+        from fsmtool.optimize.objective import NOT_FINITE
 
-        for run, value in zip(out, batch_naturalness(result.timeseries, programs[0]), strict=True):
+        walks = batch_figures(result.timeseries, programs[0], biped)
+        values = batch_naturalness(result.timeseries, programs[0])
+        for run, value, walk in zip(out, values, walks, strict=True):
             run["naturalness"] = float(value)
+            run["gait"] = {k: v if np.isfinite(v) else NOT_FINITE for k, v in walk.items()}
     return out
 
 

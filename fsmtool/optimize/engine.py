@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.optimize.backend import BatchTask
-from fsmtool.optimize.objective import ASK_TARGET, Evaluation, default_terms, evaluate_terms
+from fsmtool.optimize.objective import ASK_TARGET, RECORDED_TERMS, Evaluation, default_terms, evaluate_terms
 from fsmtool.optimize.search import SearchConfig, SearchState, search
 from fsmtool.optimize.space import ParamSpace
 from fsmtool.spec.composite import Composite
@@ -75,7 +75,7 @@ class SearchRun:
 
     def run_set(self, points: np.ndarray, refs) -> list[dict[str, dict]]:
         """The figures of every point on every scenario of ``refs``: [{label: figures}] per point."""
-        natural = any(t.name == "naturalness" for t in self.search.terms)
+        natural = any(t.name in RECORDED_TERMS for t in self.search.terms)
         tasks = [BatchTask(self.space, np.asarray(points, float), ref.scenario, self.search.duration,
                            self.search.seed, self.control_dt, natural) for ref in refs]
         results = self.backend.map(tasks)

@@ -20,7 +20,15 @@ DRIFT_ALLOWANCE = 0.1  # [m]
 # -- the objective: named terms with weights ----------------------------------------------------------
 # What each term measures, per evaluation run, and its unit (docs/optimize.md).
 TERM_UNITS = {"seed": "rad", "fall": "-", "speed": "m/s", "distance": "m", "effort": "rad/s",
-              "naturalness": "-", "lateral": "m", "heading": "deg"}
+              "naturalness": "-", "lateral": "m", "heading": "deg",
+              # walking like a human (fsmtool/analysis/walk_terms.py, after its WARMUP_S)
+              "tracking": "deg", "cadence": "steps/min", "toe_off": "%", "double_support": "%",
+              "push_off": "deg", "strike_knee": "deg", "work": "J/(kg m)", "angular_momentum": "kg m^2/s",
+              "torso": "deg", "bounce": "m/s^2"}
+# The terms computed from a recording of the run: a search with one records its runs (docs/optimize.md).
+WALK_TERMS = ("tracking", "cadence", "toe_off", "double_support", "push_off", "strike_knee", "work",
+              "angular_momentum", "torso", "bounce")
+RECORDED_TERMS = ("naturalness", *WALK_TERMS)
 SPATIAL_FIGURES = ("lateral_distance_m", "heading_drift_deg")  # metrics of a 3D body's runs
 NOT_FINITE = 1e6  # a term that came out nan or inf (a blown-up run) counts this much, never nan
 STAND_SPEED = 0.2  # [m/s] a start slower than this on average is a stand: it must keep standing
@@ -58,11 +66,30 @@ def term_value(term, run: dict, duration: float) -> float:
         value = abs(run.get("heading_drift_deg", 0.0))
     elif term.name == "naturalness" and "naturalness" in run:  # 0: like the normative human curves
         value = 1.0 - run["naturalness"]
+    elif term.name in WALK_TERMS and "gait" in run:
+        value = walk_term(term.name, run["gait"])
     else:
         from fsmtool.errors import FsmtoolError
 
         raise FsmtoolError(f"term {term.name!r} cannot be computed by this fsmtool (see docs/optimize.md)")
     return float(value) if np.isfinite(value) else NOT_FINITE
+
+
+def walk_term(name: str, gait: dict) -> float:
+    """A walking term's value from a run's walk figures (fsmtool.analysis.walk_terms.run_figures): the
+    Gait Profile Score [deg], how far an event lies outside its human band, how far push-off or the knee at
+    heel strike falls short of its bound [deg], or the figure itself (work, momentum, sway, bounce)."""
+    from fsmtool.analysis import walk_terms as W
+
+    if name == "tracking":
+        return gait["gps"]
+    if name in W.HUMAN_BANDS:
+        return W.outside(gait[name], W.HUMAN_BANDS[name])
+    if name == "push_off":  # plantarflexion (negative) at least PUSH_OFF_DEG in the push-off window
+        return max(0.0, gait["push_off"] - W.PUSH_OFF_DEG)
+    if name == "strike_knee":
+        return max(0.0, gait["strike_knee"] - W.STRIKE_KNEE_DEG)
+    return gait[name]
 
 
 @dataclass(frozen=True)
@@ -96,7 +123,8 @@ def evaluate_terms(terms, runs: dict[str, dict], duration: float) -> Evaluation:
             value = term_value(term, run, duration)
             values[term.name].append(value)
             cost += term.weight * value
-        per_scenario[scenario] = {**run, "cost": float(cost)}
+        # the walk figures feed the terms only: the terms keep them (a checkpoint stores the runs' figures)
+        per_scenario[scenario] = {**{k: v for k, v in run.items() if k != "gait"}, "cost": float(cost)}
     costs = [r["cost"] for r in per_scenario.values()]
     return Evaluation(float(np.mean(costs)) if costs else 0.0,
                       {k: float(np.mean(v)) for k, v in values.items()}, per_scenario)

@@ -23,7 +23,9 @@ from fsmtool.spec.source import SourceMap
 
 # The objective's terms (docs/optimize.md says what each measures and in which unit).
 DEFAULT_RANGE = 4.0  # [-] a log-scaled parameter without bounds (a gain): within [k0 / 4, 4 k0]
-TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness", "lateral", "heading")
+TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness", "lateral", "heading",
+         "tracking", "cadence", "toe_off", "double_support", "push_off", "strike_knee", "work",
+         "angular_momentum", "torso", "bounce")
 METHODS = ("local", "cma")
 
 
