@@ -24,6 +24,7 @@ from fsmtool.errors import UsageError
 from fsmtool.report.compare import COMPARE_FILES, entries, run_figures, table, write_compare
 from fsmtool.report.files import write_json
 from fsmtool.report.timeseries import write_timeseries
+from fsmtool.spec.limits import MAX_NPZ_MEMBERS
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -208,6 +209,21 @@ def test_each_array_holds_what_a_recording_holds(two, key, value, words):
         arrays = {k: data[k] for k in data.files}
     _npz_with(npz, {**arrays, key: value(arrays[key])})
     assert words in _refusal(good)
+
+
+def test_more_members_than_a_run_writes_are_refused_from_the_directory_record(two):
+    good, _ = two
+    npz = good / "timeseries.npz"
+    with np.load(npz) as data:
+        arrays = {k: data[k] for k in data.files}
+    _npz_with(npz, {**arrays, **{f"extra{i}": np.zeros(0) for i in range(MAX_NPZ_MEMBERS - len(arrays))}})
+    read_run(good)  # as many as the bound: read
+    _npz_with(npz, {**arrays, **{f"extra{i}": np.zeros(0) for i in range(MAX_NPZ_MEMBERS + 1 - len(arrays))}})
+    assert f"it has {MAX_NPZ_MEMBERS + 1} members" in _refusal(good)
+    with zipfile.ZipFile(npz, "w") as archive:  # 70 000 members: a zip64 end record carries the count
+        for i in range(70_000):
+            archive.writestr(str(i), b"")
+    assert "it has 70000 members" in _refusal(good)
 
 
 def test_a_fifo_is_not_read(two):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import os
 import re
 import shutil
@@ -9,8 +10,10 @@ import signal
 import stat
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -58,6 +61,12 @@ def _setup(entries, cwd: Path, undo: list) -> None:
             os.symlink(arg["target"], cwd / arg["name"])
         elif kind == "directory":
             (cwd / arg).mkdir(parents=True, exist_ok=True)
+        elif kind == "npz_members":  # a zip of `count` members, each an empty .npy array
+            empty = io.BytesIO()
+            np.lib.format.write_array(empty, np.zeros(0))
+            with zipfile.ZipFile(cwd / arg["name"], "w") as archive:
+                for i in range(int(arg["count"])):
+                    archive.writestr(f"m{i}.npy", empty.getvalue())
         else:
             raise ValueError(f"unknown setup fixture {kind!r}")
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import io
 import json
 import re
+import struct
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -141,9 +142,29 @@ def _header(member, name: str, shown: str) -> tuple[tuple, np.dtype]:
     return shape, dtype
 
 
+def _members(data: bytes) -> None:
+    """Refuse an archive of more than L.MAX_NPZ_MEMBERS members from its end-of-directory records alone,
+    before zipfile walks (and numpy parses) the directory: the count and the directory's size both."""
+    end = data.rfind(b"PK\x05\x06", max(0, len(data) - 22 - 0xFFFF))
+    if end < 0 or end + 22 > len(data):
+        raise ValueError("it is not a zip archive")
+    *_, count, size, _, _ = struct.unpack("<4s4H2LH", data[end:end + 22])
+    locator = data[max(0, end - 20):end]
+    if locator[:4] == b"PK\x06\x07":  # a zip64 end record, whose figures zipfile takes instead
+        at = struct.unpack("<4sLQL", locator)[2]
+        for record in (data[max(0, end - 76):end - 20], data[at:at + 56]):  # before the locator, or where
+            if len(record) == 56 and record[:4] == b"PK\x06\x06":      # it says: zipfile versions differ
+                fields = struct.unpack("<4sQ2H2L4Q", record)  # entries here and in all, directory size
+                count, size = max(count, *fields[6:8]), max(size, fields[8])
+    if count > L.MAX_NPZ_MEMBERS or size > L.MAX_NPZ_MEMBERS * 1024:
+        raise ValueError(f"it has {count} members in a directory of {size} bytes; a run writes "
+                         f"at most {L.MAX_NPZ_MEMBERS}")
+
+
 def _npz(path: Path, shown: str) -> dict[str, np.ndarray]:
     data = _read(path, MAX_NPZ_BYTES, shown)
     try:
+        _members(data)
         with zipfile.ZipFile(io.BytesIO(data)) as archive:
             total = 0
             for info in archive.infolist():
@@ -154,7 +175,7 @@ def _npz(path: Path, shown: str) -> dict[str, np.ndarray]:
                     raise ValueError(f"its arrays unpack to more than {MAX_ARRAY_BYTES} bytes")
         with np.load(io.BytesIO(data), allow_pickle=False) as npz:
             return {k: npz[k] for k in npz.files if k in NEEDED}
-    except (ValueError, OSError, zipfile.BadZipFile, EOFError) as exc:
+    except (ValueError, OSError, zipfile.BadZipFile, EOFError, struct.error) as exc:
         raise UsageError(f"'{shown}' is not a readable timeseries.npz: {printable(str(exc))[:200]}") from None
 
 

@@ -117,6 +117,9 @@ MAX_RUN_DISTANCE = 1e6  # [m] |distance_m|: 1000 km, 280 m/s for an hour
 MAX_RUN_SPEED = 1e4  # [m/s] |mean_speed_mps|
 MAX_RUN_EFFORT = 1e12  # [rad] sum_abs_joint_velocity: 3e8 rad/s for an hour
 MAX_RECORDED = 1e6  # [m, m/s, rad, N m] |any value| timeseries.npz records (com, speeds, angles, torques)
+# Arrays in a timeseries.npz: simulate writes 15; more is refused from the zip's end-of-directory record
+# before any member is parsed (walking 100 000 empty members took compare 14 s).
+MAX_NPZ_MEMBERS = 64
 
 
 def finite_within(value: object, low: float, high: float) -> bool:
