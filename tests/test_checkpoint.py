@@ -272,3 +272,126 @@ def test_a_resumed_search_repeats_an_uninterrupted_one_byte_for_byte(folder, tmp
         assert (folder / name).read_bytes() == (straight / name).read_bytes(), name
     rows = (folder / "history.csv").read_text().splitlines()
     assert [row.split(",")[0] for row in rows[1:]] == ["1", "2", "3", "4", "5"]  # none lost, none twice
+
+
+def _every(key: str, value):
+    """Set every ``key`` of the checkpoint, however deep, to ``value``."""
+    def change(data):
+        stack = [data]
+        while stack:
+            node = stack.pop()
+            if isinstance(node, dict):
+                for k in node:
+                    if k == key:
+                        node[k] = value
+                    else:
+                        stack.append(node[k])
+            elif isinstance(node, list):
+                stack.extend(node)
+    return change
+
+
+def _folder_state(folder: Path) -> dict:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize(("change", "message"), [
+    (_set("records.0.terms", {}), "'records[0]' has the terms []"),
+    (_every("cost", 1e308), "a cost is at most"),
+    (_set("state.generation", 1.0), "'state.generation' must be an integer, got 1.0"),
+    (_set("records.1.falls", 1.0), "'records[1].falls' must be an integer, got 1.0"),
+    (_set("records.1.values", [1.0]), "'records[1]' has 1 values; the search has 8 parameters"),
+    (_set("records.1.cost", 0.001), "its terms weighted add up to"),
+    (_set("records.2.evaluation", 2), "'records[2]' is evaluation 2 of generation 1"),
+    (_set("records.1.falls", 3), "has 3 falls in 1 training scenario"),
+    (_set("state.best_cost", 1e-6), "the lowest cost of the records"),
+    (_set("baseline.training.runs", {}), "holds runs of 0 scenario(s), not of the search's 1"),
+    (_set("heldout", [{"generation": 1, "evaluations": 3, "x": [0.0] * 8,
+                       "evaluation": {"cost": 0.0, "terms": {}, "runs": {}}}]), "has no held-out scenario"),
+    (_set("state.cma.mean", [0.0] * 100), "'state.cma.mean' holds 100 entries; this search writes at most 8"),
+    (_set("records", [{}] * 5000), "'records' holds 5000 entries; this search writes at most"),
+    (_set("terms.0.extra", dict.fromkeys(map(str, range(100)), 1)), "holds 100 keys"),
+])
+def test_a_checkpoint_within_the_schema_that_no_run_wrote_is_refused_untouched(folder, capsys, change,
+                                                                                  message):
+    """Hand-edited checkpoints that pass the schema (issue 18, defect 5): refused before the finished
+    folder is touched, result.json, report.html and the complete manifest kept."""
+    edit(folder, change)
+    before = _folder_state(folder)
+    assert optimize(folder, 2, "--resume") == 1
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and len(err.splitlines()) == 1, err
+    assert _folder_state(folder) == before
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize("extra", [["--address", "127.0.0.1:1"], ["--backend", "ray"]])
+def test_a_usage_error_leaves_a_finished_folder_untouched(folder, capsys, monkeypatch, extra):
+    """--address without --backend ray, and --backend ray without Ray, are found before the folder is."""
+    import sys
+
+    monkeypatch.setitem(sys.modules, "ray", None)  # Ray absent: importing it fails
+    before = _folder_state(folder)
+    assert optimize(folder, 2, "--resume", *extra) == 2
+    err = capsys.readouterr().err
+    assert "--address names a Ray cluster" in err or "--backend ray needs Ray" in err, err
+    assert _folder_state(folder) == before
+
+
+@pytest.mark.physics
+@pytest.mark.parametrize(("change", "message"), [
+    (_set("state.cma.costs", [[1.0, 1.0]] * 1_500_000), "more than this search writes"),  # 3 million costs
+    (_set("state.cma.mean", [0] * 1_000_000), "'state.cma.mean' holds 1000000 entries"),
+])
+def test_a_checkpoint_far_larger_than_the_search_is_refused_from_its_size(folder, capsys, change, message):
+    """Issue 18, defect 10: bounded by what this search writes, before it is parsed or walked."""
+    path = folder / "checkpoint.json"
+    data = json.loads(path.read_text())
+    change(data)
+    path.write_text(json.dumps(data, separators=(",", ":")))
+    assert optimize(folder, 2, "--resume") == 1
+    assert message in capsys.readouterr().err
+
+
+def test_the_size_limit_holds_the_largest_checkpoint_of_a_search():
+    """resume.size_limit is no smaller than the largest checkpoint the search writes (every number of the
+    longest text, every generation, held-out checks), and far below the limit for any search."""
+    from types import SimpleNamespace
+
+    from fsmtool.optimize.resume import size_limit
+    from fsmtool.spec.search import TERMS
+
+    cost = -1.2345678901234567e-100
+    for population, dim, heldout in ((2, 8, []), (16, 30, ["h.yaml", "h2.yaml"])):
+        search = SimpleNamespace(population=population, name="s")
+        keys, files = [f"gains.k{i}.kp" for i in range(dim)], [{"path": "m.yaml", "sha256": "0" * 64}]
+        generations = min(L.MAX_GENERATIONS, L.MAX_EVALUATIONS // population)
+        run = {"fell": False, "survived_s": cost, "duration_s": cost, "distance_m": cost,
+               "mean_speed_mps": cost, "sum_abs_joint_velocity": cost, "cost": cost}
+        evaluation = {"cost": cost, "terms": dict.fromkeys(TERMS, cost), "runs": {"flat": run}}
+        held = {"cost": cost, "terms": dict.fromkeys(TERMS, cost), "runs": dict.fromkeys(heldout, run)}
+        record = {"evaluation": 10001, "generation": 1000, "cost": cost, "terms": dict.fromkeys(TERMS, cost),
+                  "falls": 1, "values": [cost] * dim}
+        data = {"kind": "search-checkpoint", "version": 1, "search": "s", "files": files,
+                "settings": {"method": "cma", "generations": 1000, "population": population, "duration": cost,
+                             "sigma": cost, "seed": 4294967295, "holdout_every": 1000},
+                "flags": {"gain_range": cost, "min_speed": cost,
+                          "scenario": {"path": "/" * 200, "sha256": "0"}},
+                "keys": keys,
+                "terms": [{"name": "distance", "weight": cost, "target": cost, "allowance": cost}],
+                "baseline": {"training": evaluation, "heldout": held if heldout else None},
+                "state": {"generation": 1000, "evaluations": 10001, "best_x": [cost] * dim, "best_cost": cost,
+                          "best_score": evaluation, "sigma": cost,
+                          "rng": {"bit_generator": "PCG64", "state": {"state": 2**128 - 1, "inc": 2**128 - 1},
+                                  "has_uint32": 1, "uinteger": 2**32 - 1},
+                          "cma": {"costs": [[cost] * population] * generations, "mean": [cost] * dim},
+                          "history": [{"generation": 1000, "evaluations": 10001, "best_cost": cost,
+                                       "generation_best": cost, "generation_median": cost, "sigma": cost}]
+                          * generations},
+                "records": [record] * (1 + generations * population),
+                "heldout": [{"generation": 1000, "evaluations": 10001, "x": [cost] * dim, "evaluation": held}]
+                * (generations if heldout else 0)}
+        written = len(json.dumps(data, indent=2))
+        limit = size_limit(search, keys, files, ["flat"], heldout)
+        assert written <= limit < MAX_SEARCH_CHECKPOINT_BYTES

@@ -35,7 +35,7 @@ def run_search(args, search, files: list[dict], *, machine_file, flags: dict | N
                target: float | None = None, ask: str = ASK_TARGET) -> int:
     """Run ``search`` into ``args.out`` (or resume it): ``flags`` and ``target`` [m/s] for a quick run."""
     from fsmtool.cli.outputs import claim_in_place, default_out, manifest
-    from fsmtool.optimize.backend import backend, require_ray
+    from fsmtool.optimize.backend import backend, check_backend
     from fsmtool.optimize.engine import SearchRun
     from fsmtool.spec import limits
 
@@ -46,14 +46,13 @@ def run_search(args, search, files: list[dict], *, machine_file, flags: dict | N
         from fsmtool.optimize.search import require_cma
 
         require_cma(import_it=False)
-    if args.backend == "ray":
-        require_ray()
+    check_backend(args.backend, args.address)  # a usage error before the folder is touched
     out = Path(args.out) if args.out else default_out(search.name, "-optimize")
     runner = SearchRun(search, None, target=target, ask=ask)
     if runner.space.dimension == 0:
         raise UsageError(f"'{args.file}' names nothing to search: give 'parameters'")
     keys = runner.space.keys
-    if args.resume:
+    if args.resume:  # the whole checkpoint is checked here: a refused resume leaves the folder as it was
         start = _resume(out / CHECKPOINT, search, files, keys, runner, flags)
     elif (out / CHECKPOINT).exists():
         raise UsageError(f"'{out / CHECKPOINT}' exists: pass --resume to continue that search, or "
@@ -72,10 +71,14 @@ def run_search(args, search, files: list[dict], *, machine_file, flags: dict | N
 
 
 def _resume(path: Path, search, files, keys, runner, flags):
+    from fsmtool.optimize.engine import labels
     from fsmtool.optimize.record import mismatches, read_search_checkpoint, run_state_of
+    from fsmtool.optimize.resume import check_run, list_bounds, size_limit
     from fsmtool.optimize.search import restore
 
-    saved = read_search_checkpoint(path)
+    training, heldout = labels(search.training), labels(search.heldout)
+    limit = size_limit(search, keys, files, training, heldout)
+    saved = read_search_checkpoint(path, limit, list_bounds(search, len(keys)))
     differ = mismatches(saved, search, files, keys, flags)
     if differ:
         what = "machine and options" if flags is not None else "files and options"
@@ -83,6 +86,7 @@ def _resume(path: Path, search, files, keys, runner, flags):
                          f"Resume with the same {what} (only --generations may change), or start a new "
                          "search in another --out")
     run = run_state_of(saved, path)
+    check_run(run, search, len(keys), training, heldout, path)
     try:
         restore(runner.space, runner.config, run.search)
     except FsmtoolError as exc:

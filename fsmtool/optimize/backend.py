@@ -121,15 +121,23 @@ def require_ray():
     return ray
 
 
+def check_backend(name: str, address: str | None = None) -> None:
+    """UsageError for another name, an address without Ray or Ray missing: what ``backend`` would refuse,
+    found before anything is written."""
+    if name not in BACKENDS:
+        raise UsageError(f"unknown backend {name!r}; available: {', '.join(BACKENDS)}")
+    if name == "local" and address:
+        raise UsageError("--address names a Ray cluster: it goes with --backend ray")
+    if name == "ray":
+        require_ray()
+
+
 def backend(name: str, address: str | None = None, num_cpus: int | None = None):
     """The backend called ``name``; UsageError for another name or an address without Ray."""
+    check_backend(name, address)
     if name == "local":
-        if address:
-            raise UsageError("--address names a Ray cluster: it goes with --backend ray")
         return LocalBackend()
-    if name == "ray":
-        return RayBackend(address, num_cpus)
-    raise UsageError(f"unknown backend {name!r}; available: {', '.join(BACKENDS)}")
+    return RayBackend(address, num_cpus)
 
 
 def _package_root() -> str:

@@ -37,7 +37,7 @@ def read_json(path: Path, limit: int):
     if problem is not None and problem.reason == "missing":
         raise UsageError(f"nothing to resume: '{path}' {problem.message}")
     if problem is not None and problem.reason == "too-large":
-        raise FsmtoolError(f"checkpoint '{path}' is larger than {limit} bytes: not one fsmtool writes")
+        raise FsmtoolError(f"checkpoint '{path}' is larger than {limit} bytes, more than this search writes")
     if problem is not None:
         raise FsmtoolError(f"checkpoint '{path}' {problem.message}")
     try:
@@ -56,7 +56,32 @@ def _no_constant(name: str):
 
 
 def shown(value) -> str:
-    """A setting as a message shows it: 4 for 4.0, 'not given' for None."""
+    """A setting as a message shows it: 4 for 4.0, every digit that tells 1.0000001 from 1, 'not given'
+    for None; text (a checkpoint's, untrusted) escaped and cut."""
+    from fsmtool.findings import printable
+
     if value is None:
         return "not given"
-    return f"{value:g}" if isinstance(value, float) else str(value)[:100]
+    if isinstance(value, float):
+        return f"{value:g}" if float(f"{value:g}") == value else repr(value)
+    return printable(str(value)[:100])
+
+
+def strict_integers(raw, schema_name: str, path) -> None:
+    """FsmtoolError at a number with a fraction's point where the schema asks for an integer (2.0): JSON
+    Schema counts it an integer, but fsmtool writes none, and a float count would reach the messages,
+    the history and the files (generation 2.0)."""
+    import jsonschema
+
+    from fsmtool.findings import quote
+    from fsmtool.load.schema import load_schema
+
+    base = jsonschema.validators.validator_for(load_schema(schema_name))
+    checker = base.TYPE_CHECKER.redefine("integer",
+                                         lambda _, v: isinstance(v, int) and not isinstance(v, bool))
+    strict = jsonschema.validators.extend(base, type_checker=checker)(load_schema(schema_name))
+    for err in strict.iter_errors(raw):
+        if err.validator == "type" and isinstance(err.instance, float):
+            where = "".join(f"[{s}]" if isinstance(s, int) else f".{s}" for s in err.absolute_path)
+            raise FsmtoolError(f"checkpoint '{path}': {quote(where.lstrip('.'))} must be an integer, got "
+                               f"{err.instance!r}")

@@ -30,7 +30,9 @@ WALK_TERMS = ("tracking", "cadence", "toe_off", "double_support", "push_off", "s
               "angular_momentum", "torso", "bounce")
 RECORDED_TERMS = ("naturalness", *WALK_TERMS)
 SPATIAL_FIGURES = ("lateral_distance_m", "heading_drift_deg")  # metrics of a 3D body's runs
-NOT_FINITE = 1e6  # a term that came out nan or inf (a blown-up run) counts this much, never nan
+# A term that came out nan, inf or larger (a blown-up run) counts this much, never nan: so a cost is
+# bounded (fsmtool/optimize/resume.py MAX_COST) and every figure of a search is finite.
+NOT_FINITE = 1e6
 STAND_SPEED = 0.2  # [m/s] a start slower than this on average is a stand: it must keep standing
 SPEED_SHARE = 0.9  # [-] the default target: 90 % of the start's own speed (only from a start that stays up)
 
@@ -72,7 +74,7 @@ def term_value(term, run: dict, duration: float) -> float:
         from fsmtool.errors import FsmtoolError
 
         raise FsmtoolError(f"term {term.name!r} cannot be computed by this fsmtool (see docs/optimize.md)")
-    return float(value) if np.isfinite(value) else NOT_FINITE
+    return float(min(value, NOT_FINITE)) if np.isfinite(value) else NOT_FINITE
 
 
 def walk_term(name: str, gait: dict) -> float:

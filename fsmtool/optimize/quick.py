@@ -59,13 +59,14 @@ def flags_of(gain_range: float, min_speed: float | None, scenario_file: str | No
 
 def flag_mismatches(saved: dict, files: list[dict], name: str, flags: dict) -> list[str]:
     """How a quick run's checkpoint ``saved`` differs from this one's machine and flags, one phrase each."""
+    from fsmtool.findings import quote
     from fsmtool.optimize.checkpoint import shown
 
     out = []
     if saved["search"] != name:
-        out.append(f"machine '{saved['search']}' (this run: '{name}')")
+        out.append(f"machine {quote(saved['search'])} (this run: {quote(name)})")
     elif saved["files"][:1] and saved["files"][0]["sha256"] != files[0]["sha256"]:
-        out.append(f"machine file of '{name}' as it was then (it has changed since)")
+        out.append(f"machine file of {quote(name)} as it was then (it has changed since)")
     old_flags = saved["flags"]
     for key, flag in FLAG_NAMES.items():
         old, new = old_flags[key], flags[key]
@@ -73,8 +74,8 @@ def flag_mismatches(saved: dict, files: list[dict], name: str, flags: dict) -> l
             if old != new:
                 out.append(f"{flag} {shown(old)} (this run: {shown(new)})")
         elif old and new and old["sha256"] != new["sha256"]:
-            what = "the same file, changed since" if old["path"] == new["path"] else new["path"]
-            out.append(f"{flag} {old['path']} as it was then (this run: {what})")
+            what = "the same file, changed since" if old["path"] == new["path"] else quote(new["path"])
+            out.append(f"{flag} {quote(old['path'])} as it was then (this run: {what})")
         elif bool(old) != bool(new):
             out.append(f"{flag} {shown(old and old['path'])} (this run: {shown(new and new['path'])})")
     return out

@@ -13,6 +13,7 @@ import io
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, MachineError
+from fsmtool.findings import quote
 from fsmtool.optimize.engine import RunState
 from fsmtool.optimize.search import SearchState
 from fsmtool.spec.source import SourceMap
@@ -59,15 +60,20 @@ def checkpoint_data(search, files: list[dict], keys: list[str], run: RunState, f
             "records": run.records, "heldout": run.heldout}
 
 
-def read_search_checkpoint(path: Path) -> dict:
-    """The checked contents of a search checkpoint; UsageError when absent, MachineError on its shape."""
+def read_search_checkpoint(path: Path, limit: int = MAX_SEARCH_CHECKPOINT_BYTES, bounds: dict | None = None):
+    """The checked contents of a search checkpoint of at most ``limit`` bytes, its lists within ``bounds``
+    (resume.list_bounds) before the schema; UsageError when absent, MachineError on its shape."""
     from fsmtool.load.schema import validate_against_schema
-    from fsmtool.optimize.checkpoint import read_json
+    from fsmtool.optimize.checkpoint import read_json, strict_integers
+    from fsmtool.optimize.resume import check_lengths
 
-    raw = read_json(path, MAX_SEARCH_CHECKPOINT_BYTES)
+    raw = read_json(path, limit)
+    if bounds is not None:
+        check_lengths(raw, bounds, path)
     findings = validate_against_schema(raw, "search-checkpoint", SourceMap(path=str(path)))
     if findings:
         raise MachineError(findings)
+    strict_integers(raw, "search-checkpoint", path)
     return raw
 
 
@@ -85,7 +91,7 @@ def mismatches(saved: dict, search, files: list[dict], keys: list[str], flags: d
     else:
         out = _file_mismatches(saved, search, files)
     if saved["keys"] != keys and not out:
-        out.append(f"parameters {', '.join(saved['keys'])} (this run: {', '.join(keys)})")
+        out.append(_key_difference(saved["keys"], keys))
     now = settings_of(search)
     for name, flag in FLAGS.items():
         if saved["settings"][name] != now[name]:
@@ -97,14 +103,22 @@ def _file_mismatches(saved: dict, search, files: list[dict]) -> list[str]:
     """A search file's search: the same search, every file read with the same bytes."""
     out = []
     if saved["search"] != search.name:
-        out.append(f"search '{saved['search']}' (this run: '{search.name}')")
+        out.append(f"search {quote(saved['search'])} (this run: {quote(search.name)})")
     old = {f["path"]: f["sha256"] for f in saved["files"]}
     for f in files:
         if f["path"] not in old:
-            out.append(f"no file '{f['path']}' (this run reads it)")
+            out.append(f"no file {quote(f['path'])} (this run reads it)")
         elif old[f["path"]] != f["sha256"]:
-            out.append(f"file '{f['path']}' as it was then (it has changed since)")
+            out.append(f"file {quote(f['path'])} as it was then (it has changed since)")
     return out
+
+
+def _key_difference(then: list[str], now: list[str]) -> str:
+    """The first parameter path that differs (quoted: a checkpoint's strings are untrusted), or the counts."""
+    if len(then) != len(now):
+        return f"{len(then)} parameters (this run: {len(now)})"
+    i = next(i for i, (a, b) in enumerate(zip(then, now, strict=True)) if a != b)
+    return f"parameter {i + 1} {quote(then[i])} (this run: {quote(now[i])})"
 
 
 def run_state_of(saved: dict, path: Path) -> RunState:
