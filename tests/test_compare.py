@@ -105,6 +105,11 @@ def test_what_is_not_a_simulate_run_folder_is_refused(two, tmp_path):
     assert "best.yaml" in _refusal(opt)
     (good / "timeseries.npz").unlink()
     assert "--no-report" in _refusal(good)
+    os.symlink("timeseries.npz", good / "timeseries.npz")  # a loop is not a --no-report run
+    assert "is a symlink loop, not a file" in _refusal(good)
+    (good / MANIFEST).unlink()
+    os.symlink("nowhere", good / MANIFEST)
+    assert "is a broken symlink" in _refusal(good)
 
 
 def _npz_with(path: Path, arrays: dict, raw: dict | None = None) -> None:

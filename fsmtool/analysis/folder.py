@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import re
 import struct
 import zipfile
@@ -237,13 +238,18 @@ def _check_arrays(arrays: dict, shown: str) -> None:
             raise UsageError(f"'{shown}': array '{key}' holds indices outside 0..{bound - 1}")
 
 
+def _present(path: Path) -> bool:
+    """Whether anything is at ``path``: a symlink loop or a broken link is (reading it says what it is)."""
+    return os.path.lexists(path)
+
+
 def read_run(folder: str | Path) -> RunFolder:
     """The run in ``folder`` (a `fsmtool simulate --out` folder with its report); UsageError otherwise."""
     path, name = Path(folder), str(folder)
     if not path.is_dir():
         raise UsageError(f"'{name}' is not a folder; compare reads run folders "
                          "(fsmtool simulate --out DIR)")
-    if not (path / MANIFEST).exists():
+    if not _present(path / MANIFEST):
         raise UsageError(f"'{name}' is not an fsmtool run folder: it has no {MANIFEST} "
                          "(fsmtool simulate --out DIR writes one)")
     manifest = _json(path / MANIFEST, f"{name}/{MANIFEST}")
@@ -253,7 +259,7 @@ def read_run(folder: str | Path) -> RunFolder:
             if verb == "optimize" else ""
         raise UsageError(f"'{name}' is a folder of 'fsmtool {verb}', not of a simulation{hint}")
     metrics = check_metrics(_json(path / "metrics.json", f"{name}/metrics.json"), f"{name}/metrics.json")
-    if not (path / "timeseries.npz").exists():
+    if not _present(path / "timeseries.npz"):
         raise UsageError(f"'{name}' holds no timeseries.npz: it was simulated with --no-report; "
                          "simulate it again without --no-report")
     arrays = _npz(path / "timeseries.npz", f"{name}/timeseries.npz")
