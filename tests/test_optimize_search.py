@@ -272,3 +272,29 @@ def test_with_values_leaves_the_original_alone():
     before = replace(walk)
     with_values(walk, {"gains.knee.kp": 1.0})
     assert walk == before
+
+
+@pytest.mark.parametrize("name", ["li.ft", "balance", "targets", "a.gains.b", "x.duration"])
+def test_a_state_name_that_looks_like_a_path_is_one_name(name):
+    """Issue 18, defect 4: a state named 'li.ft' (or 'balance', 'targets') with wildcard paths is searched
+    like any other state, whatever the schema allows in a name; its duration stays a time."""
+    from fsmtool.spec.search import default_scale, is_angle, limits_of, pointer
+
+    walk = load_file(WALK)
+    states = (replace(walk.states[0], name=name), *walk.states[1:])
+    machine = replace(walk, states=states)
+    paths = expand(machine, "states.*.duration") + expand(machine, "states.*.targets.torso") \
+        + expand(machine, "states.*.balance.cv") + expand(machine, "states.*.gains.knee.kp")
+    assert f"states.{name}.duration" in paths and f"states.{name}.gains.knee.kp" in paths
+    assert expand(machine, f"states.{name}.duration") == [f"states.{name}.duration"]
+    duration = f"states.{name}.duration"
+    assert value_at(machine, duration) == walk.states[0].duration
+    assert not is_angle(duration) and default_scale(duration) is Scale.LINEAR
+    assert limits_of(duration) == (L.MIN_TIME, L.MAX_DURATION)
+    target = f"states.{name}.targets.torso"
+    assert is_angle(target) and limits_of(target) == (-L.MAX_ANGLE, L.MAX_ANGLE)
+    assert default_scale(f"states.{name}.gains.knee.kp") is Scale.LOG
+    assert pointer(machine, duration) == "/states/0/duration"
+    changed = with_values(machine, {duration: 0.25, f"states.{name}.targets.torso": 0.01})
+    assert changed.states[0].duration == 0.25 and changed.states[0].targets["torso"] == 0.01
+    assert changed.states[1] == walk.states[1]

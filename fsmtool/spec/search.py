@@ -97,7 +97,21 @@ _PARTS = {"gains": ("kp", "kd"), "balance": ("cd", "cv"), "ramp": ("from", "to")
 
 
 def split(path: str) -> list[str]:
+    """A path's tokens, where no name holds a dot (tokens() knows the spec's state names)."""
     return path.split(".")
+
+
+def tokens(spec, path: str) -> list[str]:
+    """``path``'s tokens in ``spec``: a state's name is one token even where it holds a dot
+    (``states.li.ft.duration`` of a state 'li.ft'); the longest state name that fits is taken."""
+    if isinstance(spec, Machine) and path.startswith("states."):
+        rest = path[len("states."):]
+        fits = [s.name for s in spec.states if rest == s.name or rest.startswith(f"{s.name}.")]
+        if fits:
+            name = max(fits, key=len)
+            tail = rest[len(name) + 1:]
+            return ["states", name, *(tail.split(".") if tail else [])]
+    return split(path)
 
 
 def choices(spec, tokens: list[str]) -> list[str]:
@@ -168,7 +182,7 @@ def _allowed(spec, tokens: list[str], token: str) -> bool:
 def expand(spec, pattern: str) -> list[str]:
     """Every concrete path ``pattern`` names in ``spec`` (each ``*`` expanded); PathError when none."""
     found: list[list[str]] = [[]]
-    for token in split(pattern):
+    for token in tokens(spec, pattern):
         nxt = []
         for prefix in found:
             if token == "*":
@@ -212,7 +226,7 @@ def _inherited_gains(machine: Machine, state_name: str, key: str) -> Gains | Non
 
 def value_at(spec, path: str) -> float:
     """The number ``path`` names (a state gain override it lacks: the value it inherits)."""
-    t = split(path)
+    t = tokens(spec, path)
     if isinstance(spec, Composite):
         segment = spec.segments[int(t[1])]
         if t[2] == "gains":
@@ -236,7 +250,7 @@ def value_at(spec, path: str) -> float:
 def with_values(spec, values: dict[str, float]):
     """``spec`` with each path of ``values`` set to its number."""
     for path, value in values.items():
-        spec = _set(spec, split(path), float(value))
+        spec = _set(spec, tokens(spec, path), float(value))
     return spec
 
 
@@ -281,38 +295,52 @@ def _set(spec, t: list[str], value: float):
 
 def pointer(spec, path: str) -> str:
     """The JSON pointer of ``path``'s value in the spec's file (states by index)."""
-    t = split(path)
+    t = tokens(spec, path)
     if isinstance(spec, Machine) and t[0] == "states":
         t = ["states", str(spec.state_index(t[1])), *t[2:]]
     return "/" + "/".join(t)
 
 
+# The kind of number a path names is read from its end, which no name reaches: a path ends in a fixed
+# word (kp, kd, duration, a balance key, from, to) or in a role after 'targets', so a state named
+# 'balance', 'targets' or 'a.gains' does not change what its duration is.
+def _kind(path: str) -> str:
+    t = split(path)
+    if t[-1] in ("kp", "kd"):
+        return "gain"
+    if t[0] == "schedule" and len(t) >= 2 and t[-2] == "gain_scale":
+        return "gain_scale"
+    if t[-1] == "duration" or t[0] == "schedule":
+        return "time"  # a state's duration, a composite's duration ramp
+    if len(t) >= 2 and t[-2] == "balance" and t[-1] in BALANCE_KEYS:
+        return "balance"
+    if len(t) >= 4 and t[-2] == "targets":
+        return "target"
+    return "time"
+
+
 def is_angle(path: str) -> bool:
     """Whether the file states this number in its `units` (key-pose angles and balance gains)."""
-    t = split(path)
-    return "targets" in t or "balance" in t
+    return _kind(path) in ("target", "balance")
 
 
 def default_scale(path: str) -> Scale:
     """log for gains and gain scales (they act as factors), linear for angles, times and feedback."""
-    t = split(path)
-    return Scale.LOG if t[-1] in ("kp", "kd") or "gain_scale" in t else Scale.LINEAR
+    return Scale.LOG if _kind(path) in ("gain", "gain_scale") else Scale.LINEAR
 
 
 def limits_of(path: str) -> tuple[float, float]:
     """The bounds a file holds this number to (fsmtool/spec/limits.py), in the spec's units."""
-    t = split(path)
-    if t[-1] == "kp":
-        return 0.0, L.MAX_KP
-    if t[-1] == "kd":
-        return 0.0, L.MAX_KD
-    if "gain_scale" in t:
+    kind, t = _kind(path), split(path)
+    if kind == "gain":
+        return (0.0, L.MAX_KP) if t[-1] == "kp" else (0.0, L.MAX_KD)
+    if kind == "gain_scale":
         return L.MIN_GAIN_SCALE, L.MAX_GAIN_SCALE
-    if t[-1] in BALANCE_KEYS:
+    if kind == "balance":
         return -L.MAX_BALANCE, L.MAX_BALANCE
-    if "targets" in t:
+    if kind == "target":
         return -L.MAX_ANGLE, L.MAX_ANGLE
-    return L.MIN_TIME, L.MAX_DURATION  # a state's duration, a composite's duration ramp
+    return L.MIN_TIME, L.MAX_DURATION
 
 
 __all__ = ["Balance", "METHODS", "TERMS", "Parameter", "PathError", "Scale", "ScenarioRef", "Search", "Term"]
