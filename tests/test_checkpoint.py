@@ -395,3 +395,46 @@ def test_the_size_limit_holds_the_largest_checkpoint_of_a_search():
         written = len(json.dumps(data, indent=2))
         limit = size_limit(search, keys, files, ["flat"], heldout)
         assert written <= limit < MAX_SEARCH_CHECKPOINT_BYTES
+
+
+def test_the_files_an_mjcf_names_are_found_as_mujoco_resolves_them(tmp_path):
+    """Issue 18, defect 7: a bound MJCF's includes (nested), meshes and textures (through the compiler's
+    meshdir/texturedir) are files the search read, hashed into the checkpoint; a name that is no file
+    and an XML entity are left to the model's own checks."""
+    from fsmtool.optimize.inputs import mjcf_files
+
+    (tmp_path / "meshes").mkdir()
+    (tmp_path / "tex").mkdir()
+    (tmp_path / "meshes" / "foot.stl").write_bytes(b"solid")
+    (tmp_path / "tex" / "skin.png").write_bytes(b"png")
+    (tmp_path / "legs.xml").write_text('<mujoco><include file="feet.xml"/></mujoco>')
+    (tmp_path / "feet.xml").write_text('<mujoco><asset><mesh file="foot.stl"/>'
+                                       '<texture name="t" file="skin.png"/><mesh file="gone.stl"/>'
+                                       '</asset></mujoco>')
+    top = tmp_path / "top.xml"
+    top.write_text('<mujoco><compiler meshdir="meshes" texturedir="tex"/><include file="legs.xml"/></mujoco>')
+    assert mjcf_files(top) == [top, tmp_path / "legs.xml", tmp_path / "feet.xml",
+                               tmp_path / "meshes" / "foot.stl", tmp_path / "tex" / "skin.png"]
+    bomb = tmp_path / "bomb.xml"
+    bomb.write_text('<!DOCTYPE m [<!ENTITY a "aaaa">]><mujoco><include file="legs.xml"/></mujoco>')
+    assert mjcf_files(bomb) == [bomb]
+
+
+@pytest.mark.physics
+def test_a_search_file_of_a_bound_model_is_refused_after_its_mjcf_changed(tmp_path, capsys):
+    """The search file's own resume (not only a quick run's) compares the model's files."""
+    model = tmp_path / "biped.xml"
+    model.write_text((ROOT / "fsmtool" / "models" / "biped2d.xml").read_text())
+    bound = (ROOT / "tests" / "corpus" / "valid" / "bound_by_path.yaml").read_text()
+    (tmp_path / "m.yaml").write_text(bound.replace("../../../fsmtool/models/biped2d.xml", "biped.xml"))
+    search = tmp_path / "s.yaml"
+    search.write_text("version: 1\nkind: search\nname: s\nmachine: m.yaml\ngenerations: 1\npopulation: 2\n"
+                      "duration: 0.2\nparameters:\n  - {path: gains.knee.kp, range: 2}\n")
+    out = tmp_path / "o"
+    assert main(["optimize", str(search), "--out", str(out)]) == 0
+    files = json.loads((out / "checkpoint.json").read_text())["files"]
+    assert [Path(f["path"]).name for f in files] == ["s.yaml", "m.yaml", "biped.xml"]
+    model.write_text(model.read_text().replace('mass="70"', 'mass="140"'))
+    capsys.readouterr()
+    assert main(["optimize", str(search), "--out", str(out), "--generations", "2", "--resume"]) == 2
+    assert "biped.xml' as it was then (it has changed since)" in capsys.readouterr().err

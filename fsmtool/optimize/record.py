@@ -23,6 +23,7 @@ from fsmtool.spec.source import SourceMap
 # indented) writes about 35 MiB; tests/test_checkpoint.py builds it.
 MAX_SEARCH_CHECKPOINT_BYTES = 64 * 2**20  # [bytes]
 FORMAT = {"kind": "search-checkpoint", "version": 1}
+MAX_PATH_SHOWN = 300  # [characters] of a file's path in a refusal (this run's own paths)
 SETTINGS = ("method", "generations", "population", "duration", "sigma", "seed", "holdout_every")
 FLAGS = {"method": "--method", "population": "--population", "duration": "--duration", "sigma": "--sigma",
          "seed": "--seed", "holdout_every": "holdout_every"}
@@ -30,8 +31,10 @@ FLAGS = {"method": "--method", "population": "--population", "duration": "--dura
 
 def files_read(search, search_path: str | Path | None) -> list[dict]:
     """Every file the search depends on, with its digest: the search (None for a quick run, whose paths
-    are as given), the machine, segments, scenarios."""
+    are as given), the machine, segments, scenarios, and the MJCF a machine binds with every file it
+    names (inputs.model_files)."""
     from fsmtool.optimize.checkpoint import file_digest
+    from fsmtool.optimize.inputs import model_files
     from fsmtool.spec.composite import Composite
 
     base = Path(search_path).parent if search_path is not None else Path()
@@ -40,6 +43,7 @@ def files_read(search, search_path: str | Path | None) -> list[dict]:
     if isinstance(search.machine, Composite):
         paths += [machine.parent / s.path for s in search.machine.segments]
     paths += [base / ref.path for ref in (*search.training, *search.heldout) if ref.path != "flat"]
+    paths += model_files(search.machine)
     seen, out = set(), []
     for path in paths:
         if str(path) not in seen:
@@ -80,6 +84,7 @@ def read_search_checkpoint(path: Path, limit: int = MAX_SEARCH_CHECKPOINT_BYTES,
 def mismatches(saved: dict, search, files: list[dict], keys: list[str], flags: dict | None) -> list[str]:
     """How the checkpoint's search differs from this one, one phrase per difference."""
     from fsmtool.optimize.checkpoint import shown
+    from fsmtool.optimize.inputs import model_files
     from fsmtool.optimize.quick import flag_mismatches
 
     if ("flags" in saved) != (flags is not None):
@@ -88,6 +93,9 @@ def mismatches(saved: dict, search, files: list[dict], keys: list[str], flags: d
         return [f"{then} (this run: {now})"]
     if flags is not None:
         out = flag_mismatches(saved, files, search.name, flags)
+        # the machine and scenario are compared as its flags; the model files it binds here
+        models = {str(p) for p in model_files(search.machine)}
+        out += _changed_files(saved["files"], [f for f in files if f["path"] in models])
     else:
         out = _file_mismatches(saved, search, files)
     if saved["keys"] != keys and not out:
@@ -104,12 +112,17 @@ def _file_mismatches(saved: dict, search, files: list[dict]) -> list[str]:
     out = []
     if saved["search"] != search.name:
         out.append(f"search {quote(saved['search'])} (this run: {quote(search.name)})")
-    old = {f["path"]: f["sha256"] for f in saved["files"]}
+    return out + _changed_files(saved["files"], files)
+
+
+def _changed_files(saved: list[dict], files: list[dict]) -> list[str]:
+    """Each file of ``files`` the checkpoint did not read, or read with other bytes."""
+    old, out = {f["path"]: f["sha256"] for f in saved}, []
     for f in files:
         if f["path"] not in old:
-            out.append(f"no file {quote(f['path'])} (this run reads it)")
+            out.append(f"no file {quote(f['path'], MAX_PATH_SHOWN)} (this run reads it)")
         elif old[f["path"]] != f["sha256"]:
-            out.append(f"file {quote(f['path'])} as it was then (it has changed since)")
+            out.append(f"file {quote(f['path'], MAX_PATH_SHOWN)} as it was then (it has changed since)")
     return out
 
 
