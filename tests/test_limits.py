@@ -133,6 +133,7 @@ def test_names_are_the_safe_pattern(name):
     for pointer, node in _nodes(schema):
         if pointer.endswith(("/state/properties/name", "/state/properties/next", "/properties/initial")):
             assert node["maxLength"] == L.MAX_NAME_LENGTH, f"{name}{pointer}"
+            assert node["pattern"] == L.STATE_NAME_PATTERN, f"{name}{pointer}"
 
 
 @pytest.mark.parametrize(("name", "good"), [
@@ -144,6 +145,15 @@ def test_names_are_the_safe_pattern(name):
 def test_safe_name(name, good):
     # searched as jsonschema does (re.search), where a bare $ would also match before a final newline
     assert (re.search(L.NAME_PATTERN, name) is not None) is good
+
+
+@pytest.mark.parametrize(("name", "good"), [
+    ("lift", True), ("stance_2", True), ("swing-up", True), ("_x", True), ("", True),  # "": minLength's
+    ("-x", False), ("a.b", False), ("a b", False), ("lift\n", False), ("a\x1b[2J", False), ("l\x07", False),
+    ("wälk", False), ("=cmd", False), ("@x", False),
+])
+def test_safe_state_name(name, good):
+    assert (re.search(L.STATE_NAME_PATTERN, name) is not None) is good
 
 
 def test_finite_within():

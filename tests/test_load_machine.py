@@ -140,12 +140,12 @@ def test_dump_load_round_trip(path, tmp_path):
 def test_dump_quotes_names_that_look_like_other_things(tmp_path):
     m = _machine(tmp_path, """\
         states:
-          - {name: "1:30", duration: 0.2, next: "true"}
+          - {name: "1_000", duration: 0.2, next: "true"}
           - {name: "true", duration: 0.2, next: "0x10"}
-          - {name: "0x10", duration: 0.2, next: "1:30"}
+          - {name: "0x10", duration: 0.2, next: "1_000"}
         """)
     again = load_machine(_write(tmp_path, dump_machine(m), "again.yaml"))
-    assert [s.name for s in again.states] == ["1:30", "true", "0x10"]
+    assert [s.name for s in again.states] == ["1_000", "true", "0x10"]
 
 
 def test_load_machine_raises_with_every_error(tmp_path):

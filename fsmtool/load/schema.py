@@ -12,7 +12,7 @@ from importlib import resources
 from fsmtool.errors import FsmtoolError
 from fsmtool.findings import Finding, Location, error, excerpt, quote
 from fsmtool.load.scalars import escape_pointer
-from fsmtool.spec.limits import NAME_PATTERN
+from fsmtool.spec.limits import NAME_PATTERN, STATE_NAME_PATTERN
 from fsmtool.spec.source import SourceMap
 
 _TYPE_NAMES = {
@@ -161,6 +161,8 @@ def _num(value) -> str:
 _PATTERN_WORDS = {
     NAME_PATTERN: "a plain name: 1-64 letters, digits, '_', '.' or '-', starting with a letter or digit, "
                   "without '..'",
+    STATE_NAME_PATTERN: "a plain state name: letters, digits, '_' or '-', not starting with '-' (no '.', "
+                        "space or control character)",
 }
 
 

@@ -108,6 +108,12 @@ MAX_ALLOWANCE = 100.0  # [m] a stand's drift allowance: farther is walking
 # (?!\n) before $: Python's $ (jsonschema searches with re) also matches before a final newline.
 NAME_PATTERN = r"^(?!.*[.][.])[A-Za-z0-9][A-Za-z0-9_.-]{0,63}(?!\n)$"
 MAX_NAME_LENGTH = 64  # [characters] of a state's name (and `next`, `initial`): messages quote it
+# A state's name (and `next`, `initial`): a word of letters, digits, '_' and '-', not starting with '-'
+# (a CSV formula or an option), without '.' (it separates the parts of a search path, states.NAME.duration),
+# space or any control character (a name is printed in summaries, timeseries.csv and the report). Its
+# length is the schema's minLength and maxLength (MAX_NAME_LENGTH), so an empty or a long name gets one
+# finding, not two.
+STATE_NAME_PATTERN = r"^([A-Za-z0-9_][A-Za-z0-9_-]*)?(?!\n)$"
 
 # -- run folders read back (fsmtool compare; fsmtool/analysis/folder.py) --------------------------------
 # A run folder is as untrusted as any file. Its figures are held to bounds far beyond any run within
