@@ -83,8 +83,18 @@ def check_replaceable(out: Path, outputs: tuple[str, ...], shown: str | Path) ->
                      if not (_ours(e.name, outputs) and e.is_file(follow_symlinks=False)))
     if foreign:
         listed = ", ".join(f"'{n}'" for n in foreign[:3]) + (" ..." if len(foreign) > 3 else "")
+        if _a_search(foreign):  # fsmtool's own files, of another verb: say so (issue 18, defect 11)
+            raise UsageError(f"output folder '{shown}' holds a search of fsmtool optimize ({listed}); it is "
+                             "not replaced (its checkpoint resumes with --resume): choose another --out")
         raise UsageError(f"output folder '{shown}' holds files fsmtool did not write ({listed}); it is "
                          "not replaced: choose another --out, or empty it")
+
+
+def _a_search(names: list[str]) -> bool:
+    """Whether ``names`` are all files a search writes (cli/search.py OUTPUTS) or their temporaries."""
+    from fsmtool.cli.search import OUTPUTS
+
+    return all(_ours(n, OUTPUTS) for n in names)
 
 
 def manifest(verb: str, name: str, files, *, complete: bool = True, **extra) -> dict:

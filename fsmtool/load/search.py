@@ -71,7 +71,7 @@ def check_search_data(data, source: SourceMap) -> tuple[Search | None, list[Find
 def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds: tuple[str, ...],
                 findings: list[Finding]):
     """The spec of a file the search names, or None with a finding at ``pointer`` saying why not."""
-    from fsmtool.load.kinds import check_data, kind_of
+    from fsmtool.load.kinds import check_data
 
     path, where, named = base / written, locate(source, pointer), f"file {quote(written)}"
     problem = examine(path)
@@ -79,13 +79,18 @@ def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds
         findings.append(error(f"{named} {problem.message}", "search.unreadable-file", where))
         return None
     data, file_source, parse_findings = read_yaml(path)
-    findings.extend(parse_findings)
-    kind = kind_of(data) if data is not None else None
-    if data is None or not isinstance(data, dict) or kind not in kinds:
-        what = f"a {kind} file" if isinstance(kind, str) and data is not None else "not a file of its kind"
-        findings.append(error(f"{named} is {what}; a {' or '.join(kinds)} file is expected here",
-                              "search.wrong-kind", where))
+    expected = f"a {' or '.join(kinds)} file"
+    if data is None:
+        findings.extend(parse_findings)
+        findings.append(error(f"{named} cannot be read as YAML (see its own findings); {expected} is "
+                              "expected here", "search.wrong-kind", where))
         return None
+    # Another file's content is not quoted (composite.py does the same): what it holds is said in words.
+    what = _not_of_kind(data, kinds)
+    if what is not None:
+        findings.append(error(f"{named} {what}", "search.wrong-kind", where))
+        return None
+    findings.extend(parse_findings)
     spec, more = check_data(data, file_source)
     findings.extend(more)
     if spec is None or any(f.severity is Severity.ERROR for f in more):
@@ -93,6 +98,24 @@ def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds
                               "search.invalid-file", where))
         return None
     return spec
+
+
+def _not_of_kind(data, kinds: tuple[str, ...]) -> str | None:
+    """Why parsed ``data`` is none of ``kinds`` (a file of another kind, not a mapping, a mapping that is
+    no machine), in words that quote nothing of it; None when it is one."""
+    from fsmtool.load.composite import _kind_of_value
+    from fsmtool.load.kinds import KINDS, kind_of
+
+    expected = " or ".join(kinds)
+    if not isinstance(data, dict):
+        return f"is not a {expected} file: it holds {_kind_of_value(data)}, not a mapping"
+    kind = kind_of(data)
+    if "kind" not in data and "states" not in data:
+        return f"is not a {expected} file: it holds a mapping without 'kind' or 'states'"
+    if kind in kinds:
+        return None
+    other = f"a {kind} file" if isinstance(kind, str) and kind in KINDS else "of an unknown kind"
+    return f"is {other}; a {expected} file is expected here"
 
 
 def _scenarios(base: Path, entries: list[str], source: SourceMap, pointer: str,

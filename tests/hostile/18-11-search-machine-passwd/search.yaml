@@ -1,0 +1,4 @@
+version: 1
+kind: search
+name: passwd
+machine: /etc/passwd
