@@ -2,27 +2,25 @@
 
 from __future__ import annotations
 
-import json
-from importlib import resources
-
 import numpy as np
 import pytest
 from gait_synthetic import DT, SPEED, Program, human_curve, recording
 
 from fsmtool.analysis.cycles import N_POINTS, clean_contact, cut_cycles, normalised, touch_downs
 from fsmtool.analysis.gait import PERCENT, analyse, batch_naturalness, gait_naturalness
-from fsmtool.analysis.normative import RMS_SCALE, human_band, naturalness, normative, similarity
+from fsmtool.analysis.normative import CURVE, RMS_SCALE, SAGITTAL, human_band, naturalness, similarity
+from fsmtool.analysis.reference import DEFAULT_REFERENCE, PERCENT_REF, reference
 from fsmtool.analysis.series import gait_series
-from fsmtool.body.channels import LEG_KINDS, channel
+from fsmtool.body.channels import channel
 
 
 def test_short_gaps_are_chatter_and_long_ones_are_air():
-    on = np.array([0, 0, 1, 1, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1], bool)
-    cleaned = clean_contact(on, dt=0.01, min_air=0.05)
+    on = np.array([0, 0, 1, 1, 1, 1, 0, 0, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1], bool)
+    cleaned = clean_contact(on, dt=0.01)
     assert not cleaned[:2].any()  # starting in the air stays air
-    assert cleaned[4]  # a 10 ms gap after a contact is chatter
-    assert not cleaned[7:19].any()  # 120 ms in the air is a swing
-    assert list(touch_downs(cleaned)) == [2, 19]
+    assert cleaned[6:8].all()  # a 20 ms gap between two touches is chatter (DEBOUNCE)
+    assert not cleaned[15:25].any()  # 100 ms in the air is a swing
+    assert list(touch_downs(cleaned)) == [2, 25]
 
 
 def test_cycles_of_a_regular_walk_have_its_figures():
@@ -117,55 +115,79 @@ def test_normalised_cycles_run_from_touch_down_to_touch_down():
         assert np.allclose(np.diff(curve), (c.end - c.start) / (N_POINTS - 1))
 
 
-def test_the_data_file_cites_its_source_and_is_a_cycle():
-    text = resources.files("fsmtool.analysis").joinpath("data", "normative_gait.json").read_text("utf-8")
-    data = json.loads(text)
-    assert "Winter" in data["source"] and "APPROXIMATE" in data["method"]
-    assert data["percent"] == list(range(0, 101, 2))
-    for joint in data["joints"].values():
-        mean, sd = np.array(joint["mean"]), np.array(joint["sd"])
-        assert mean.shape == sd.shape == (51,) and (sd > 0).all()
-        assert mean[0] == pytest.approx(mean[-1], abs=0.5)  # heel strike to heel strike
-        for at, value in joint["anchors"]:
-            if at % 2 == 0:
-                assert mean[at // 2] == pytest.approx(value, abs=0.1)
-    knee = np.array(data["joints"]["knee"]["mean"])
-    assert 55 < knee.max() < 70 and 60 <= 2 * knee.argmax() <= 80  # peak swing flexion near 70 %
-
-
 def test_the_human_curve_scores_one_and_a_flat_or_flipped_curve_scores_less():
-    data = normative()
-    for kind in LEG_KINDS:
-        human = data["joints"][kind]["mean"]
-        assert similarity(kind, data["percent"], human) == {"r": 1.0, "rms_deg": 0.0, "score": 1.0}
-        assert similarity(kind, data["percent"], np.zeros_like(human))["score"] == 0.0
-        assert similarity(kind, data["percent"], -human)["score"] == 0.0
-    shifted = {k: human_band(k, PERCENT)[0] + RMS_SCALE for k in LEG_KINDS}
+    ref = reference(DEFAULT_REFERENCE)
+    for variable in SAGITTAL:
+        human = ref.curves[CURVE[variable]].mean
+        assert similarity(variable, PERCENT_REF, human) == {"r": 1.0, "rms_deg": 0.0, "score": 1.0}
+        assert similarity(variable, PERCENT_REF, np.zeros_like(human))["score"] == 0.0
+        assert similarity(variable, PERCENT_REF, -human)["score"] == 0.0
+    shifted = {v: human_band(v, PERCENT)[0] + RMS_SCALE for v in SAGITTAL}
     assert naturalness(PERCENT, shifted)["naturalness"] == pytest.approx(np.exp(-1), abs=1e-3)
 
 
 @pytest.mark.parametrize("world_hip", [False, True])
 def test_a_biped_walking_the_human_curves_is_natural(world_hip):
-    """fsmtool's signs (knee bent negative, hip recorded as a thigh angle while swinging) map onto the
-    clinical ones: a recording of the human curves themselves scores ~1."""
-    ts, tables = recording(curves=human_curve, world_hip=world_hip)
+    """fsmtool's signs (knee bent negative, hip recorded as a thigh angle while swinging, the thigh to the
+    vertical as hip plus torso pitch) map onto the clinical ones: the human curves themselves score ~1."""
+    ts, tables = recording(curves=human_curve, world_hip=world_hip, thigh=True)
     series = gait_series(ts, tables)
     assert gait_naturalness(series) == pytest.approx(1.0, abs=0.02)
     figures = analyse(series).to_metrics()
+    assert set(figures["human"]) == set(SAGITTAL)
     assert all(j["r"] > 0.99 and j["rms_deg"] < 1.0 for j in figures["human"].values())
+    assert figures["gait_profile_score_deg"] < 1.0
+    assert figures["reference"]["key"] == DEFAULT_REFERENCE and "CC-BY-SA" in figures["reference"]["licence"]
+
+
+def test_the_thigh_is_the_hip_plus_the_torso_pitch():
+    """Without the torso's pitch the same hip curves are off the human thigh by it."""
+    ts, tables = recording(curves=human_curve, thigh=True)
+    lean = np.radians(10.0)
+    ts["angle"][:, 0] += lean  # the torso 10 deg further back: the thighs 10 deg further forward
+    figures = analyse(gait_series(ts, tables)).to_metrics()
+    assert figures["human"]["thigh"]["rms_deg"] == pytest.approx(10.0, abs=0.5)
+    assert figures["human"]["knee"]["rms_deg"] < 1.0
 
 
 def test_the_knee_sign_matters():
-    ts, tables = recording(curves=human_curve)
+    ts, tables = recording(curves=human_curve, thigh=True)
     ts["angle"][:, [channel("knee", 0), channel("knee", 1)]] *= -1  # knee flexion read as extension
     figures = analyse(gait_series(ts, tables)).to_metrics()
     assert figures["human"]["knee"]["score"] == 0.0
     assert figures["naturalness"] < 0.7
 
 
+def test_gait_profile_score_is_the_rms_of_the_variable_scores():
+    """Each curve one SD above the reference mean: every GVS is the RMS of that SD over the cycle and the
+    GPS the RMS of those (Baker et al. 2009)."""
+    ref = reference(DEFAULT_REFERENCE)
+    sd = {v: human_band(v, PERCENT)[1] for v in SAGITTAL}
+    up = lambda kind, cycle: human_curve(kind, cycle) + np.interp(  # noqa: E731
+        100 * cycle, PERCENT, sd[{"hip": "thigh"}.get(kind, kind)])
+    figures = analyse(gait_series(*recording(curves=up, thigh=True))).to_metrics()
+    expected = {v: float(np.sqrt(np.mean(ref.curves[CURVE[v]].sd ** 2))) for v in SAGITTAL}
+    for v in SAGITTAL:
+        for side in ("left", "right"):
+            assert figures["gait_variable_scores_deg"][v][side] == pytest.approx(expected[v], abs=0.3)
+    gps = float(np.sqrt(np.mean([e ** 2 for e in expected.values()])))
+    assert figures["gait_profile_score_deg"] == pytest.approx(gps, abs=0.3)
+    assert figures["gait_profile_score_sagittal_deg"] == figures["gait_profile_score_deg"]  # planar
+
+
+def test_the_chosen_reference_is_recorded_and_the_band_follows_the_speed():
+    slow = analyse(gait_series(*recording(speed=0.8, thigh=True)), reference="schwartz2008").to_metrics()
+    fast = analyse(gait_series(*recording(speed=1.6, thigh=True)), reference="schwartz2008").to_metrics()
+    assert slow["reference"]["key"] == "schwartz2008-slow"
+    assert fast["reference"]["key"] == "schwartz2008-fast"
+    fixed = analyse(gait_series(*recording(speed=1.6)), reference="schwartz2008-free").to_metrics()
+    assert fixed["reference"]["key"] == "schwartz2008-free"
+    assert fixed["human"] != fast["human"]  # another curve, other figures
+
+
 def test_batch_naturalness_scores_each_simulation():
-    human, _ = recording(curves=human_curve)
-    flat, tables = recording(curves=lambda kind, cycle: np.zeros_like(cycle))
+    human, _ = recording(curves=human_curve, thigh=True)
+    flat, tables = recording(curves=lambda kind, cycle: np.zeros_like(cycle), thigh=True)
     batch = {k: (human[k] if k == "time" else np.stack([human[k], flat[k]], axis=1)) for k in human}
     scores = batch_naturalness(batch, Program(tables))
     assert scores.shape == (2,)

@@ -1,11 +1,22 @@
-"""Gait cycles: touch-down to touch-down of the same foot, cut per segment, with each cycle's figures.
+"""Gait cycles: touch-down to touch-down of the same foot, cut per segment, with each cycle's figures, and
+what kind of gait they make (a walk or a run).
 
-A touch-down is a foot landing after at least STRIKE_MIN_AIRTIME in the air (the rule of metrics.json's
-``steps``): shorter gaps in a foot's contact are heel-toe chatter and count as contact. A contact shorter
-than MIN_STANCE between two swings is a bounce or a scuff, not a stance, and counts as air (``steps``
-counts it). A cycle belongs
-to a segment when it starts and ends in it; a leg's first cycle in a segment is left out, since it
-starts from rest or from the previous machine's gait.
+A foot's recorded contact flickers: a running foot that drags after toe-off touches the ground for 1-4 ms
+every 3-10 ms, a swinging foot scuffs it for up to 7 ms, a stance has gaps of 0.5-3 ms (measured on the
+shipped run and walks, docs/gait-analysis.md). ``clean_contact`` turns it into stances:
+
+- a touch shorter than FLICKER is flicker. One that starts within FLICKER of a stance (before its first
+  or after its last longer touch) is that stance's edge chatter and belongs to it; any other is a dragging
+  or scuffing foot and counts as air;
+- gaps of up to DEBOUNCE between longer touches are chatter within one stance; a longer gap is the foot
+  off the ground;
+- a stance shorter than MIN_STANCE is a bounce or a scuff, not a stance, and counts as air.
+
+A touch-down is the first contact of a stance, a toe-off the first sample in the air after it. These are
+the analysis's own thresholds: metrics.json's ``steps`` keeps its own rule (fsmtool/sim/strikes.py), which
+counts a scuff after 50 ms in the air as a step. A cycle belongs to a segment when it starts and ends in
+it; a leg's first cycle in a segment is left out, since it starts from rest or from the previous machine's
+gait. A cycle with more than MIN_FLIGHT with no foot down has a flight phase: it is a running cycle.
 """
 
 from __future__ import annotations
@@ -15,10 +26,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsmtool.analysis.series import N_SIDES, GaitSeries
-from fsmtool.sim.strikes import STRIKE_MIN_AIRTIME
 
 N_POINTS = 101  # samples of a normalised cycle: 0, 1, ..., 100 % of the cycle
-MIN_STANCE = 0.05  # [s] a shorter contact is a bounce (measured: the shipped run's feet bounce for 6 ms)
+# [s] a touch shorter than this is flicker: the shipped run's dragging and scuffing feet touch for at most
+# 7 ms, every stance starts with at least 100 ms of unbroken contact
+FLICKER = 0.010
+# [s] a longer gap between two touches of a foot is the foot off the ground: longer than the gaps in a
+# stance (0.5-3 ms, up to 20 ms where a flicker touch is left out), short against a run's flight (0.1 s)
+DEBOUNCE = 0.020
+MIN_STANCE = 0.05  # [s] a shorter stance is a bounce or a scuff (a running stance is about 0.25 s)
+MIN_FLIGHT = 0.02  # [s] a cycle with more than this with no foot on the ground has a flight phase
+# [-] a gait is a walk (a run) when at least this share of its cycles are walking (running) cycles
+KIND_SHARE = 0.8
+WALK, RUN, MIXED = "walk", "run", "mixed"  # the kinds of gait (gait_kind)
 
 
 @dataclass(frozen=True)
@@ -45,19 +65,36 @@ def _runs(on: np.ndarray, value: bool) -> list[tuple[int, int]]:
     return [(int(a), int(ends[k])) for a in starts if (k := np.searchsorted(ends, a)) < ends.size]
 
 
-def clean_contact(contact: np.ndarray, dt: float, min_air: float = STRIKE_MIN_AIRTIME,
-                  min_stance: float = MIN_STANCE) -> np.ndarray:
-    """(T,) contact of one foot: gaps shorter than ``min_air`` [s] filled in, then contacts shorter than
-    ``min_stance`` [s] between two swings taken out."""
-    on = np.asarray(contact, bool).copy()
+def _shorter(n: int, seconds: float, dt: float) -> bool:
+    """Whether ``n`` samples of ``dt`` [s] last less than ``seconds`` [s] (an exact multiple does not)."""
+    return n * dt < seconds - 1e-9
+
+
+def clean_contact(contact: np.ndarray, dt: float) -> np.ndarray:
+    """(T,) one foot's stances from its recorded contact (T,) at ``dt`` [s]: flicker, chatter and scuffs
+    sorted out by FLICKER, DEBOUNCE and MIN_STANCE (the module's docstring)."""
+    raw = np.asarray(contact, bool)
+    on = raw.copy()
     if on.size < 2 or dt <= 0:
         return on
-    for start, end in _runs(on, False):
-        if (end - start) * dt < min_air - 1e-9:
-            on[start:end] = True
-    for start, end in _runs(on, True):
-        if (end - start) * dt < min_stance - 1e-9:
-            on[start:end] = False
+    flicker = [(a, b) for a, b in _runs(raw, True) if _shorter(b - a, FLICKER, dt)]
+    for a, b in flicker:
+        on[a:b] = False
+    for a, b in _runs(on, False):
+        if (b - a) * dt <= DEBOUNCE + 1e-9:  # a gap of DEBOUNCE itself is still chatter
+            on[a:b] = True
+    # each flicker touch is judged against the stances of the longer touches, not against other flicker
+    index = np.arange(on.size)
+    last = np.maximum.accumulate(np.where(on, index, -1))  # the last stance sample at or before each one
+    first = np.minimum.accumulate(np.where(on, index, on.size)[::-1])[::-1]  # the first at or after
+    for a, b in flicker:
+        if last[a - 1] >= 0 and _shorter(a - last[a - 1] - 1, FLICKER, dt):
+            on[last[a - 1]:b] = True  # it starts just after a stance ends: the stance's toe-off chatter
+        if first[b] < on.size and _shorter(first[b] - b, FLICKER, dt):
+            on[a:first[b]] = True  # it ends just before a stance starts: its touch-down chatter
+    for a, b in _runs(on, True):
+        if _shorter(b - a, MIN_STANCE, dt):
+            on[a:b] = False
     return on
 
 
@@ -121,3 +158,19 @@ def steps(series: GaitSeries, cycles: list[Cycle]) -> tuple[np.ndarray, np.ndarr
             sides.append(side_b)
             segments.append(series.segment[b])
     return np.asarray(times, float), np.asarray(sides, int), np.asarray(segments, int)
+
+
+def runs_in(cycle: Cycle) -> bool:
+    """Whether ``cycle`` has a flight phase (more than MIN_FLIGHT with no foot on the ground): a running
+    cycle. A walking one has none (and, unlike a run, double support)."""
+    return cycle.flight_share * cycle.stride_time > MIN_FLIGHT
+
+
+def gait_kind(cycles: list[Cycle]) -> str | None:
+    """WALK or RUN when at least KIND_SHARE of ``cycles`` walk or run, MIXED otherwise, None without one."""
+    if not cycles:
+        return None
+    running = float(np.mean([runs_in(c) for c in cycles]))
+    if running >= KIND_SHARE:
+        return RUN
+    return WALK if 1.0 - running >= KIND_SHARE else MIXED
