@@ -46,6 +46,7 @@ class NoGait:
 
 bundle.analyse = lambda *args, **kw: NoGait()
 bundle.write_extras = lambda *args: []
+bundle.write_lab = lambda *args: (None, [])
 from fsmtool.cli.main import main
 raise SystemExit(main(sys.argv[1:]))
 """

@@ -6,9 +6,11 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from fsmtool.analysis.gait import analyse
+from fsmtool.analysis.lab import lab_gait, merge, reference_of
 from fsmtool.analysis.series import phase_tables, run_series
 from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
 from fsmtool.report.html import write_html
+from fsmtool.report.kinetics import LAB_FILES, lab_figures, lab_section
 from fsmtool.report.plots import state_labels, write_plots
 from fsmtool.report.timeseries import write_csv, write_timeseries
 
@@ -17,22 +19,28 @@ from fsmtool.report.timeseries import write_csv, write_timeseries
 # version's gait figures (PNG then) included.
 PLOTS = ("joints.png", "com.png", "torso.png", "contacts.png", "torques.png")
 REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
-                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES)
+                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES)
+# recorded for the inverse dynamics (fsmtool/analysis/lab.py), not kept in timeseries.npz
+RAW_STATE = ("qpos", "qvel")
 
 
-def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None) -> list[Path]:
+def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None,
+                 reference: str | None = None) -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.simulate.SimulationRun (and, for a video, one run with a
     frame_rate); ``progress(done, total)`` follows the video's frames; ``video_size`` is (width, height)
     [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
     written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
+    ``reference``: the human reference to score the gait against (fsmtool.analysis.reference.choose: a
+    family or a key; None: the default).
     """
     program, metrics, ts = run.program, run.metrics, run.timeseries
     labels = state_labels(program)
-    analysis = analyse(run_series(run), composite=metrics.get("kind") == "composite")
+    analysis = analyse(run_series(run), composite=metrics.get("kind") == "composite", reference=reference)
     metrics["gait"] = analysis.to_metrics()
-    recorded = {**ts, **phase_tables(program)}  # with what gait analysis needs to read it back
+    # with what gait analysis needs to read it back; the raw state is the inverse dynamics', not the file's
+    recorded = {**{k: v for k, v in ts.items() if k not in RAW_STATE}, **phase_tables(program)}
     if video and video_size is None:
         from fsmtool.report.video import HEIGHT, WIDTH
 
@@ -43,15 +51,21 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     with ThreadPoolExecutor(max_workers=1) as pool:
         pending = pool.submit(write_extras, ts, labels, [p.stance for p in program.phases], program.channels,
                               analysis, metrics["gait"], out)
+        lab = pool.submit(write_lab, ts, run.biped, analysis, metrics["gait"], metrics.get("mean_speed_mps"),
+                          out)
         written = _write_main(run, out, labels, recorded, video, progress, video_size)
         extras = pending.result()
+        lab_gait, lab_files = lab.result()
     mp4, gif = ("report.mp4", "report.gif") if video else (None, None)
     plots = [p for p in written if p.name in PLOTS]
-    written += extras
+    written += extras + lab_files
     gait_files = [p for p in extras if p.name in GAIT_FILES]
+    if lab_gait is not None:
+        merge(metrics["gait"], lab_gait)
+    sections = [gait_section(metrics["gait"], [p.name for p in gait_files]),
+                lab_section(metrics["gait"], [p.name for p in lab_files])]
     written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
-                              program=program, video_size=video_size,
-                              extra=[gait_section(metrics["gait"], [p.name for p in gait_files])]))
+                              program=program, video_size=video_size, extra=sections))
     return written
 
 
@@ -80,3 +94,10 @@ def write_extras(ts: dict, labels: list[str], stances: list[str], channels: tupl
     without them)."""
     return [write_csv(out / "timeseries.csv", ts, labels, stances, channels),
             *gait_figures(analysis, gait, ts, channels, out)]
+
+
+def write_lab(ts: dict, biped, analysis, gait: dict, speed_mps, out: Path):
+    """(the gait lab's analysis, its figures written): events, spatio-temporal figures, kinetics and GRF
+    (fsmtool/analysis/lab.py), against the reference ``gait`` names (issue 20's part of a report)."""
+    lab = lab_gait(ts, biped, analysis, reference_of(gait, speed_mps))
+    return lab, lab_figures(lab, {**gait, **lab.figures}, out)

@@ -1,0 +1,195 @@
+"""What a gait lab reports: events and spatio-temporal figures on a synthetic walk, the inverse dynamics'
+signs and normalisation on a standing body, its ground reaction force, the report's figures and keys."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+from gait_synthetic import DT, SPEED, recording
+
+from fsmtool.analysis.cycles import cut_cycles
+from fsmtool.analysis.events import band_deviation, foot_placement, gait_events, spatiotemporal
+from fsmtool.analysis.gait import analyse
+from fsmtool.analysis.reference import reference
+from fsmtool.analysis.series import gait_series
+
+ROOT = Path(__file__).resolve().parents[1]
+SVG = "{http://www.w3.org/2000/svg}"
+
+
+def test_events_are_each_foots_landings_and_lift_offs():
+    ts, _ = recording(duration=4.0)  # left down 0-0.6 s of each second, right 0.5-1.1 s
+    events = gait_events(ts["contact"], ts["time"])
+    assert events["left"]["heel_strike_s"] == pytest.approx([1.0, 2.0, 3.0], abs=DT)
+    assert events["left"]["toe_off_s"] == pytest.approx([0.6, 1.6, 2.6, 3.6], abs=DT)
+    assert events["right"]["heel_strike_s"] == pytest.approx([0.5, 1.5, 2.5, 3.5], abs=DT)
+    assert events["right"]["toe_off_s"] == pytest.approx([0.1, 1.1, 2.1, 3.1], abs=DT)
+
+
+def test_spatiotemporal_figures_and_their_human_bands():
+    cycles = cut_cycles(gait_series(*recording()))
+    free = reference("schwartz2008-free")
+    st = spatiotemporal(cycles, None, free)
+    assert st["cadence_steps_per_min"]["mean"] == pytest.approx(120.0, rel=0.01)
+    assert st["speed_mps"]["mean"] == pytest.approx(SPEED, rel=0.01)
+    assert st["stance_percent"]["mean"] == pytest.approx(60.0, abs=1.0)
+    assert st["swing_percent"]["mean"] == pytest.approx(40.0, abs=1.0)
+    assert st["double_support_percent"]["mean"] == pytest.approx(20.0, abs=1.0)
+    # the bands are the reference's own figures, and nothing where it has none
+    assert st["toe_off_percent"]["human"] == {"mean": 59.0, "sd": 2.0}
+    assert st["swing_percent"]["human"] == {"mean": 41.0, "sd": 2.0}
+    assert st["double_support_percent"]["human"] == {"mean": 19.0, "sd": 2.0}
+    assert st["cadence_steps_per_min"]["human"] is None  # Schwartz's tables give no cadence
+    assert st["step_length_m"]["mean"] is None  # no foot positions: no step length
+    pinzone = spatiotemporal(cycles, None, reference("pinzone2014"))
+    assert pinzone["cadence_steps_per_min"]["human"]["mean"] == pytest.approx(124.378)
+    assert pinzone["toe_off_percent"]["human"] is None
+    # 20 % double support against 19 +- 2: inside; toe-off 60 against 59 +- 2: inside; cadence: no band
+    assert band_deviation(st) == 0.0
+    slow = spatiotemporal(cut_cycles(gait_series(*recording(stance=0.75))), None, free)
+    assert band_deviation(slow, ("toe_off_percent",)) == pytest.approx((75.0 - 59.0 - 2.0) / 2.0, abs=0.6)
+
+
+def test_step_length_and_width_from_the_ankles_at_heel_strike():
+    ts, tables = recording()
+    cycles = cut_cycles(gait_series(ts, tables))
+
+    def ankles(step):  # the landing foot 0.6 m ahead, the feet 0.15 m apart
+        t = ts["time"][step]
+        lands = 0 if abs(t - round(t)) < 0.01 else 1
+        out = np.zeros((2, 3))
+        out[lands, :2] = (SPEED * t, 0.075 if lands == 0 else -0.075)
+        out[1 - lands, :2] = (SPEED * t - 0.6, -0.075 if lands == 0 else 0.075)
+        return out
+
+    lengths, widths = foot_placement(cycles, ts["com"], ankles, spatial=True)
+    assert lengths == pytest.approx([0.6] * len(cycles))
+    assert widths == pytest.approx([0.15] * len(cycles))
+    assert foot_placement(cycles, ts["com"], ankles, spatial=False)[1] == []
+
+
+@pytest.fixture(scope="module")
+def standing():
+    """A 3 s stand and its inverse dynamics over its last second."""
+    from fsmtool.analysis.inverse import inverse_dynamics
+    from fsmtool.load import load_file
+    from fsmtool.sim.simulate import simulate
+
+    run = simulate(load_file(ROOT / "machines" / "stand.yaml"), duration=3.0, record=True)
+    ts = run.timeseries
+    index = np.arange(len(ts["time"]) - 2000, len(ts["time"]) - 1, 10)
+    dt = run.metrics["control_dt_s"]
+    return run, inverse_dynamics(run.biped, ts["qpos"], ts["qvel"], dt, index)
+
+
+@pytest.mark.physics
+def test_the_recorded_torques_are_the_inverse_dynamics_actuation(standing):
+    run, dyn = standing
+    assert np.allclose(dyn.actuator, run.timeseries["torque"][dyn.index], atol=1e-6)
+
+
+@pytest.mark.physics
+def test_a_standing_bodys_ankle_moment_holds_its_weight_ahead_of_the_ankles(standing):
+    """The two ankles' plantarflexor moments carry the body above them, m_a g (x_a - x_ankle), less what its
+    slow sway's forward acceleration takes, m a_x (z_a - z_ankle) (the feet stand still; the segments'
+    own rotation and a_z are left out: 3 %)."""
+    import mujoco
+
+    from fsmtool.analysis.kinetics import ANGLE_SIGN
+
+    run, dyn = standing
+    biped, model, ts = run.biped, run.biped.model, run.timeseries
+    data = mujoco.MjData(model)
+    above = [b for b in range(1, model.nbody) if b not in biped.foot_bodies]
+    mass = model.body_mass[above]
+    legs = list(biped.channel_set.legs)
+    ankles = [legs.index(biped.channel_set.leg("ankle", s)) for s in (0, 1)]
+    accel = np.gradient(ts["com_vel"][:, 0], ts["time"])  # [m/s^2] the whole body's (its feet at rest)
+    for row in range(0, dyn.index.size, 20):
+        data.qpos[:] = ts["qpos"][dyn.index[row]]
+        mujoco.mj_kinematics(model, data)
+        com = mass @ data.xipos[above] / mass.sum()
+        lever, height = com[0] - dyn.ankle[row, :, 0].mean(), com[2] - dyn.ankle[row, :, 2].mean()
+        clinical = -ANGLE_SIGN["ankle"][0] * dyn.moment[row, ankles].sum() / dyn.mass  # [N m/kg]
+        expected = (mass.sum() * 9.81 * lever - dyn.mass * accel[dyn.index[row]] * height) / dyn.mass
+        assert lever > 0.02  # the test means something: the stand leans on its ankles
+        assert clinical == pytest.approx(expected, rel=0.03)  # and plantarflexor + when the weight is ahead
+
+
+@pytest.mark.physics
+def test_a_standing_bodys_ground_force_is_its_weight(standing):
+    _, dyn = standing
+    feet = dyn.grf[:, :, 2] / dyn.weight  # [BW]
+    assert feet.sum(axis=1).mean() == pytest.approx(1.0, abs=0.005)
+    assert feet.mean(axis=0) == pytest.approx([0.5, 0.5], abs=0.05)
+    assert np.abs(dyn.grf[:, :, :2]).max() < 0.05 * dyn.weight  # standing still: no shear to speak of
+
+
+def test_the_movement_analysis_profile_draws_a_bar_per_score(tmp_path):
+    from fsmtool.report.kinetics import map_figure
+
+    gait = {"reference": {"key": "pinzone2014"}, "gait_profile_score_deg": 9.5,
+            "gait_profile_score_sagittal_deg": 8.0,
+            "gait_variable_scores_deg": {"thigh": {"left": 7.0, "right": 8.0}, "knee": {"left": 12.0},
+                                         "ankle": {"left": 5.0, "right": 6.0}}}
+    root = ET.parse(map_figure(gait, tmp_path / "map.svg")).getroot()
+    texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
+    assert {"thigh (L)", "thigh (R)", "knee (L)", "ankle (R)", "GPS", "GPS sagittal"} <= set(texts)
+    assert "knee (R)" not in texts
+    widths = sorted(float(r.get("width")) for r in root.iter(f"{SVG}rect") if r.get("fill") != "white"
+                    and r.get("fill") not in ("none",) and r.get("height") and float(r.get("height")) < 30)
+    assert len(widths) == 7 and widths[-1] > 1.5 * widths[0]  # knee's 12 deg against ankle's 5
+    assert map_figure({"gait_variable_scores_deg": {}}, tmp_path / "none.svg") is None
+
+
+@pytest.mark.physics
+def test_a_report_holds_the_gait_labs_figures_and_files(tmp_path):
+    from fsmtool.load import load_file
+    from fsmtool.report.bundle import write_report
+    from fsmtool.sim.simulate import simulate
+
+    run = simulate(load_file(ROOT / "machines" / "walk.yaml"), duration=5.0, record=True)
+    write_report(run, tmp_path)
+    gait = run.metrics["gait"]
+    assert {"cycles", "cadence_steps_per_min", "human", "naturalness"} <= set(gait)  # kept
+    assert set(gait["events"]) == {"left", "right"} and gait["events"]["left"]["heel_strike_s"]
+    st = gait["spatiotemporal"]
+    assert st["cadence_steps_per_min"]["mean"] == pytest.approx(gait["cadence_steps_per_min"], rel=1e-3)
+    assert st["cadence_steps_per_min"]["human"] is not None and st["step_length_m"]["mean"] > 0.2
+    assert st["step_width_m"]["mean"] is None  # a planar body
+    kinetics = gait["kinetics"]["joints"]
+    assert set(kinetics) == {"hip", "knee", "ankle"}
+    assert kinetics["ankle"]["moment_n_m_per_kg"]["human"]["curve"] == "ankle_moment"
+    assert kinetics["ankle"]["moment_n_m_per_kg"]["max"] > 0.3  # the stance ankle plantarflexes
+    assert gait["grf"]["cycle_mean_total_bw"] == pytest.approx(1.0, abs=0.05)
+    assert gait["reference"]["key"]
+    for name in ("kinetics.svg", "grf.svg", "map.svg"):
+        ET.parse(tmp_path / name)
+    page = (tmp_path / "report.html").read_text()
+    assert "What a gait lab reports" in page and 'src="kinetics.svg"' in page
+    with np.load(tmp_path / "timeseries.npz") as npz:
+        assert "qpos" not in npz.files and "qvel" not in npz.files
+    json.dumps(gait, allow_nan=False)
+
+
+@pytest.mark.slow
+def test_a_walks_vertical_force_has_two_humps_and_averages_its_weight():
+    from fsmtool.analysis.lab import lab_gait
+    from fsmtool.analysis.series import run_series
+    from fsmtool.load import load_file
+    from fsmtool.sim.simulate import simulate
+
+    run = simulate(load_file(ROOT / "machines" / "simbicon_walk.yaml"), duration=12.0, record=True)
+    lab = lab_gait(run.timeseries, run.biped, analyse(run_series(run)), reference("schwartz2008-free"))
+    grf = lab.figures["grf"]
+    for foot in ("left", "right"):
+        f = grf["feet"][foot]
+        assert f["first_peak"]["stance_percent"] < 50 < f["second_peak"]["stance_percent"]
+        assert f["valley"]["bw"] < min(f["first_peak"]["bw"], f["second_peak"]["bw"])
+    assert grf["cycle_mean_total_bw"] == pytest.approx(1.0, abs=0.03)
+    assert grf["human"]["reference"] == "schwartz2008-free" and grf["human"]["first_peak"]["bw"] > 1.0
+    assert lab.grf_stance.shape == (lab.grf_sides.size, 101)
