@@ -245,7 +245,7 @@ def _present(path: Path) -> bool:
 
 def read_run(folder: str | Path) -> RunFolder:
     """The run in ``folder`` (a `fsmtool simulate --out` folder with its report); UsageError otherwise."""
-    path, name = Path(folder), str(folder)
+    path, name = Path(folder), printable(str(folder))  # a message never prints a control character
     if not path.is_dir():
         raise UsageError(f"'{name}' is not a folder; compare reads run folders "
                          "(fsmtool simulate --out DIR)")
@@ -257,7 +257,8 @@ def read_run(folder: str | Path) -> RunFolder:
     if verb != "simulate":
         hint = f"; simulate its best machine: fsmtool simulate {name}/best.yaml --out DIR" \
             if verb == "optimize" else ""
-        raise UsageError(f"'{name}' is a folder of 'fsmtool {verb}', not of a simulation{hint}")
+        raise UsageError(f"'{name}' is a folder of 'fsmtool {excerpt(str(verb))[0]}', not of a "
+                         f"simulation{hint}")
     metrics = check_metrics(_json(path / "metrics.json", f"{name}/metrics.json"), f"{name}/metrics.json")
     if not _present(path / "timeseries.npz"):
         raise UsageError(f"'{name}' holds no timeseries.npz: it was simulated with --no-report; "

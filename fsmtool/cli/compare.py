@@ -44,6 +44,8 @@ def run(args) -> int:
 
 def summary(items, out: Path) -> str:
     """One line per run and where the page is."""
+    from fsmtool.findings import printable
+
     lines = []
     for e in items:
         f = e.figures
@@ -55,4 +57,4 @@ def summary(items, out: Path) -> str:
         lines.append(f"  {e.label:<24} speed {speed:>9}  stride {stride:>7}  effort {effort:>9}  "
                      f"naturalness {natural}{fell}")
     lines.append(f"  page: {out / 'compare.html'}")
-    return "\n".join(lines)
+    return "\n".join(printable(line) for line in lines)  # labels and folders are the user's: escaped

@@ -161,6 +161,7 @@ def video_size(text: str) -> tuple[int, int]:
 
 def summary(metrics: dict, out: Path, report: bool = False) -> str:
     """A few human lines: did it stand (and for how long), how far and fast, how it moved."""
+    from fsmtool.findings import printable
     from fsmtool.sim.explain import LIMIT_SHARE_WARN
 
     if metrics["fell"]:
@@ -203,4 +204,6 @@ def summary(metrics: dict, out: Path, report: bool = False) -> str:
     lines.append(f"  metrics: {out / 'metrics.json'}")
     if report:
         lines.append(f"  report: {out / 'report.html'}")
-    return "\n".join(lines)
+    # names (machine, state, a model's bodies) and the folder are the user's: each line printed escaped,
+    # so none can end a line, forge an `error:` line or send a terminal an escape sequence
+    return "\n".join(printable(line) for line in lines)

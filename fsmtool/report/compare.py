@@ -3,7 +3,6 @@ cycles and time series overlaid (fsmtool compare)."""
 
 from __future__ import annotations
 
-import html
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +18,7 @@ from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
 from fsmtool.report.files import atomic, write_json
 from fsmtool.report.html import STYLE
 from fsmtool.report.svg import Chart
+from fsmtool.report.tables import esc
 
 COMPARE_FILES = ("compare.html", "compare.json", "compare-cycles.svg", "compare-time.svg")
 # what a compare folder held before its plots were SVG: such a folder is still an earlier compare's
@@ -121,11 +121,11 @@ def headline(items: list[Entry]) -> list[str]:
         others = [f"{e.label} {format(e.figures[key], fmt)}{unit}" for i, e in enumerate(items)
                   if i != lead and e.figures.get(key) is not None]
         best = items[lead].figures[key]
-        lines.append(f"{word.capitalize()} ({label}): <b>{html.escape(items[lead].label)}</b>, "
-                     f"{format(best, fmt)}{unit} against {html.escape(', '.join(others))}")
+        lines.append(f"{word.capitalize()} ({label}): <b>{esc(items[lead].label)}</b>, "
+                     f"{format(best, fmt)}{unit} against {esc(', '.join(others))}")
     for e in items:
         if e.figures["fell"]:
-            lines.append(f'<span class="fell">{html.escape(e.label)} fell at {e.figures["simulated_s"]:.2f} '
+            lines.append(f'<span class="fell">{esc(e.label)} fell at {e.figures["simulated_s"]:.2f} '
                          's</span>: its figures cover the time before the fall')
     return lines
 
@@ -144,8 +144,8 @@ def _cell(value, fmt: str, base, marked: str | None) -> str:
 
 def table(items: list[Entry]) -> str:
     """The figures table: a column per run, the leader of each row marked, the change against run 1."""
-    head = "".join(f"<th>{html.escape(e.label)}<br><span class=\"tag\">{html.escape(str(e.folder))}, "
-                   f"{html.escape(e.figures['model'])}</span></th>" for e in items)
+    head = "".join(f"<th>{esc(e.label)}<br><span class=\"tag\">{esc(str(e.folder))}, "
+                   f"{esc(e.figures['model'])}</span></th>" for e in items)
     rows = [f"<tr><th>figure</th>{head}</tr>"]
     for key, label, unit, fmt, word, cls in ROWS:
         lead = _leader(items, key) if word else None
@@ -154,7 +154,7 @@ def table(items: list[Entry]) -> str:
                         for i, e in enumerate(items))
         tag = f' <span class="tag">(marked: {word})</span>' if word else ""
         shown_unit = f" [{unit}]" if unit and unit != "%" else ""
-        rows.append(f"<tr><th>{html.escape(label)}{shown_unit}{tag}</th>{cells}</tr>")
+        rows.append(f"<tr><th>{esc(label)}{shown_unit}{tag}</th>{cells}</tr>")
     return "<table>" + "".join(rows) + "</table>"
 
 
@@ -218,8 +218,8 @@ def write_compare(items: list[Entry], out: Path) -> list[Path]:
                time_plot(items, out / "compare-time.svg")]
     title = "fsmtool compare: " + " vs ".join(e.label for e in items)
     lines = "".join(f"<li>{line}</li>" for line in headline(items)) or "<li>no figure tells them apart</li>"
-    page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
-            f"<style>{STYLE}\n{EXTRA_STYLE}</style></head><body><h1>{html.escape(title)}</h1>"
+    page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>'
+            f"<style>{STYLE}\n{EXTRA_STYLE}</style></head><body><h1>{esc(title)}</h1>"
             f'<ul class="headline">{lines}</ul>{table(items)}'
             "<p>Percentages: the change against the first run. Effort is the integral of the sum of the leg "
             "joints' absolute angular velocities (metrics.json's sum_abs_joint_velocity) over the distance "

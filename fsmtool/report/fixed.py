@@ -10,9 +10,12 @@ zeros (none, and no point, when they are all zero); a NaN is an empty cell.
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 
 import numpy as np
+
+from fsmtool.findings import printable
 
 PART = 3  # digits of a table entry; a number is two entries before the point and two after
 MAX_DECIMALS = 2 * PART  # the most decimals a column may have
@@ -20,6 +23,10 @@ LIMIT = 10.0 ** (2 * PART) - 1  # numbers this large (or infinite) are not fixed
 MINUS, POINT, ZERO = ord("-"), ord("."), ord("0")
 SLOTS = 2 * PART + 1  # 0 to 6 integer digits, 0 to 6 decimals
 NAN_CODE = 2 * SLOTS * SLOTS  # a cell's code: (minus * SLOTS + integer digits) * SLOTS + decimals; a NaN's
+# A CSV cell starting with one of these is a formula to a spreadsheet (OWASP's CSV injection; a tab and a CR
+# are escaped by printable() before the test), unless it is a number such as -0.5 or +3e-4.
+FORMULA_START = ("=", "+", "-", "@")
+NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
 @lru_cache(maxsize=1)
@@ -35,6 +42,14 @@ def _tables() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _halves(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.divmod(values, 10 ** PART)
+
+
+def text_cell(text: str) -> str:
+    """A text cell of a CSV made safe: control characters escaped (fsmtool.findings.printable), and a cell
+    a spreadsheet would run as a formula (one starting with '=', '+', '-' or '@' that is not a number)
+    prefixed with "'". Numbers never go through here: fixed_cells writes them, and no number is a formula."""
+    text = printable(text)
+    return "'" + text if text[:1] in FORMULA_START and not NUMBER.fullmatch(text) else text
 
 
 def text_cells(texts: list[bytes]) -> tuple[np.ndarray, np.ndarray]:

@@ -44,7 +44,7 @@ PLOT_TITLES = {
 def _value(value) -> str:
     if isinstance(value, float):
         return f"{value:.4g}"
-    return html.escape(str(value))
+    return esc(value)
 
 
 def outcome(metrics: dict) -> str:
@@ -114,8 +114,8 @@ def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = 
     ``program`` (the run's) gives the timeline the plots' state colours; ``extra``: further sections.
     """
     title = f"fsmtool report: {metrics.get('machine', '')}"
-    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{html.escape(title)}"
-             f"</title><style>{STYLE}</style></head><body>", f"<h1>{html.escape(title)}</h1>",
+    parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{esc(title)}"
+             f"</title><style>{STYLE}</style></head><body>", f"<h1>{esc(title)}</h1>",
              *(s for s in sections(metrics, plots, video, gif, program=program, video_size=video_size,
                                    extra=extra) if s)]
     parts.append("</body></html>\n")

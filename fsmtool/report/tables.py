@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import html
 
+from fsmtool.findings import printable
 from fsmtool.report.colours import STANCE_MARK, state_colours, state_key
 from fsmtool.sim.explain import LIMIT_SHARE_WARN
 from fsmtool.spec.scenario import direction_words
@@ -15,7 +16,9 @@ TIMELINE_ROWS = 40  # state changes listed on the page; metrics.json has them al
 
 
 def esc(value) -> str:
-    return html.escape(str(value))
+    """``value`` as HTML text: control and invisible characters escaped first (fsmtool.findings.printable:
+    names and labels come from files), then HTML's own."""
+    return html.escape(printable(str(value)))
 
 
 def number(value, digits: str = ".4g") -> str:

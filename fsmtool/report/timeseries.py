@@ -11,7 +11,7 @@ import numpy as np
 
 from fsmtool.body.channels import leg_names
 from fsmtool.report.files import atomic
-from fsmtool.report.fixed import fits, fixed_cells, text_cells
+from fsmtool.report.fixed import fits, fixed_cells, text_cell, text_cells
 
 # What each array holds, for the file's own `readme` entry and docs/report.md.
 README = """time [s] (T,); phase (T,) index into state_names; angle, target (T, 7) [rad] in channel order \
@@ -93,7 +93,8 @@ def _fallback(time, phase, values, state_names, stances) -> bytes:
 
 
 def _cells(*texts: str) -> str:
-    """``texts`` as CSV cells joined by commas, quoted where they need it."""
+    """``texts`` as CSV cells joined by commas, quoted where they need it, each made safe (text_cell: no
+    control character, no formula)."""
     buffer = io.StringIO()
-    csv.writer(buffer, lineterminator="").writerow(texts)
+    csv.writer(buffer, lineterminator="").writerow([text_cell(t) for t in texts])
     return buffer.getvalue()
