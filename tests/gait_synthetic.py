@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fsmtool.analysis.normative import normative
+from fsmtool.analysis.normative import human_band
 from fsmtool.body.channels import LEG_KINDS, channel
 
 DT = 0.005  # [s]
@@ -20,12 +20,13 @@ def contacts(time, stride=1.0, stance=0.6, offset=0.5):
 
 
 def recording(duration=8.0, stride=1.0, stance=0.6, offset=0.5, curves=None, world_hip=False,
-              segment_switch=None, speed=SPEED):
+              segment_switch=None, speed=SPEED, thigh=False):
     """A recorded run's dict (the recorder's keys) and its phase tables.
 
     ``curves(kind, cycle_phase)`` gives each leg joint's clinical angle [deg] over the cycle (0..1);
-    ``world_hip`` records the hips as world-frame thigh angles (torso pitch added), as the recorder does
-    for a swing hip; ``segment_switch`` [s] starts a second segment then.
+    ``thigh``: the "hip" curve is the thigh against the vertical (the hip recorded is it minus the torso
+    pitch); ``world_hip`` records the hips as world-frame thigh angles (torso pitch added), as the
+    recorder does for a swing hip; ``segment_switch`` [s] starts a second segment then.
     """
     time = np.arange(0.0, duration, DT)
     contact = contacts(time, stride, stance, offset)
@@ -37,6 +38,8 @@ def recording(duration=8.0, stride=1.0, stance=0.6, offset=0.5, curves=None, wor
             cycle = np.mod(time / stride - shift, 1.0)
             deg = curves(kind, cycle) if curves else 10 * np.sin(2 * np.pi * cycle)
             angle[:, channel(kind, side)] = sign[kind] * np.radians(deg)
+            if thigh and kind == "hip":
+                angle[:, channel(kind, side)] -= angle[:, 0]
     if world_hip:
         angle[:, 1:3] += angle[:, :1]
     phase = np.zeros(time.size, int)
@@ -55,8 +58,8 @@ def recording(duration=8.0, stride=1.0, stance=0.6, offset=0.5, curves=None, wor
 
 
 def human_curve(kind, cycle):
-    data = normative()
-    return np.interp(100 * cycle, data["percent"], data["joints"][kind]["mean"])
+    """The default reference's mean [deg] of leg joint ``kind`` (the hip: the thigh against the vertical)."""
+    return human_band({"hip": "thigh"}.get(kind, kind), 100 * cycle)[0]
 
 
 class Program:

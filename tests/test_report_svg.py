@@ -103,7 +103,7 @@ def test_a_grid_puts_axes_side_by_side_and_breaks_lines_at_nans():
     assert "3" not in texts  # the left axes has no x tick labels
 
 
-def _gait_figures(tmp_path, n_channels=7):
+def _gait_figures(tmp_path, n_channels=7, reference=None):
     from gait_synthetic import recording
 
     from fsmtool.analysis.gait import analyse
@@ -118,7 +118,7 @@ def _gait_figures(tmp_path, n_channels=7):
         pad = np.zeros((ts["time"].size, n_channels - 7))
         ts["angle"], ts["target"] = np.hstack([ts["angle"], pad]), np.hstack([ts["target"], pad])
         ts["torque"] = np.hstack([ts["torque"], np.zeros((ts["time"].size, len(SPATIAL.legs) - 6))])
-    analysis = analyse(gait_series(ts, tables), composite=False)
+    analysis = analyse(gait_series(ts, tables), composite=False, reference=reference)
     gait = analysis.to_metrics()
     return analysis, gait, gait_figures(analysis, gait, ts, channels, tmp_path)
 
@@ -126,7 +126,7 @@ def _gait_figures(tmp_path, n_channels=7):
 def test_the_cycle_figure_shows_every_cycle_the_means_the_human_bands_and_toe_off(tmp_path):
     from fsmtool.report.cycles import HUMAN_BAND, SIDE_COLOURS
 
-    analysis, gait, written = _gait_figures(tmp_path)
+    analysis, gait, written = _gait_figures(tmp_path, reference="schwartz2008")  # it gives a toe-off
     assert [p.name for p in written] == ["cycles.svg", "joints-last.svg"]
     root = ET.parse(tmp_path / "cycles.svg").getroot()
     n = gait["cycles"]
@@ -150,7 +150,7 @@ def test_the_cycle_figure_shows_every_cycle_the_means_the_human_bands_and_toe_of
           if ln.get("stroke") == SIDE_COLOURS[0] and float(ln.get("x1")) < 550]
     assert len(at) == 3 and np.allclose(at, gait["toe_off_percent"]["left"], atol=0.5)
     texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
-    assert any(t.startswith("hip flexion: r ") for t in texts) and "joint torque (fsmtool's signs)" in texts
+    assert any(t.startswith("thigh flexion (to vertical): r ") for t in texts) and "joint torque (fsmtool's signs)" in texts
     assert {"human +-1 SD", "human mean", f"left mean +-1 SD ({n['left']})"} <= set(texts)
     assert any("naturalness" in t for t in texts)
 

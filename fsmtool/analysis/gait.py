@@ -1,7 +1,9 @@
 """A run's gait analysis per segment: its cycles, their figures (metrics.json's ``gait``) and mean curves.
 
 Pure: returns data, prints nothing. ``analyse`` is the entry point; ``gait_naturalness`` and
-``batch_naturalness`` are the figure alone, for the gain search.
+``batch_naturalness`` are the figure alone, for the gain search. The human reference a gait is scored
+against is ``reference.choose(choice, speed)``: the machine's or the command line's choice (None: the
+default family) at the gait's measured speed.
 """
 
 from __future__ import annotations
@@ -11,7 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsmtool.analysis.cycles import N_POINTS, Cycle, cut_cycles, normalised, steps
-from fsmtool.analysis.normative import clinical, naturalness
+from fsmtool.analysis.normative import CURVE, SAGITTAL, clinical_cycles, naturalness
+from fsmtool.analysis.reference import choose
+from fsmtool.analysis.scores import gait_profile_score, variable_scores
 from fsmtool.analysis.series import N_SIDES, GaitSeries, batch_series
 from fsmtool.body.channels import LEG_KINDS
 
@@ -30,14 +34,21 @@ class SegmentGait:
     torque: np.ndarray  # (n, N_POINTS, 3) [N m]
     step_time: np.ndarray  # (m,) [s]
     step_side: np.ndarray  # (m,) landing foot of each step
+    trunk: np.ndarray | None = None  # (n, N_POINTS, P) [rad] the trunk's world angles (torso pitch first)
+    spatial: np.ndarray | None = None  # (n, N_POINTS, 3) [rad] hip roll, ankle roll, hip yaw (3D bodies)
 
     def side(self, s: int) -> np.ndarray:
         """Boolean mask of the cycles of leg ``s``."""
         return np.array([c.side == s for c in self.cycles], bool)
 
+    def clinical_cycles(self) -> dict[str, np.ndarray]:
+        """Every cycle as the clinical variables [deg] (normative.SAGITTAL, and SPATIAL on a 3D body)."""
+        trunk = self.trunk if self.trunk is not None else np.zeros((*self.angle.shape[:2], 1))
+        return clinical_cycles(self.angle, trunk, self.spatial, np.array([c.side for c in self.cycles], int))
+
     def clinical_mean(self) -> dict[str, np.ndarray]:
-        """The mean curve [deg] of each joint over every cycle of both legs, in the clinical convention."""
-        return {kind: clinical(kind, self.angle[:, :, k]).mean(axis=0) for k, kind in enumerate(LEG_KINDS)}
+        """The mean curve [deg] of each clinical variable over every cycle of both legs."""
+        return {v: curves.mean(axis=0) for v, curves in self.clinical_cycles().items()}
 
 
 def _stats(values) -> dict | None:
@@ -63,13 +74,36 @@ def _asymmetry(left, right) -> float | None:
     return round(float(abs(left.mean() - right.mean()) / abs(mean)), 4) if abs(mean) > 1e-12 else None
 
 
-def figures(gait: SegmentGait) -> dict:
-    """The per-cycle figures of one segment, as metrics.json's ``gait`` holds them."""
+def human_figures(gait: SegmentGait, choice: str | None, speed_mps: float | None) -> dict:
+    """The gait against the human reference ``choose(choice, speed_mps)``: the reference used, per variable
+    r, RMS and score (both legs' mean cycle), the naturalness, each leg's Gait Variable Scores and the Gait
+    Profile Score over every variable scored and over the sagittal ones (Baker et al. 2009)."""
+    ref = choose(choice, speed_mps)
+    curves = gait.clinical_cycles()
+    human = naturalness(PERCENT, {v: c.mean(axis=0) for v, c in curves.items()}, ref)
+    gvs: dict[str, dict[str, float]] = {}
+    for s in range(N_SIDES):
+        mask = gait.side(s)
+        if mask.any():
+            side = variable_scores(ref, PERCENT, {v: c[mask].mean(axis=0) for v, c in curves.items()}, CURVE)
+            for v, value in side.items():
+                gvs.setdefault(v, {})[SIDE_NAMES[s]] = value
+    every = [x for v in gvs.values() for x in v.values()]
+    sagittal = [x for v in SAGITTAL for x in gvs.get(v, {}).values()]
+    rounded = lambda x: None if x is None else round(x, 2)  # noqa: E731
+    return {"reference": ref.describe(), "human": human["joints"], "naturalness": human["naturalness"],
+            "gait_variable_scores_deg": gvs, "gait_profile_score_deg": rounded(gait_profile_score(every)),
+            "gait_profile_score_sagittal_deg": rounded(gait_profile_score(sagittal))}
+
+
+def figures(gait: SegmentGait, reference: str | None = None) -> dict:
+    """The per-cycle figures of one segment, as metrics.json's ``gait`` holds them; ``reference`` the
+    choice of a human reference (reference.choose: None, a family or a key)."""
     cycles = gait.cycles
     per_side = [[c for c in cycles if c.side == s] for s in range(N_SIDES)]
     out = {"cycles": {SIDE_NAMES[s]: len(per_side[s]) for s in range(N_SIDES)}}
     if not cycles:
-        return {**out, "naturalness": None}
+        return {**out, "reference": None, "naturalness": None}
     stride_time = [c.stride_time for c in cycles]
     cadence = 120.0 / np.mean(stride_time)  # two steps per stride [steps/min]
     toe_off = {SIDE_NAMES[s]: round(100.0 * float(np.mean([c.stance_share for c in per_side[s]])), 2)
@@ -93,9 +127,8 @@ def figures(gait: SegmentGait) -> dict:
             "stride_length": _asymmetry([c.stride_length for c in per_side[0]],
                                         [c.stride_length for c in per_side[1]])},
     })
-    human = naturalness(PERCENT, gait.clinical_mean())
-    out["human"] = human["joints"]
-    out["naturalness"] = human["naturalness"]
+    stride_length = float(np.mean([c.stride_length for c in cycles]))
+    out.update(human_figures(gait, reference, stride_length / float(np.mean(stride_time))))
     return out
 
 
@@ -105,6 +138,7 @@ class GaitAnalysis:
 
     segments: list[SegmentGait]
     composite: bool
+    reference: str | None = None  # the choice of a human reference (reference.choose); None: the default
 
     @property
     def all_cycles(self) -> SegmentGait:
@@ -115,21 +149,28 @@ class GaitAnalysis:
         def pooled(key: str) -> np.ndarray:
             return np.concatenate([getattr(g, key) for g in parts])
 
+        def optional(key: str) -> np.ndarray | None:
+            return None if any(getattr(g, key) is None for g in parts) else pooled(key)
+
         return SegmentGait(-1, "all", [c for g in parts for c in g.cycles], pooled("angle"), pooled("torque"),
-                           pooled("step_time"), pooled("step_side"))
+                           pooled("step_time"), pooled("step_side"), optional("trunk"), optional("spatial"))
 
     def to_metrics(self) -> dict:
         """metrics.json's ``gait``: a machine's figures; a composite's pooled ones with a per-segment list."""
         if not self.composite:
-            return figures(self.segments[0])
-        per_segment = [{"segment": g.segment, "machine": g.machine, **figures(g)} for g in self.segments]
-        return {**figures(self.all_cycles), "segments": per_segment}
+            return figures(self.segments[0], self.reference)
+        per_segment = [{"segment": g.segment, "machine": g.machine, **figures(g, self.reference)}
+                       for g in self.segments]
+        return {**figures(self.all_cycles, self.reference), "segments": per_segment}
 
 
-def analyse(series: GaitSeries, composite: bool | None = None) -> GaitAnalysis:
-    """Cut ``series`` into gait cycles per segment and normalise every cycle to 0..100 %."""
+def analyse(series: GaitSeries, composite: bool | None = None, reference: str | None = None) -> GaitAnalysis:
+    """Cut ``series`` into gait cycles per segment and normalise every cycle to 0..100 %; ``reference``
+    the choice of a human reference (a family or a key of fsmtool.analysis.reference; None: the default)."""
     cycles = cut_cycles(series)
     step_time, step_side, step_segment = steps(series, cycles)
+    # the trunk angles are the same for both legs: one copy per leg, so that each cycle reads its own
+    trunk = None if series.trunk is None else np.repeat(series.trunk[:, :, None], N_SIDES, axis=2)
     parts = []
     for seg, name in enumerate(series.segment_names):
         mine = [c for c in cycles if c.segment == seg]
@@ -138,19 +179,27 @@ def analyse(series: GaitSeries, composite: bool | None = None) -> GaitAnalysis:
             seg, name, mine,
             normalised(series.angle, mine) if mine else empty,
             normalised(series.torque, mine) if mine else empty,
-            step_time[step_segment == seg], step_side[step_segment == seg]))
+            step_time[step_segment == seg], step_side[step_segment == seg],
+            _per_cycle(trunk, mine), _per_cycle(series.spatial, mine)))
     if composite is None:
         composite = len(series.segment_names) > 1
-    return GaitAnalysis(parts, composite)
+    return GaitAnalysis(parts, composite, reference)
 
 
-def gait_naturalness(series: GaitSeries) -> float | None:
+def _per_cycle(values: np.ndarray | None, cycles: list[Cycle]) -> np.ndarray | None:
+    """(n, N_POINTS, k) of (T, k, 2) ``values`` over each cycle of its own leg; None stays None."""
+    if values is None:
+        return None
+    return normalised(values, cycles) if cycles else np.zeros((0, N_POINTS, values.shape[1]))
+
+
+def gait_naturalness(series: GaitSeries, reference: str | None = None) -> float | None:
     """The naturalness in [0, 1] of every steady cycle of ``series``, or None without one."""
-    return analyse(series, composite=True).to_metrics()["naturalness"]
+    return analyse(series, composite=True, reference=reference).to_metrics()["naturalness"]
 
 
-def batch_naturalness(timeseries: dict, program) -> np.ndarray:
+def batch_naturalness(timeseries: dict, program, reference: str | None = None) -> np.ndarray:
     """(n,) naturalness of each simulation of a recorded run_batch (0 for one without a steady cycle):
     an objective term for the gain search, e.g. ``cost += w * (1 - batch_naturalness(ts, program))``."""
-    values = [gait_naturalness(s) for s in batch_series(timeseries, program)]
+    values = [gait_naturalness(s, reference) for s in batch_series(timeseries, program)]
     return np.array([0.0 if v is None else v for v in values], float)

@@ -11,9 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fsmtool.body.channels import LEG_KINDS, channel
+from fsmtool.body.channels import LEG_KINDS, SPATIAL, channel
 
 N_SIDES = 2  # left (0) and right (1)
+SPATIAL_KINDS = ("hip_roll", "ankle_roll", "hip_yaw")  # a 3D body's other leg channels (GaitSeries.spatial)
 
 
 @dataclass(frozen=True)
@@ -27,6 +28,10 @@ class GaitSeries:
     torque: np.ndarray  # (T, 3, 2) [N m] the same joints
     segment: np.ndarray  # (T,) index of the composite segment in control
     segment_names: tuple[str, ...]  # the machine of each segment
+    # (T, P) [rad] the trunk's world angle in each plane of the body: torso pitch (a 3D body: then the torso
+    # roll and heading), so that thigh-to-vertical = hip + torso pitch (docs/gait-analysis.md)
+    trunk: np.ndarray | None = None
+    spatial: np.ndarray | None = None  # (T, 3, 2) [rad] SPATIAL_KINDS of each leg, joint frame; None: planar
 
     @property
     def dt(self) -> float:
@@ -53,8 +58,11 @@ def gait_series(ts: dict, tables: dict) -> GaitSeries:
     phase = np.asarray(ts["phase"], int)
     angle = np.array(ts["angle"], float)
     world = np.asarray(tables["phase_hip_world"], float)[phase]  # (T, 2): 1 where the hip is a thigh angle
-    hips = [channel("hip", side) for side in range(N_SIDES)]
-    angle[:, hips] -= world * angle[:, :1]  # thigh angle - torso pitch = hip flexion
+    spatial = angle.shape[1] == len(SPATIAL.names)
+    planes = SPATIAL.planes if spatial else SPATIAL.planes[:1]  # the 3D set starts with the planar one
+    for plane in planes:  # thigh angle - trunk angle = the hip's own angle, in every plane
+        angle[:, list(plane.hips)] -= world * angle[:, plane.trunk:plane.trunk + 1]
+    legs = [[SPATIAL.leg(kind, side) for side in range(N_SIDES)] for kind in SPATIAL_KINDS]
     return GaitSeries(
         time=np.asarray(ts["time"], float),
         contact=np.asarray(ts["contact"], bool),
@@ -63,6 +71,8 @@ def gait_series(ts: dict, tables: dict) -> GaitSeries:
         torque=_legs(np.asarray(ts["torque"], float), 1),
         segment=np.asarray(tables["phase_segment"], int)[phase],
         segment_names=tuple(str(s) for s in np.asarray(tables["segment_names"]).tolist()),
+        trunk=angle[:, [p.trunk for p in planes]],
+        spatial=angle[:, np.array(legs)] if spatial else None,
     )
 
 

@@ -30,6 +30,10 @@ def add_parser(parser) -> None:
                         help="write metrics.json only: no time series, plots or report.html")
     parser.add_argument("--progress", action="store_true",
                         help="always draw the progress bar on stderr (default: on a terminal, after 2 s)")
+    parser.add_argument("--reference", metavar="KEY",
+                        help="human reference the gait is scored against: a family (pinzone2014, "
+                        "schwartz2008: the band nearest the gait's speed) or a key (schwartz2008-free, ...); "
+                        "default: the machine's analysis.reference, else pinzone2014")
     parser.add_argument("--no-feasibility", dest="feasibility", action="store_false",
                         help="skip the feasibility check (casadi) whose findings are printed as warnings")
 
@@ -52,6 +56,9 @@ def run(args) -> int:
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
+    reference = _reference(args.reference)
+    if reference is not None and args.no_report:
+        raise UsageError("--reference scores the report's gait analysis; it cannot go with --no-report")
     spec = _runnable(args.file)
     if args.feasibility:
         warn_feasibility(spec, "simulate")
@@ -63,7 +70,7 @@ def run(args) -> int:
     try:
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging, size)
+            written = _write(args, result, folder.staging, size, reference or spec.analysis.reference)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
         folder.discard()
@@ -89,7 +96,20 @@ def _simulate(args, spec, scenario, duration, control_dt):
     return result
 
 
-def _write(args, result, staging: Path, size=None) -> list[str]:
+def _reference(name: str | None) -> str | None:
+    """--reference checked against the shipped human references (a usage error names the choices)."""
+    if name is None:
+        return None
+    from fsmtool.analysis.reference import choices
+    from fsmtool.findings import quote
+
+    if name not in choices():
+        raise UsageError(f"--reference {quote(name)}: no such human reference; available: "
+                         f"{', '.join(choices())}")
+    return name
+
+
+def _write(args, result, staging: Path, size=None, reference: str | None = None) -> list[str]:
     """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
@@ -100,7 +120,8 @@ def _write(args, result, staging: Path, size=None) -> list[str]:
 
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
-            written += write_report(result, staging, video=args.video, progress=frames, video_size=size)
+            written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
+                                    reference=reference)
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))

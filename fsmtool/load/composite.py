@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
+from fsmtool.load.analysis import analysis_findings, build_analysis
 from fsmtool.load.machine import check_machine_data
 from fsmtool.load.reading import examine, identity
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
@@ -51,8 +52,8 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
         return None, sort_findings(findings)
     composite = Composite(name=data["name"], segments=tuple(segments),
                           description=data.get("description", ""), version=data["version"],
-                          source=source)
-    return composite, sort_findings(findings + check_composite(composite))
+                          source=source, analysis=build_analysis(data.get("analysis")))
+    return composite, sort_findings(findings + check_composite(composite) + analysis_findings(data, source))
 
 
 MAX_LISTED = 12  # sibling files a "not found" message names

@@ -8,6 +8,7 @@ import math
 
 from fsmtool.errors import MachineError
 from fsmtool.findings import Finding, Severity, error, locate
+from fsmtool.load.analysis import analysis_findings, build_analysis, dump_analysis
 from fsmtool.load.model import build_model_ref, build_physics, dump_lines
 from fsmtool.load.schema import sort_findings, subject, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
@@ -57,6 +58,7 @@ def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Fi
     typos = _misspelt_durations(findings)
     semantic = [f for f in check_machine(machine, data.get("units", "radians"))
                 if f.location.json_path not in patched and f.location.json_path not in typos]
+    semantic += analysis_findings(data, source)
     return (None if patched else machine), sort_findings(findings + semantic)
 
 
@@ -158,6 +160,7 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
         balance=balance,
         initial=data.get("initial"),
         limits=data.get("feasibility") or {},
+        analysis=build_analysis(data.get("analysis")),
         source=source if source is not None else SourceMap(),
     )
 
@@ -242,6 +245,7 @@ def dump_machine(machine: Machine, folder: str | None = None) -> str:
         lines.append("initial: " + _scalar(machine.initial))
     if machine.limits:
         lines.append("feasibility: " + _flow(dict(machine.limits)))
+    lines += dump_analysis(machine.analysis)
     if machine.gains:
         lines += ["gains:"] + _gain_lines(machine.gains, "  ")
     lines.append("states:")

@@ -11,7 +11,7 @@ import numpy as np
 
 from fsmtool.analysis.folder import RunFolder
 from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
-from fsmtool.analysis.normative import CLINICAL_NAME, clinical
+from fsmtool.analysis.normative import CLINICAL_NAME, SAGITTAL, clinical, reference_used
 from fsmtool.analysis.series import gait_series
 from fsmtool.body.channels import LEG_KINDS
 from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
@@ -94,9 +94,11 @@ def entries(runs: list[RunFolder]) -> list[Entry]:
     out = []
     for run, name in zip(runs, names, strict=True):
         label = f"{name} ({run.path.name})" if names.count(name) > 1 else name
+        # scored against the reference the run was (a recorded shipped key; else the default's choice)
+        used = reference_used(run.metrics.get("gait") or {})
         analysis = analyse(gait_series(run.arrays, run.arrays),
-                           composite=run.metrics.get("kind") == "composite")
-        pooled = figures(analysis.all_cycles)
+                           composite=run.metrics.get("kind") == "composite", reference=used and used.key)
+        pooled = figures(analysis.all_cycles, analysis.reference)
         out.append(Entry(label, run.path, run.metrics, analysis, run.arrays,
                          run_figures(run.metrics, pooled)))
     return out
@@ -164,19 +166,22 @@ def _colours(n: int) -> list[str]:
 
 def cycles_plot(items: list[Entry], path: Path) -> Path:
     """Each run's (and segment's) mean hip, knee and ankle curve +-1 SD over the cycle, on the human bands."""
-    chart = Chart(1000, "mean joint curves +-1 SD over the gait cycle; grey: human walking (Winter 1991)")
-    for k, kind in enumerate(LEG_KINDS):
-        last = k == len(LEG_KINDS) - 1
-        ax = chart.add(250, xlim=(0.0, 100.0), ylabel=f"{CLINICAL_NAME[kind]}\n[deg]",
+    scored = [figures(g, e.analysis.reference) for e in items for g in e.analysis.segments if g.cycles]
+    ref = next((r for r in map(reference_used, scored) if r is not None), None)  # the first run's
+    human = f"grey: human walking ({ref.key}, {ref.title})" if ref else "no human reference"
+    chart = Chart(1000, f"mean joint curves +-1 SD over the gait cycle; {human}")
+    for k, variable in enumerate(SAGITTAL):
+        last = k == len(SAGITTAL) - 1
+        ax = chart.add(250, xlim=(0.0, 100.0), ylabel=f"{CLINICAL_NAME[variable]}\n[deg]",
                        xlabel="% of the gait cycle (touch-down to touch-down of the same foot; both legs "
                               "pooled)" if last else "")
-        draw_human(ax, kind)  # behind the runs' curves
+        draw_human(ax, variable, ref)  # behind the runs' curves
         for e, colour in zip(items, _colours(len(items)), strict=True):
             for g in (g for g in e.analysis.segments if g.cycles):
-                curves = clinical(kind, g.angle[:, :, k])
+                curves = g.clinical_cycles()[variable]
                 mean, sd = curves.mean(axis=0), curves.std(axis=0)
                 name = e.label if len(e.analysis.segments) == 1 else f"{e.label}: {g.machine}"
-                score = figures(g).get("naturalness")
+                score = figures(g, e.analysis.reference).get("naturalness")
                 ax.band(PERCENT, mean - sd, mean + sd, colour, opacity=0.2)
                 ax.line(PERCENT, mean, colour, width=2,
                         label=f"{name} ({len(g.cycles)} cycles, naturalness {score:.2f})" if k == 0 else None)

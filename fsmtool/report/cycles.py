@@ -4,12 +4,13 @@ axes made these two figures half a second). Also the report's gait section (its 
 
 from __future__ import annotations
 
+import html
 from pathlib import Path
 
 import numpy as np
 
 from fsmtool.analysis.gait import PERCENT, SIDE_NAMES, GaitAnalysis, SegmentGait, analyse
-from fsmtool.analysis.normative import CLINICAL_NAME, clinical, human_band, normative
+from fsmtool.analysis.normative import CLINICAL_NAME, SAGITTAL, human_band, reference_used, toe_off_percent
 from fsmtool.analysis.series import run_series
 from fsmtool.body.channels import LEG_KINDS, channel
 from fsmtool.report.files import atomic
@@ -35,12 +36,17 @@ def _save(chart: Chart, path: Path) -> Path:
     return path
 
 
-def draw_human(ax, kind: str) -> None:
-    """The human mean (dashed) and its +-1 SD band (grey), behind whatever is drawn next."""
-    mean, sd = human_band(kind, PERCENT)
+def draw_human(ax, variable: str, ref) -> None:
+    """The human mean (dashed) and its +-1 SD band (grey) of clinical ``variable`` in reference ``ref``
+    (and its toe-off, dotted, where it gives one), behind whatever is drawn next; None draws nothing."""
+    if ref is None:
+        return
+    mean, sd = human_band(variable, PERCENT, ref)
     ax.band(PERCENT, mean - sd, mean + sd, HUMAN_BAND, opacity=1.0, label="human +-1 SD")
     ax.line(PERCENT, mean, HUMAN_MEAN, dash="5,3", label="human mean")
-    ax.vline(normative()["toe_off_percent"], HUMAN_TOE_OFF, width=0.8, dash="1,3")
+    toe_off = toe_off_percent(ref)
+    if toe_off is not None:
+        ax.vline(toe_off, HUMAN_TOE_OFF, width=0.8, dash="1,3")
 
 
 def _cycles(ax, values: np.ndarray, mask: np.ndarray, colour: str, label: str) -> None:
@@ -67,19 +73,20 @@ def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Pa
     of the gait cycle, left and right legs in their colours."""
     chart = Chart(CYCLE_WIDTH, f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted "
                   "grey the human's", columns=2)
-    human = figures.get("human") or {}
-    for k, kind in enumerate(LEG_KINDS):
-        sim, last = human.get(kind), k == len(LEG_KINDS) - 1
+    human, ref = figures.get("human") or {}, reference_used(figures)
+    clinical = gait.clinical_cycles()  # the thigh against the vertical, the knee, the ankle
+    for k, (kind, variable) in enumerate(zip(LEG_KINDS, SAGITTAL, strict=True)):
+        sim, last = human.get(variable), k == len(LEG_KINDS) - 1
         note = f": r {sim['r']:.2f}, RMS {sim['rms_deg']:.0f} deg" if sim else ""
         xlabel = "% of the gait cycle (touch-down to touch-down of the same foot)" if last else ""
-        ang = chart.add(200, xlim=(0.0, 100.0), title=f"{CLINICAL_NAME[kind]}{note}", xlabel=xlabel,
-                        ylabel=f"{CLINICAL_NAME[kind]}\n[deg]", xticks=last)
+        ang = chart.add(200, xlim=(0.0, 100.0), title=f"{CLINICAL_NAME[variable]}{note}", xlabel=xlabel,
+                        ylabel=f"{CLINICAL_NAME[variable]}\n[deg]", xticks=last)
         tq = chart.add(200, xlim=(0.0, 100.0), title="joint torque (fsmtool's signs)" if k == 0 else "",
                        xlabel=xlabel, ylabel=f"{kind} torque [N m]", xticks=last)
-        draw_human(ang, kind)
+        draw_human(ang, variable, ref)
         for s, colour in enumerate(SIDE_COLOURS):
             mask = gait.side(s)
-            _cycles(ang, clinical(kind, gait.angle[:, :, k]), mask, colour, SIDE_NAMES[s])
+            _cycles(ang, clinical[variable], mask, colour, SIDE_NAMES[s])
             _cycles(tq, gait.torque[:, :, k], mask, colour, SIDE_NAMES[s])
         for ax in (ang, tq):
             _toe_offs(ax, gait)
@@ -184,15 +191,17 @@ def _human_rows(f: dict) -> str:
         return ""
     rows = "".join(f"<tr><td>{CLINICAL_NAME[k]}</td><td>{v['r']:.2f}</td><td>{v['rms_deg']:.1f}</td>"
                    f"<td>{v['score']:.2f}</td></tr>" for k, v in human.items())
-    return ("<table><tr><th>against human walking</th><th>r</th><th>RMS [deg]</th><th>score</th></tr>"
+    gps, used = f.get("gait_profile_score_deg"), f.get("reference") or {}
+    profile = ("" if gps is None else f"<tr><th>Gait Profile Score</th><td colspan=\"3\">{gps:.1f} deg "
+               f"(sagittal {f.get('gait_profile_score_sagittal_deg') or 0:.1f} deg)</td></tr>")
+    return (f"<p>Against {html.escape(str(used.get('key', '')))}: {html.escape(str(used.get('title', '')))}"
+            "</p><table><tr><th>against human walking</th><th>r</th><th>RMS [deg]</th><th>score</th></tr>"
             f"{rows}<tr><th>naturalness</th><td colspan=\"3\"><b>{f['naturalness']:.2f}</b> "
-            "(0 to 1; docs/gait-analysis.md)</td></tr></table>")
+            f"(0 to 1; docs/gait-analysis.md)</td></tr>{profile}</table>")
 
 
 def gait_section(gait: dict, files: list[str]) -> str:
     """report.html's gait section: the figures per segment, the human comparison, the cycle figures."""
-    import html
-
     parts = ["<h2>Gait cycles</h2>"]
     blocks = [(seg["machine"], seg) for seg in gait["segments"]] if "segments" in gait else [("", gait)]
     for machine, f in blocks:
@@ -205,6 +214,6 @@ def gait_section(gait: dict, files: list[str]) -> str:
         parts.append(f"<table>{rows}</table>{_human_rows(f)}")
     for name in files:
         caption = ("The last seconds: joints against their targets, feet on the ground" if name == ZOOM else
-                   "Joints over the gait cycle against human walking (grey: Winter 1991, mean +-1 SD)")
+                   "Joints over the gait cycle against human walking (grey: the reference above, +-1 SD)")
         parts.append(f'<h3>{caption}</h3><img src="{name}" alt="{caption}">')
     return "".join(parts)

@@ -4,6 +4,7 @@ from fsmtool.spec.composite import Composite, Ramp, Segment, SwitchRule
 from fsmtool.spec.machine import (
     GAIN_KEYS,
     ROLES,
+    Analysis,
     Balance,
     Exit,
     Gains,
@@ -17,6 +18,7 @@ from fsmtool.spec.source import SourceMap
 __all__ = [
     "GAIN_KEYS",
     "ROLES",
+    "Analysis",
     "Balance",
     "Composite",
     "Ramp",

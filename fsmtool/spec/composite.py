@@ -7,7 +7,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from fsmtool.spec.machine import Gains, Machine
+from fsmtool.spec.machine import Analysis, Gains, Machine
 from fsmtool.spec.source import SourceMap
 
 
@@ -53,6 +53,7 @@ class Composite:
     description: str = ""
     version: int = 1
     source: SourceMap = SourceMap()
+    analysis: Analysis = Analysis()  # the machines' own are not read: the composite's run is one analysis
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "segments", tuple(self.segments))

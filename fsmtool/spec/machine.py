@@ -102,6 +102,15 @@ def _frozen(mapping: Mapping | None) -> Mapping:
 
 
 @dataclass(frozen=True)
+class Analysis:
+    """How a run's gait is analysed (YAML key ``analysis``)."""
+
+    # the human reference the gait is scored against: a family or key of fsmtool.analysis.reference (the
+    # loader checks it); None: the default family
+    reference: str | None = None
+
+
+@dataclass(frozen=True)
 class State:
     """One state of a machine: a key pose held (or blended) until its exit fires."""
 
@@ -138,6 +147,7 @@ class Machine:
     # Feasibility bounds the MJCF lacks (YAML key `feasibility`), e.g. {"velocity_limit": 12.0} [rad/s];
     # see fsmtool/check/feasibility/limits.py for the keys and defaults.
     limits: Mapping[str, object] = field(default_factory=dict)
+    analysis: Analysis = Analysis()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "states", tuple(self.states))
