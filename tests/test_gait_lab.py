@@ -193,3 +193,30 @@ def test_a_walks_vertical_force_has_two_humps_and_averages_its_weight():
     assert grf["cycle_mean_total_bw"] == pytest.approx(1.0, abs=0.03)
     assert grf["human"]["reference"] == "schwartz2008-free" and grf["human"]["first_peak"]["bw"] > 1.0
     assert lab.grf_stance.shape == (lab.grf_sides.size, 101)
+
+
+def _batch(*recordings):
+    """run_batch's layout of synthetic recordings: a sim axis after the step axis (time shared)."""
+    from gait_synthetic import Program
+
+    tss = [r[0] for r in recordings]
+    ts = {k: (tss[0][k] if k == "time" else np.stack([t[k] for t in tss], axis=1)) for k in tss[0]}
+    return ts, Program(recordings[0][1])
+
+
+def test_the_search_terms_score_each_simulation():
+    from gait_synthetic import human_curve
+
+    from fsmtool.analysis.terms import NO_CYCLE, batch_event_deviation, batch_gait_profile
+
+    human, stand = recording(curves=human_curve, thigh=True), recording()
+    stand[0]["contact"] = np.ones_like(stand[0]["contact"])  # both feet down throughout: no cycle
+    ts, program = _batch(human, recording(), recording(stance=0.75), stand)
+    gps = batch_gait_profile(ts, program)
+    assert gps[0] < 1.0 < 5.0 < gps[1]  # the human curves themselves, a 10 deg sine
+    assert gps[3] == NO_CYCLE  # no steady cycle
+    events = batch_event_deviation(ts, program, reference="schwartz2008-free")
+    assert events[0] == pytest.approx(0.0)  # toe-off 60, double support 20: inside 59 +- 2, 19 +- 2
+    # stance 75 %: toe-off (75 - 61) / 2 SDs out, double support 50 % (50 - 21) / 2
+    assert events[2] == pytest.approx((75 - 61) / 2 + (50 - 21) / 2, rel=0.05)
+    assert events[3] == NO_CYCLE

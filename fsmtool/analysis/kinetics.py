@@ -29,9 +29,9 @@ ANGLE_SIGN = {**{k: (v, v) for k, v in CLINICAL_SIGN.items()}, "hip_roll": SIDE_
 VARIABLES = (("hip", "hip_moment", "hip_power"), ("knee", "knee_moment", "knee_power"),
              ("ankle", "ankle_moment", "ankle_power"), ("hip_roll", "hip_abductor_moment", None),
              ("ankle_roll", "ankle_evertor_moment", None))
-TITLES = {"hip": "hip (sagittal): extensor +", "knee": "knee: extensor +",
-          "ankle": "ankle (sagittal): plantarflexor +", "hip_roll": "hip (coronal): abductor +",
-          "ankle_roll": "ankle (coronal): evertor +"}
+# each kind's joint and plane, and what its moment's + is
+TITLES = {"hip": ("hip", "extensor +"), "knee": ("knee", "extensor +"), "ankle": ("ankle", "plantarflexor +"),
+          "hip_roll": ("hip (coronal)", "abductor +"), "ankle_roll": ("ankle (coronal)", "evertor +")}
 
 
 @dataclass(frozen=True)

@@ -61,8 +61,10 @@ def kinetics_figure(kinetics, reference, toe_off: dict, path: Path) -> Path:
         for values, name, unit in ((kinetics.moment, names[kind][0], "N m/kg"),
                                    (kinetics.power, names[kind][1], "W/kg")):
             what = "moment" if unit == "N m/kg" else "power"
-            ax = chart.add(170, xlim=(0.0, 100.0), title=f"{TITLES[kind]}: {what}", xlabel=xlabel,
-                           ylabel=f"{kind} {what}\n[{unit}]", xticks=last)
+            joint, plus = TITLES[kind]
+            title = f"{joint} moment ({plus})" if what == "moment" else f"{joint} power (generation +)"
+            ax = chart.add(170, xlim=(0.0, 100.0), title=title, xlabel=xlabel, ylabel=f"[{unit}]",
+                           xticks=last)
             if reference is not None and name is not None and name in reference.curves:
                 mean, sd = reference.band(name, PERCENT)
                 _human(ax, mean, sd, PERCENT, f"{key} +-1 SD" if j == 0 else None)
