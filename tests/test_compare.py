@@ -231,6 +231,27 @@ def test_more_members_than_a_run_writes_are_refused_from_the_directory_record(tw
     assert "it has 70000 members" in _refusal(good)
 
 
+def test_a_damaged_or_foreign_zip_is_refused_in_one_line(two):
+    """What the run-folder fuzz found: a damaged deflate stream (zlib.error) and a member compressed with
+    bzip2 (zipfile's NotImplementedError for some methods) were tracebacks."""
+    good, _ = two
+    npz = good / "timeseries.npz"
+    with np.load(npz) as data:
+        arrays = {k: data[k] for k in data.files}
+    with zipfile.ZipFile(npz, "w", zipfile.ZIP_BZIP2) as archive:
+        for key, value in arrays.items():
+            member = io.BytesIO()
+            np.lib.format.write_array(member, value)
+            archive.writestr(f"{key}.npy", member.getvalue())
+    assert "compressed otherwise than numpy writes" in _refusal(good)
+    np.savez_compressed(npz, **arrays)
+    raw = bytearray(npz.read_bytes())
+    for at in range(200, 2000, 7):  # inside the first members' deflate streams
+        raw[at] ^= 0xFF
+    npz.write_bytes(bytes(raw))
+    assert "not a readable timeseries.npz" in _refusal(good)
+
+
 def test_a_fifo_is_not_read(two):
     good, _ = two
     (good / "metrics.json").unlink()

@@ -1,5 +1,6 @@
 """Seeded mutation fuzz of every shipped machine, composite and scenario: no traceback, no hang, every
-finding located, and a validated mutant simulates without a crash (FSMTOOL_FUZZ=2000 for a long run)."""
+finding located, and a validated mutant simulates without a crash (FSMTOOL_FUZZ=2000 for a long run); and
+of a run folder as compare reads it (one clean refusal line or a clean comparison)."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import json
 import math
 import os
 import random
+import re
 import shutil
 import signal
 import time
@@ -335,3 +337,187 @@ def test_fuzz_simulation(tmp_path):
     figures = run_fuzz(tmp_path, MUTANTS, SIMULATIONS, on_valid=_simulate_spec)
     print(f"fuzz: feasibility checks of {len(_FEASIBILITY_RUNS)} specs")
     assert figures["simulated"] == min(SIMULATIONS, figures["validated"])
+
+
+# -- run folders read by compare (issue 18 #2) ---------------------------------------------------------
+FOLDER_MUTANTS = 300  # mutants of a run folder in the fast lane; the slow test runs 2000
+FOLDER_MUTANTS_SLOW = 2000
+CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")  # raw control characters but \t, \n
+NPZ_EDITS = ("nan", "inf", "1e308", "void", "text", "int8", "object", "rows", "columns", "scalar", "drop",
+             "names", "extra", "reverse")
+
+
+def _run_base(tmp: Path) -> dict:
+    """The files of a small run folder, as bytes: a synthetic 3 s walk of 1 s strides at 1.2 m/s, written
+    as simulate writes it (legs swinging sinusoidally, each foot down 60 % of its stride)."""
+    import numpy as np
+
+    from fsmtool.body.channels import channel_labels, leg_names
+    from fsmtool.cli.outputs import MANIFEST, manifest
+    from fsmtool.report.timeseries import write_timeseries
+
+    channels = channel_labels()
+    time_ = np.arange(0.0, 3.0, 0.01)  # [s]
+    cycle = np.mod(np.stack([time_, time_ - 0.5], axis=1), 1.0)  # left, right
+    contact = cycle < 0.6
+    angle = 0.2 * np.sin(2 * np.pi * np.repeat(cycle, 4, axis=1)[:, :len(channels)])  # [rad]
+    com = np.stack([1.2 * time_, 0 * time_, 1.0 + 0.01 * np.sin(4 * np.pi * time_)], axis=1)  # [m]
+    ts = {"time": time_, "phase": (~contact[:, 0]).astype(int), "angle": angle, "target": angle,
+          "torque": np.zeros((time_.size, len(leg_names(channels)))), "com": com,
+          "com_vel": np.gradient(com, time_, axis=0), "contact": contact,
+          "phase_segment": np.zeros(2, int), "phase_hip_world": np.zeros((2, 2)),
+          "segment_names": np.array(["walk"])}
+    write_timeseries(tmp / "timeseries.npz", ts, ["lift", "reach"], channels)
+    metrics = {"machine": "walk", "kind": "machine", "model": "biped2d", "fell": False, "duration_s": 3.0,
+               "simulated_s": 3.0, "distance_m": 3.6, "mean_speed_mps": 1.2, "sum_abs_joint_velocity": 90.0,
+               "fall": None, "timeline": [{"t": 0.0, "machine": "walk", "state": "lift", "stance": "left"}]}
+    files = {"timeseries.npz": (tmp / "timeseries.npz").read_bytes(),
+             "metrics.json": json.dumps(metrics).encode(),
+             MANIFEST: json.dumps(manifest("simulate", "walk", ["metrics.json", "timeseries.npz"])).encode()}
+    (tmp / "timeseries.npz").unlink()
+    return files
+
+
+def _npz_edit(rng: random.Random, data: bytes) -> bytes:
+    """timeseries.npz with one array edited (or its zip bytes damaged)."""
+    import io
+
+    import numpy as np
+
+    if rng.random() < 0.15:  # damaged bytes: flipped, cut or padded
+        raw = bytearray(data)
+        for _ in range(rng.randint(1, 20)):
+            raw[rng.randrange(len(raw))] = rng.randrange(256)
+        return bytes(raw[:rng.randrange(len(raw))] if rng.random() < 0.3 else raw)
+    with np.load(io.BytesIO(data)) as npz:
+        arrays = {k: npz[k] for k in npz.files}
+    key, edit = rng.choice(sorted(arrays)), rng.choice(NPZ_EDITS)
+    value = arrays[key]
+    floats = value.astype(float) if value.dtype.kind in "fiub" else np.zeros(value.shape)
+    arrays[key] = {
+        "nan": lambda: np.where(np.arange(floats.size).reshape(floats.shape) % 7 == 0, np.nan, floats),
+        "inf": lambda: np.full_like(floats, rng.choice((np.inf, -np.inf))),
+        "1e308": lambda: floats * 0 + 1e308, "void": lambda: value.view(f"V{value.itemsize}"),
+        "text": lambda: value.astype(str), "int8": lambda: floats.astype(np.int8),
+        "object": lambda: np.array([object()] * 3, dtype=object),
+        "rows": lambda: value[:rng.randint(0, 3)] if value.ndim else value,
+        "columns": lambda: floats.reshape(floats.shape[0], -1)[:, :1] if floats.ndim else floats,
+        "scalar": lambda: np.array(1.0), "drop": lambda: None,
+        "names": lambda: np.array([rng.choice(HOSTILE_STRINGS) or "x"] * max(value.size, 1)),
+        "extra": lambda: value, "reverse": lambda: value[::-1].copy() if value.ndim else value,
+    }[edit]()
+    if arrays[key] is None:
+        del arrays[key]
+    if edit == "extra":
+        arrays.update({f"extra{i}": np.zeros(0) for i in range(rng.choice((1, 60)))})
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    return buffer.getvalue()
+
+
+def _json_edit(rng: random.Random, data: bytes) -> bytes:
+    """A JSON file with values replaced (data level) or its text damaged."""
+    if rng.random() < 0.3:
+        text = data.decode()
+        at = rng.randrange(len(text) + 1)
+        insert = rng.choice(TEXT_INSERTS + ("NaN", "Infinity", "9" * 5000, "[" * 50_000, "\\ud800", "1e400"))
+        return (text[:at] + insert + text[at:]).encode("utf-8", "surrogatepass")
+    value = json.loads(data)
+    for _ in range(rng.randint(1, 3)):
+        path, old = rng.choice(list(_slots(value)))
+        new = _mutate_value(rng, json.loads(json.dumps(old)), path[-1] if path else None)
+        value = _replace(value, path, new)
+    return json.dumps(value, ensure_ascii=rng.random() < 0.5).encode("utf-8", "surrogatepass")
+
+
+def folder_mutant(base: dict, index: int) -> dict:
+    """The files of run-folder mutant ``index`` (the same for the same index): one to three files edited."""
+    from fsmtool.cli.outputs import MANIFEST
+
+    rng = random.Random(SEED * 7919 + index)
+    files = dict(base)
+    for name in rng.sample(sorted(files), rng.randint(1, 2)):
+        if name == "timeseries.npz":
+            files[name] = _npz_edit(rng, files[name])
+        elif rng.random() < 0.1:
+            files[name] = None  # missing
+        else:
+            files[name] = _json_edit(rng, files[name])
+    if rng.random() < 0.05:
+        files[MANIFEST] = json.dumps({"verb": rng.choice(HOSTILE_STRINGS + ("optimize",))}).encode()
+    return files
+
+
+def _compare_problem(folder: Path, out: Path | None) -> tuple[str, str | None]:
+    """(refused or compared, what is wrong with compare's answer on ``folder`` or None): the folder read
+    twice, as `compare RUN RUN`; the page written into ``out`` unless it is None."""
+    from fsmtool.analysis.folder import read_run
+    from fsmtool.cli.compare import summary
+    from fsmtool.errors import UsageError
+    from fsmtool.report.compare import entries, write_compare
+
+    try:
+        run = read_run(folder)
+    except UsageError as exc:
+        text = f"fsmtool compare: error: {exc}"
+        clean = not CONTROL.search(text) and "\n" not in text
+        return "refused", None if clean else f"refusal not one clean line: {text[:300]!r}"
+    items = entries([run, run])
+    text = summary(items, out or folder)
+    if CONTROL.search(text) or len(text.splitlines()) != 3:
+        return "compared", f"summary not clean: {text[:300]!r}"
+    json.dumps([e.figures for e in items], allow_nan=False)  # every figure finite or None
+    if out is not None:
+        out.mkdir()
+        for path in write_compare(items, out):
+            if path.suffix in (".html", ".svg") and CONTROL.search(path.read_text(encoding="utf-8")):
+                return "compared", f"{path.name} holds a control character"
+    return "compared", None
+
+
+def run_folder_fuzz(tmp: Path, count: int, write_every: int = 10) -> dict:
+    """``count`` run-folder mutants read as compare reads them; every ``write_every``-th page written."""
+    base = _run_base(tmp)
+    failures, figures = [], {"mutants": count, "refused": 0, "compared": 0}
+    start, cpu = time.perf_counter(), time.process_time()
+    for index in range(count):
+        folder = tmp / f"r{index}"
+        folder.mkdir()
+        for name, data in folder_mutant(base, index).items():
+            if data is not None:
+                (folder / name).write_bytes(data)
+        out = tmp / f"o{index}" if index % write_every == 0 else None
+        try:
+            answer, problem = _compare_problem(folder, out)
+            figures[answer] += 1
+        except Exception as exc:  # noqa: BLE001 - a traceback is what this test looks for
+            problem = f"{type(exc).__name__}: {str(exc)[:300]}"
+        if problem:
+            failures.append(f"run-folder mutant {index}: {problem}")
+        shutil.rmtree(folder)
+        if out is not None and out.exists():
+            shutil.rmtree(out)
+    figures["seconds"] = round(time.perf_counter() - start, 1)
+    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
+    print(f"run-folder fuzz: {figures}")
+    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
+    return figures
+
+
+def test_run_folder_mutants_are_different_and_repeatable(tmp_path):
+    base = _run_base(tmp_path)
+    assert folder_mutant(base, 3) == folder_mutant(base, 3)
+    shown = [json.dumps({k: v and v.hex() for k, v in folder_mutant(base, i).items()}) for i in range(40)]
+    assert len(set(shown)) > 35
+
+
+def test_fuzz_run_folders(tmp_path):
+    """Mutated run folders: compare refuses each in one clean line or compares it cleanly, no traceback."""
+    figures = run_folder_fuzz(tmp_path, FOLDER_MUTANTS)
+    assert figures["refused"] > 0 and figures["compared"] > 0
+
+
+@pytest.mark.slow
+def test_fuzz_run_folders_long(tmp_path):
+    figures = run_folder_fuzz(tmp_path, FOLDER_MUTANTS_SLOW)
+    assert figures["refused"] > 0 and figures["compared"] > 0

@@ -13,6 +13,7 @@ import os
 import re
 import struct
 import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -169,6 +170,9 @@ def _npz(path: Path, shown: str) -> dict[str, np.ndarray]:
         with zipfile.ZipFile(io.BytesIO(data)) as archive:
             total = 0
             for info in archive.infolist():
+                if info.compress_type not in (zipfile.ZIP_STORED, zipfile.ZIP_DEFLATED) or info.flag_bits & 1:
+                    raise ValueError(f"member {quote(info.filename)} is encrypted or compressed otherwise "
+                                     "than numpy writes (stored or deflated)")
                 with archive.open(info) as member:
                     shape, dtype = _header(member, info.filename, shown)
                 total += int(np.prod(shape, dtype=object)) * dtype.itemsize
@@ -176,7 +180,8 @@ def _npz(path: Path, shown: str) -> dict[str, np.ndarray]:
                     raise ValueError(f"its arrays unpack to more than {MAX_ARRAY_BYTES} bytes")
         with np.load(io.BytesIO(data), allow_pickle=False) as npz:
             return {k: npz[k] for k in npz.files if k in NEEDED}
-    except (ValueError, OSError, zipfile.BadZipFile, EOFError, struct.error) as exc:
+    except (ValueError, OSError, zipfile.BadZipFile, EOFError, struct.error, zlib.error,
+            NotImplementedError, RuntimeError) as exc:
         raise UsageError(f"'{shown}' is not a readable timeseries.npz: {printable(str(exc))[:200]}") from None
 
 
