@@ -38,7 +38,8 @@ def add_parser(parser) -> None:
                         help="local: batches here (default); ray: the same batches as Ray tasks "
                         "(pip install 'fsmtool[ray]')")
     parser.add_argument("--address", metavar="ADDR",
-                        help="the Ray cluster to use (ray://HOST:10001 or auto); default: start a local Ray")
+                        help="the Ray cluster to use (HOST:PORT, ray://HOST:10001, or auto: this node's "
+                        "cluster); default: start a private local Ray, whatever RAY_ADDRESS says")
     parser.add_argument("--out", metavar="DIR", help="output folder (default runs/<name>-optimize)")
     parser.add_argument("--resume", action="store_true",
                         help=f"continue from DIR/{CHECKPOINT}: the same machine and options (only "

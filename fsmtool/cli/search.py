@@ -4,6 +4,7 @@ through the engine, checkpointed after every generation, with every output writt
 from __future__ import annotations
 
 import json
+import os
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -34,7 +35,7 @@ def run_search_file(args, search, given: dict) -> int:
 def run_search(args, search, files: list[dict], *, machine_file, flags: dict | None = None,
                target: float | None = None, ask: str = ASK_TARGET) -> int:
     """Run ``search`` into ``args.out`` (or resume it): ``flags`` and ``target`` [m/s] for a quick run."""
-    from fsmtool.cli.outputs import claim_in_place, default_out, manifest
+    from fsmtool.cli.outputs import check_replaceable, claim_in_place, default_out, manifest
     from fsmtool.optimize.backend import backend, check_backend
     from fsmtool.optimize.engine import SearchRun
     from fsmtool.spec import limits
@@ -59,12 +60,17 @@ def run_search(args, search, files: list[dict], *, machine_file, flags: dict | N
                          "choose another --out")
     else:
         start = None
-    # The folder is the search's: result.json, report.html (written at the end) and stale temporaries
-    # go, what a resume continues stays; before any simulation, so a bad folder is found first.
-    claim_in_place(out, OUTPUTS, keep=KEPT if args.resume else (),
-                   record=manifest("optimize", search.name, [], complete=False))
+    # A folder of someone else's files is refused before Ray starts (seconds); a Ray that cannot be
+    # started or reached is refused before the folder is touched.
+    check_replaceable(Path(os.path.realpath(out)), OUTPUTS, out)
     runner.backend = backend(args.backend, args.address)
     try:
+        # The folder is the search's: result.json, report.html (written at the end) and stale temporaries
+        # go, what a resume continues stays; before any simulation, so a bad folder is found first.
+        claim_in_place(out, OUTPUTS, keep=KEPT if args.resume else (),
+                       record=manifest("optimize", search.name, [], complete=False))
+        if hasattr(runner.backend, "where"):  # which cluster the tasks (and their pickled results) go to
+            print(f"backend: {runner.backend.where()}", file=sys.stderr)
         return _loop(args, runner, out, (files, keys, flags), machine_file, start)
     finally:
         runner.backend.close()
@@ -96,6 +102,7 @@ def _resume(path: Path, search, files, keys, runner, flags):
 
 def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
     from fsmtool.cli.outputs import MANIFEST, manifest, write_errors
+    from fsmtool.optimize.backend import BackendError
     from fsmtool.optimize.record import checkpoint_data, history_csv
     from fsmtool.report.files import write_atomic, write_json
     from fsmtool.report.search import write_progress, write_report
@@ -123,6 +130,10 @@ def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
                 show.generation(generation, search.generations)
         except KeyboardInterrupt:
             return interrupted(show, out)
+        except BackendError as exc:  # a lost node or head: the finished generations are saved
+            show.close()
+            raise BackendError(f"{exc}; every finished generation is saved in '{out / CHECKPOINT}': "
+                               "continue with --resume (and the same options)") from None
         show.close()
         result = _result(runner, run, flags)
         write_json(out / "result.json", result)

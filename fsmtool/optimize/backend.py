@@ -8,15 +8,18 @@ plain inputs, and it returns plain numbers: the same batch gives the same figure
 from __future__ import annotations
 
 import copyreg
+import re
 import types
 from dataclasses import dataclass
 
 import numpy as np
 
 from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.findings import printable
 
 BACKENDS = ("local", "ray")
 RAY_EXTRA = "pip install 'fsmtool[ray]'"  # the extra that installs Ray
+CONNECT_TIMEOUT = 5.0  # [s] for a Ray head at HOST:PORT to accept a connection before fsmtool gives up
 
 
 @dataclass(frozen=True)
@@ -78,38 +81,106 @@ class LocalBackend:
         pass
 
 
+class BackendError(FsmtoolError):
+    """A batch that could not be run where it was sent (a Ray task or node failed): the search stops,
+    its checkpoint holding every finished generation."""
+
+
 class RayBackend:
-    """Batches as Ray tasks, all of a generation at once; results in the order of the tasks."""
+    """Batches as Ray tasks, all of a generation at once; results in the order of the tasks.
+
+    Without an address it starts a private local Ray (``address="local"``), never one that RAY_ADDRESS
+    or Ray's current-cluster file in the temporary folder names: that file is anyone's to write, and a
+    cluster runs fsmtool's tasks and sends back pickles (docs/security.md).
+    """
 
     name = "ray"
 
     def __init__(self, address: str | None = None, num_cpus: int | None = None) -> None:
         ray = require_ray()
         _register_reducers()
-        self.ray, self.started = ray, False
+        self.ray, self.started, self.address = ray, False, address
         if not ray.is_initialized():
+            if address and "://" not in address and address != "auto":
+                _reachable(address)  # Ray retries an address where nothing listens for ever
             try:
                 if address:
                     ray.init(address=address, log_to_driver=False)
                 else:  # its workers import this very fsmtool, not another one installed
-                    ray.init(num_cpus=num_cpus, include_dashboard=False, log_to_driver=False,
+                    ray.init(address="local", num_cpus=num_cpus, include_dashboard=False, log_to_driver=False,
                              runtime_env={"env_vars": {"PYTHONPATH": _package_root()}})
             except (ConnectionError, RuntimeError, ValueError) as exc:
-                raise FsmtoolError(f"cannot start or reach Ray ({address or 'a local Ray'}): "
-                                   f"{str(exc).splitlines()[0][:200]}") from None
+                raise FsmtoolError(f"cannot start or reach Ray ({printable(address or 'a local Ray')}): "
+                                   f"{_first_line(str(exc), 200)}") from None
             self.started = True
         self.remote = ray.remote(num_cpus=1)(run_batch_task)
+
+    def where(self) -> str:
+        """Which cluster the batches go to, for the CLI to say: a private local Ray or the one named."""
+        cpus = int(self.ray.cluster_resources().get("CPU", 0))
+        nodes = sum(1 for n in self.ray.nodes() if n.get("Alive"))
+        if not self.address:
+            return f"a private local Ray started for this search ({cpus} CPUs)"
+        gcs = self.ray.get_runtime_context().gcs_address
+        return (f"the Ray cluster at {printable(str(gcs or self.address))} (--address "
+                f"{printable(self.address)}; {nodes} node(s), {cpus} CPUs)")
 
     def map(self, tasks: list[BatchTask]) -> list[list[dict]]:
         futures = [self.remote.remote(t) for t in tasks]
         try:
             return self.ray.get(futures)
-        except self.ray.exceptions.RayError as exc:
-            raise FsmtoolError(f"a Ray task failed: {str(exc).splitlines()[0][:300]}") from None
+        except (self.ray.exceptions.RayError, ConnectionError) as exc:
+            raise BackendError(f"a Ray task failed{ray_failure(exc)}") from None
 
     def close(self) -> None:
         if self.started:
             self.ray.shutdown()
+
+
+_ANSI = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?")
+
+
+def _first_line(text: str, limit: int) -> str:
+    """The first line of a message of Ray's with its colour codes removed, escaped, cut at ``limit``."""
+    lines = [line for line in _ANSI.sub("", text).splitlines() if line.strip()]
+    return printable(lines[0][:limit]) if lines else ""
+
+
+def ray_failure(exc) -> str:
+    """': CAUSE on node IP' for a failed task: the exception the task raised (a node without fsmtool:
+    ModuleNotFoundError) rather than Ray's first line (``ray::run_batch_task()`` in colour codes)."""
+    cause = getattr(exc, "cause", None)
+    if isinstance(cause, BaseException) and not isinstance(cause, type(exc)):
+        text = f"{type(cause).__name__}: {_first_line(str(cause), 240)}"
+    else:
+        lines = [line for line in _ANSI.sub("", str(exc)).splitlines()
+                 if line.strip() and not line.strip().startswith("ray::")]
+        text = f"{type(exc).__name__}: {printable(lines[-1].strip()[:240])}" if lines else type(exc).__name__
+    # the node: Ray's first line says it, "ray::run_batch_task() (pid=7, ip=10.0.0.2)"
+    found = re.search(r"\bip=([0-9A-Fa-f.:]+)", _ANSI.sub("", str(exc)))
+    node = getattr(exc, "ip", None) or (found and found.group(1))
+    return f" on node {printable(str(node))}: {text}" if node else f": {text}"
+
+
+def _reachable(address: str, timeout: float = CONNECT_TIMEOUT) -> None:
+    """FsmtoolError unless something answers at HOST:PORT within ``timeout`` [s]."""
+    import socket
+
+    host, _, port = address.rpartition(":")
+    if not host or not port.isdigit():
+        raise UsageError(f"--address {printable(address)} is not HOST:PORT, ray://HOST:PORT or auto")
+    try:
+        from ray._private.services import resolve_ip_for_localhost  # what Ray itself will connect to
+
+        host = resolve_ip_for_localhost(host.strip("[]"))
+    except Exception:  # noqa: BLE001 - a private helper of Ray's: the address as given then
+        host = host.strip("[]")
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout).close()
+    except (OSError, ValueError, OverflowError) as exc:
+        raise FsmtoolError(f"cannot reach Ray at {printable(address)}: nothing answers there within "
+                           f"{timeout:g} s ({exc.strerror or exc if isinstance(exc, OSError) else exc}); "
+                           "start the head with 'ray start --head', or give its address") from None
 
 
 def require_ray():
