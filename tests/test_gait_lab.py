@@ -220,3 +220,51 @@ def test_the_search_terms_score_each_simulation():
     # stance 75 %: toe-off (75 - 61) / 2 SDs out, double support 50 % (50 - 21) / 2
     assert events[2] == pytest.approx((75 - 61) / 2 + (50 - 21) / 2, rel=0.05)
     assert events[3] == NO_CYCLE
+
+
+def _run_folder(path: Path, name: str, **walk) -> Path:
+    """A run folder as `fsmtool simulate --out` leaves it, of a synthetic walk."""
+    from fsmtool.body.channels import channel_labels
+    from fsmtool.cli.outputs import MANIFEST, manifest
+    from fsmtool.report.files import write_json
+    from fsmtool.report.timeseries import write_timeseries
+
+    ts, tables = recording(**walk)
+    path.mkdir(parents=True)
+    write_timeseries(path / "timeseries.npz", {**ts, **tables}, ["walk"], channel_labels())
+    write_json(path / "metrics.json", {"machine": name, "kind": "machine", "model": "biped2d", "fell": False,
+                                       "duration_s": 8.0, "simulated_s": 8.0, "distance_m": 9.6,
+                                       "mean_speed_mps": 1.2, "sum_abs_joint_velocity": 100.0})
+    write_json(path / MANIFEST, manifest("simulate", name, ["metrics.json", "timeseries.npz"]))
+    return path
+
+
+def test_compare_shows_the_gait_labs_figures_side_by_side(tmp_path):
+    import re
+
+    from gait_synthetic import human_curve
+
+    from fsmtool.analysis.folder import read_run
+    from fsmtool.report.compare import entries, write_compare
+
+    runs = [_run_folder(tmp_path / "a", "human", curves=human_curve, thigh=True),
+            _run_folder(tmp_path / "b", "sine", stance=0.75)]
+    items = entries([read_run(p) for p in runs])
+    (tmp_path / "cmp").mkdir()
+    write_compare(items, tmp_path / "cmp")
+    page = (tmp_path / "cmp" / "compare.html").read_text()
+
+    def cells(label):
+        row = re.search(rf"<tr><th>{re.escape(label)}.*?</tr>", page).group(0)
+        return [re.sub(r"<[^>]+>", "", c).split(" ")[0] for c in re.findall(r"<td[^>]*>.*?</td>", row)]
+
+    assert cells("human reference") == ["pinzone2014", "pinzone2014"]
+    assert cells("toe-off (% of the cycle") == ["60.0", "75.0"]
+    assert float(cells("knee r")[0]) > 0.99 and float(cells("knee RMS")[0]) < 1.0
+    gps = [float(c) for c in cells("Gait Profile Score, sagittal")]
+    assert gps[0] < 1.0 < gps[1]
+    for label in ("thigh GVS", "ankle GVS", "Gait Profile Score [deg]", "cadence", "double support"):
+        assert len(cells(label)) == 2, label
+    record = json.loads((tmp_path / "cmp" / "compare.json").read_text())["runs"]
+    assert record[1]["toe_off_percent"] == pytest.approx(75.0, abs=0.5)
+    assert record[0]["gps_sagittal_deg"] < 1.0 and record[0]["reference"] == "pinzone2014"

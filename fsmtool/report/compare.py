@@ -43,6 +43,14 @@ ROWS = (
     ("effort_per_m", "effort per metre", "rad/m", ".1f", "most effort", "most"),
     ("effort_per_s", "effort per second", "rad/s", ".1f", "most effort", "most"),
     ("naturalness", "naturalness (0 to 1)", "", ".3f", "most natural", "best"),
+    # what a gait lab compares (issue 20): the reference, the events, each variable against it, the scores
+    ("reference", "human reference", "", "", None, None),
+    ("toe_off_percent", "toe-off (% of the cycle, mean of the legs)", "", ".1f", None, None),
+    *((f"{v}_{what}", f"{v} {name}", unit, fmt, None, None) for v in SAGITTAL
+      for what, name, unit, fmt in (("r", "r", "", ".2f"), ("rms_deg", "RMS", "deg", ".1f"),
+                                    ("gvs_deg", "GVS (mean of the legs)", "deg", ".1f"))),
+    ("gps_sagittal_deg", "Gait Profile Score, sagittal", "deg", ".1f", None, None),
+    ("gps_deg", "Gait Profile Score", "deg", ".1f", None, None),
 )
 
 
@@ -85,7 +93,28 @@ def run_figures(metrics: dict, gait: dict) -> dict:
         "effort_per_m": _ratio(effort, abs(distance) if distance is not None else None),
         "effort_per_s": _ratio(effort, simulated),
         "naturalness": gait.get("naturalness"),
+        **lab_figures(gait),
     }
+
+
+def _mean(values) -> float | None:
+    known = [v for v in values if _number(v) is not None]
+    return float(np.mean(known)) if known else None
+
+
+def lab_figures(gait: dict) -> dict:
+    """The gait lab's rows of one run from its gait figures (fsmtool.analysis.gait.figures, computed here
+    from the run's arrays): the reference's key, the toe-off, per sagittal variable r, RMS and GVS, GPS."""
+    human, gvs = gait.get("human") or {}, gait.get("gait_variable_scores_deg") or {}
+    out = {"reference": (gait.get("reference") or {}).get("key"),
+           "toe_off_percent": _mean((gait.get("toe_off_percent") or {}).values()),
+           "gps_sagittal_deg": _number(gait.get("gait_profile_score_sagittal_deg")),
+           "gps_deg": _number(gait.get("gait_profile_score_deg"))}
+    for v in SAGITTAL:
+        out[f"{v}_r"] = _number((human.get(v) or {}).get("r"))
+        out[f"{v}_rms_deg"] = _number((human.get(v) or {}).get("rms_deg"))
+        out[f"{v}_gvs_deg"] = _mean((gvs.get(v) or {}).values())
+    return out
 
 
 def entries(runs: list[RunFolder]) -> list[Entry]:
@@ -138,6 +167,8 @@ def _cell(value, fmt: str, base, marked: str | None) -> str:
         return '<td class="fell">yes</td>' if value else '<td class="ok">no</td>'
     if value is None:
         return "<td>-</td>"
+    if isinstance(value, str):
+        return f"<td>{esc(value)}</td>"
     change = _ratio(100 * (value - base), abs(base)) if base else None
     diff = f' <span class="tag">{change:+.0f} %</span>' if change is not None else ""
     cls = f' class="{marked}"' if marked else ""
