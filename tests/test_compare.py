@@ -252,6 +252,24 @@ def test_a_damaged_or_foreign_zip_is_refused_in_one_line(two):
     assert "not a readable timeseries.npz" in _refusal(good)
 
 
+def test_folder_names_with_control_characters_are_escaped_everywhere(tmp_path):
+    """A folder's name labels a run where machines repeat: it reaches the summary, the page and the SVG
+    legends escaped (an SVG with a raw ESC is not even XML)."""
+    from fsmtool.cli.compare import summary
+
+    folders = [_folder(tmp_path / "a\x1b]0;pwned\x07", "walk", 1.2, 100.0),
+               _folder(tmp_path / "b\nx.yaml:1:1: error: forged", "walk", 0.8, 200.0)]
+    items = entries([read_run(p) for p in folders])
+    out = tmp_path / "cmp"
+    out.mkdir()
+    control = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+    for path in write_compare(items, out):
+        assert not control.search(path.read_text(encoding="utf-8")), path.name
+    text = summary(items, out)
+    assert not control.search(text) and len(text.splitlines()) == 3
+    assert "walk (a\\x1b]0;pwned\\x07)" in text
+
+
 def test_a_fifo_is_not_read(two):
     good, _ = two
     (good / "metrics.json").unlink()

@@ -14,6 +14,7 @@ from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
 from fsmtool.analysis.normative import CLINICAL_NAME, SAGITTAL, clinical, reference_used
 from fsmtool.analysis.series import gait_series
 from fsmtool.body.channels import LEG_KINDS
+from fsmtool.findings import printable
 from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
 from fsmtool.report.files import atomic, write_json
 from fsmtool.report.html import STYLE
@@ -122,7 +123,7 @@ def entries(runs: list[RunFolder]) -> list[Entry]:
     names = [r.metrics["machine"] for r in runs]
     out = []
     for run, name in zip(runs, names, strict=True):
-        label = f"{name} ({run.path.name})" if names.count(name) > 1 else name
+        label = f"{name} ({printable(run.path.name)})" if names.count(name) > 1 else name  # a folder: escaped
         # scored against the reference the run was (a recorded shipped key; else the default's choice)
         used = reference_used(run.metrics.get("gait") or {})
         analysis = analyse(gait_series(run.arrays, run.arrays),
