@@ -53,8 +53,9 @@ def summary(items, out: Path) -> str:
         stride = "-" if f["stride_length_m"] is None else f"{f['stride_length_m']:.2f} m"
         effort = "-" if f["effort_per_m"] is None else f"{f['effort_per_m']:.0f} rad/m"
         natural = "-" if f["naturalness"] is None else f"{f['naturalness']:.2f}"
+        gps = "-" if f.get("gps_sagittal_deg") is None else f"{f['gps_sagittal_deg']:.1f} deg"
         fell = ", FELL" if f["fell"] else ""
         lines.append(f"  {e.label:<24} speed {speed:>9}  stride {stride:>7}  effort {effort:>9}  "
-                     f"naturalness {natural}{fell}")
+                     f"naturalness {natural}  GPS {gps}{fell}")
     lines.append(f"  page: {out / 'compare.html'}")
     return "\n".join(printable(line) for line in lines)  # labels and folders are the user's: escaped
