@@ -36,9 +36,13 @@ def _one_line(exc: Exception, limit: int = 300) -> str:
 
 
 def load_spec(path: str):
-    """The MjSpec of an MJCF file; ModelError when it does not parse."""
+    """The MjSpec of an MJCF file; ModelError when it does not parse, or when the survey refuses it
+    before MuJoCo reads it (fsmtool/body/mjcf.py: the files it names, its size)."""
     import mujoco
 
+    from fsmtool.body.mjcf import survey
+
+    survey(path)
     try:
         return mujoco.MjSpec.from_file(str(path))
     except (ValueError, RuntimeError) as exc:  # MuJoCo reports a bad MJCF as ValueError
