@@ -50,10 +50,20 @@ def load_spec(path: str):
 
 
 def compile_spec(spec, path: str):
-    try:
-        return spec.compile()
-    except (ValueError, RuntimeError) as exc:
-        raise ModelError(f"model {quote(str(path))} does not compile: {_one_line(exc)}") from None
+    """The compiled model; ModelError when it does not compile, or compiles only with a MuJoCo warning
+    (a singular inertia: every run of it would diverge at once), which would else reach the terminal raw."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            compiled = spec.compile()
+        except (ValueError, RuntimeError) as exc:
+            raise ModelError(f"model {quote(str(path))} does not compile: {_one_line(exc)}") from None
+    if caught:
+        raise ModelError(f"model {quote(str(path))} compiles with MuJoCo's warning: "
+                         f"{_one_line(caught[0].message)}")
+    return compiled
 
 
 CAMERA = "follow"  # a camera of this name follows the biped (the bundled model's); else fsmtool adds one

@@ -55,6 +55,7 @@ class Body:
     """A bound model: its MJCF, the spec fsmtool simulates (with added sensors), and the Biped on it."""
 
     def __init__(self, model: ModelRef, physics: Physics = KEEP_PHYSICS) -> None:
+        _no_log_file()
         self.ref, self.physics = model, physics
         self.path = model_file(model)
         self.binding = binding_of(model)
@@ -233,6 +234,19 @@ def _hip_geometry(model, pitch: int, hips: list[int], ankles: list[int], sign: f
     lever = (dx * c + dz * s, -dx * s + dz * c) if theta else (dx, dz)
     leg = float(hip[2] - (data.xanchor[ankles[0]][2] + data.xanchor[ankles[1]][2]) / 2)
     return float(axis[2]), lever, leg
+
+
+def _drop_warning(text: str) -> None:
+    """MuJoCo's warning text, dropped: the run reads the warnings' counts (mjData.warning) instead."""
+
+
+def _no_log_file() -> None:
+    """Keep MuJoCo from writing MUJOCO_LOG.TXT into the current folder (a file the user never asked for)
+    at each warning: a blow-up is read from mjData.warning and reported as a fall with its reason."""
+    import mujoco
+
+    if mujoco.get_mju_user_warning() is None:
+        mujoco.set_mju_user_warning(_drop_warning)
 
 
 @lru_cache(maxsize=16)

@@ -11,7 +11,7 @@ import difflib
 import numpy as np
 
 from fsmtool.findings import quote
-from fsmtool.spec.limits import MAX_JOINT_OFFSET
+from fsmtool.spec.limits import MAX_JOINT_OFFSET, MAX_TIMESTEP, MIN_TIMESTEP
 from fsmtool.spec.model import (
     LEG_PARTS,
     ROOT_PARTS,
@@ -132,13 +132,52 @@ def _dimension_problems(binding: ModelBinding) -> list[tuple[str, str]]:
     return out
 
 
+# The object a compiled model's array describes, by the array's prefix (body_mass: a body's), for messages.
+_OBJECTS = {"body": "BODY", "jnt": "JOINT", "geom": "GEOM", "site": "SITE", "actuator": "ACTUATOR",
+            "cam": "CAMERA", "light": "LIGHT", "mesh": "MESH", "tendon": "TENDON", "sensor": "SENSOR",
+            "eq": "EQUALITY", "mat": "MATERIAL", "pair": "PAIR"}
+
+
+_DERIVED = "0"  # MuJoCo's derived arrays end in 0 (body_invweight0, actuator_acc0, dof_M0, ...)
+
+
+def physics_problems(model) -> list[tuple[str, str]]:
+    """The model's own physics held to the bounds of a machine's `physics:` (located at `model:`): its
+    timestep, and every number MuJoCo compiled finite (a mass="inf" makes every run diverge at once)."""
+    import mujoco
+
+    out = []
+    timestep = float(model.opt.timestep)
+    if not MIN_TIMESTEP <= timestep <= MAX_TIMESTEP:  # nan is never within
+        out.append(("/model", f"the model's own timestep {timestep:g} s (its <option timestep>) is outside "
+                    f"[{MIN_TIMESTEP:g}, {MAX_TIMESTEP:g}] s, the bounds of physics: timestep; set "
+                    "physics: {timestep: ...} or change the MJCF"))
+    for field in ("gravity", "wind", "magnetic", "density", "viscosity", "impratio", "o_margin"):
+        value = np.asarray(getattr(model.opt, field), float)
+        if not np.isfinite(value).all():
+            out.append(("/model", f"the model's <option {field}> is {value.tolist()}: not finite"))
+    # what the MJCF states (masses, inertias, sizes) before what MuJoCo derived from it (actuator_acc0)
+    for field in sorted((n for n in dir(model) if not n.startswith("_")), key=lambda n: (_DERIVED in n, n)):
+        value = getattr(model, field, None)
+        if not isinstance(value, np.ndarray) or value.dtype.kind != "f" or np.isfinite(value).all():
+            continue
+        row = int(np.flatnonzero(~np.isfinite(value.reshape(len(value), -1)).all(axis=1))[0])
+        kind = _OBJECTS.get(field.split("_", 1)[0])
+        label = mujoco.mj_id2name(model, getattr(mujoco.mjtObj, f"mjOBJ_{kind}"), row) if kind else None
+        what = f"{kind.lower()} {quote(label)}" if label else f"entry {row}"
+        out.append(("/model", f"the model's {field} of {what} is {value[row].tolist()}: not finite (an "
+                    "inf or nan in the MJCF)"))
+        break  # one is enough: the others follow from it
+    return out
+
+
 def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
     """Every problem of ``binding`` on compiled ``model``, as (JSON path, message)."""
     import mujoco
 
     obj = mujoco.mjtObj
     joints = names_of(model, obj.mjOBJ_JOINT, model.njnt)
-    out: list[tuple[str, str]] = _dimension_problems(binding)
+    out: list[tuple[str, str]] = physics_problems(model) + _dimension_problems(binding)
     seen: dict[str, str] = {}
     for pointer, ref, part in joint_pointers(binding):
         where = pointer + "/joint"  # a joint given as a plain name is located at the name itself
