@@ -17,7 +17,9 @@ from fsmtool.analysis.cycles import (
     gait_kind,
     touch_downs,
 )
+from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.series import gait_series
+from fsmtool.report.cycles import cycle_figure, gait_section
 
 DT = 0.0005  # [s] the shipped machines' control period: the flicker lives at this scale
 STRIDE = 1.0  # [s]
@@ -132,3 +134,30 @@ def test_kind_of_a_walk_then_a_run():
     assert kinds == {0: WALK, 1: RUN}
     assert gait_kind(cycles) == MIXED
     assert gait_kind([]) is None
+
+
+def test_a_run_is_compared_with_no_human_walking():
+    figures = analyse(series_of(run_contact())).to_metrics()
+    assert figures["kind"] == RUN and figures["flight_share"] > 0.4
+    assert figures["naturalness"] is None and figures["human"] is None and figures["reference"] is None
+    assert figures["gait_profile_score_deg"] is None and "run" in figures["no_reference"]
+
+
+def test_a_walk_then_a_run_is_compared_per_segment():
+    walk = np.stack([walking_foot(8.0, 0.1), walking_foot(8.0, 0.6)], axis=1)
+    metrics = analyse(series_of(np.concatenate([walk, run_contact(8.0)]), segment_switch=8.0)).to_metrics()
+    walking, running = metrics["segments"]
+    assert (walking["kind"], running["kind"], metrics["kind"]) == (WALK, RUN, MIXED)
+    assert walking["naturalness"] is not None and walking["reference"] is not None
+    assert running["naturalness"] is None and metrics["naturalness"] is None  # the pool mixes the two
+    assert "no_reference" not in walking and metrics["no_reference"]
+
+
+def test_a_runs_cycle_figure_has_no_human_band(tmp_path):
+    for contact, human in ((run_contact(), False),
+                           (np.stack([walking_foot(8.0, 0.1), walking_foot(8.0, 0.6)], axis=1), True)):
+        analysis = analyse(series_of(contact))
+        figures = analysis.to_metrics()
+        svg = cycle_figure(analysis.segments[0], figures, tmp_path / "cycles.svg", "t").read_text()
+        assert ("human +-1 SD" in svg) is human and ("no human band" in svg) is not human
+        assert ("Not compared with human walking" in gait_section(figures, [])) is not human

@@ -2,7 +2,7 @@
 what kind of gait they make (a walk or a run).
 
 A foot's recorded contact flickers: a running foot that drags after toe-off touches the ground for 1-4 ms
-every 3-10 ms, a swinging foot scuffs it for up to 7 ms, a stance has gaps of 0.5-3 ms (measured on the
+every 3-10 ms, a swinging foot scuffs it for about 7 ms, a stance has gaps of 0.5-3 ms (measured on the
 shipped run and walks, docs/gait-analysis.md). ``clean_contact`` turns it into stances:
 
 - a touch shorter than FLICKER is flicker. One that starts within FLICKER of a stance (before its first
@@ -28,8 +28,9 @@ import numpy as np
 from fsmtool.analysis.series import N_SIDES, GaitSeries
 
 N_POINTS = 101  # samples of a normalised cycle: 0, 1, ..., 100 % of the cycle
-# [s] a touch shorter than this is flicker: the shipped run's dragging and scuffing feet touch for at most
-# 7 ms, every stance starts with at least 100 ms of unbroken contact
+# [s] a touch shorter than this is flicker: 99.9 % of the shipped runs' touches outside a stance are
+# (median 1-1.5 ms, the longest 14 ms, which MIN_STANCE then leaves out); each of their stances holds 100 ms
+# or more of unbroken contact
 FLICKER = 0.010
 # [s] a longer gap between two touches of a foot is the foot off the ground: longer than the gaps in a
 # stance (0.5-3 ms, up to 20 ms where a flicker touch is left out), short against a run's flight (0.1 s)

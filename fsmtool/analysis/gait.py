@@ -12,7 +12,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fsmtool.analysis.cycles import N_POINTS, Cycle, cut_cycles, normalised, steps
+from fsmtool.analysis.cycles import (
+    MIXED,
+    N_POINTS,
+    RUN,
+    WALK,
+    Cycle,
+    cut_cycles,
+    gait_kind,
+    normalised,
+    steps,
+)
 from fsmtool.analysis.normative import CURVE, SAGITTAL, clinical_cycles, naturalness
 from fsmtool.analysis.reference import choose
 from fsmtool.analysis.scores import gait_profile_score, variable_scores
@@ -74,6 +84,18 @@ def _asymmetry(left, right) -> float | None:
     return round(float(abs(left.mean() - right.mean()) / abs(mean)), 4) if abs(mean) > 1e-12 else None
 
 
+# Why a gait that is no walk is compared with no human reference (docs/gait-analysis.md)
+NO_REFERENCE = {RUN: "a run: no running reference is shipped (none is on PyPI), and walking is none",
+                MIXED: "walking and running cycles together: each segment is compared on its own"}
+
+
+def unscored(kind: str) -> dict:
+    """The human comparison of a gait of ``kind`` that is no walk: null, with the reason."""
+    return {"reference": None, "human": None, "naturalness": None, "gait_variable_scores_deg": None,
+            "gait_profile_score_deg": None, "gait_profile_score_sagittal_deg": None,
+            "no_reference": NO_REFERENCE[kind]}
+
+
 def human_figures(gait: SegmentGait, choice: str | None, speed_mps: float | None) -> dict:
     """The gait against the human reference ``choose(choice, speed_mps)``: the reference used, per variable
     r, RMS and score (both legs' mean cycle), the naturalness, each leg's Gait Variable Scores and the Gait
@@ -101,7 +123,7 @@ def figures(gait: SegmentGait, reference: str | None = None) -> dict:
     choice of a human reference (reference.choose: None, a family or a key)."""
     cycles = gait.cycles
     per_side = [[c for c in cycles if c.side == s] for s in range(N_SIDES)]
-    out = {"cycles": {SIDE_NAMES[s]: len(per_side[s]) for s in range(N_SIDES)}}
+    out = {"cycles": {SIDE_NAMES[s]: len(per_side[s]) for s in range(N_SIDES)}, "kind": gait_kind(cycles)}
     if not cycles:
         return {**out, "reference": None, "naturalness": None}
     stride_time = [c.stride_time for c in cycles]
@@ -128,7 +150,8 @@ def figures(gait: SegmentGait, reference: str | None = None) -> dict:
                                         [c.stride_length for c in per_side[1]])},
     })
     stride_length = float(np.mean([c.stride_length for c in cycles]))
-    out.update(human_figures(gait, reference, stride_length / float(np.mean(stride_time))))
+    speed = stride_length / float(np.mean(stride_time))  # [m/s]
+    out.update(human_figures(gait, reference, speed) if out["kind"] == WALK else unscored(out["kind"]))
     return out
 
 

@@ -216,7 +216,8 @@ def cycles_plot(items: list[Entry], path: Path) -> Path:
                 score = figures(g, e.analysis.reference).get("naturalness")
                 ax.band(PERCENT, mean - sd, mean + sd, colour, opacity=0.2)
                 ax.line(PERCENT, mean, colour, width=2,
-                        label=f"{name} ({len(g.cycles)} cycles, naturalness {score:.2f})" if k == 0 else None)
+                        label=f"{name} ({len(g.cycles)} cycles, naturalness "
+                              f"{'-' if score is None else format(score, '.2f')})" if k == 0 else None)
         if k:
             ax.legend.clear()  # one legend, on the first joint
     return _save(chart, path)

@@ -71,8 +71,9 @@ def _toe_offs(ax, gait: SegmentGait) -> None:
 def cycle_figure(gait: SegmentGait, figures: dict, path: Path, title: str) -> Path:
     """Hip, knee and ankle angles (clinical convention, against the human bands) and torques over 0..100 %
     of the gait cycle, left and right legs in their colours."""
-    chart = Chart(CYCLE_WIDTH, f"{title}\nstance | swing: dashed lines at each leg's mean toe-off, dotted "
-                  "grey the human's", columns=2)
+    human_note = ", dotted grey the human's" if figures.get("human") else " (no human band: not a walk)"
+    chart = Chart(CYCLE_WIDTH, f"{title}\nstance | swing: dashed lines at each leg's mean "
+                  f"toe-off{human_note}", columns=2)
     human, ref = figures.get("human") or {}, reference_used(figures)
     clinical = gait.clinical_cycles()  # the thigh against the vertical, the knee, the ankle
     for k, (kind, variable) in enumerate(zip(LEG_KINDS, SAGITTAL, strict=True)):
@@ -127,7 +128,8 @@ def _title(machine: str, figures: dict) -> str:
     n = figures["cycles"]
     return (f"{machine}: {n['left']} left and {n['right']} right cycles, stride "
             f"{figures['stride_length_m']['mean']:.2f} m in {figures['stride_time_s']['mean']:.2f} s, "
-            f"naturalness {figures['naturalness']:.2f}")
+            + (f"naturalness {figures['naturalness']:.2f}" if figures.get("naturalness") is not None else
+               f"a {figures.get('kind')}: no human reference"))
 
 
 def gait_figures(analysis: GaitAnalysis, gait: dict, ts: dict, channels: tuple[str, ...],
@@ -188,7 +190,8 @@ def _figure_rows(f: dict) -> list[tuple[str, str]]:
 def _human_rows(f: dict) -> str:
     human = f.get("human")
     if not human:
-        return ""
+        reason = f.get("no_reference")
+        return f"<p>Not compared with human walking: {html.escape(reason)}.</p>" if reason else ""
     rows = "".join(f"<tr><td>{CLINICAL_NAME[k]}</td><td>{v['r']:.2f}</td><td>{v['rms_deg']:.1f}</td>"
                    f"<td>{v['score']:.2f}</td></tr>" for k, v in human.items())
     gps, used = f.get("gait_profile_score_deg"), f.get("reference") or {}
