@@ -161,3 +161,10 @@ def test_a_runs_cycle_figure_has_no_human_band(tmp_path):
         svg = cycle_figure(analysis.segments[0], figures, tmp_path / "cycles.svg", "t").read_text()
         assert ("human +-1 SD" in svg) is human and ("no human band" in svg) is not human
         assert ("Not compared with human walking" in gait_section(figures, [])) is not human
+
+
+def test_the_gait_lab_takes_no_reference_for_a_run():
+    from fsmtool.analysis.lab import reference_of
+
+    assert reference_of({"kind": RUN}, 2.5) is None and reference_of({"kind": MIXED}, 1.5) is None
+    assert reference_of({"kind": WALK}, 1.2) is not None

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fsmtool.analysis.cycles import WALK
 from fsmtool.analysis.events import foot_placement, gait_events, spatiotemporal
 from fsmtool.analysis.gait import GaitAnalysis
 from fsmtool.analysis.grf import grf_figures, vertical_curves
@@ -32,9 +33,11 @@ class LabGait:
 
 def reference_of(gait: dict, speed_mps: float | None):
     """The reference gait metrics name (``gait.reference.key``), else the default family's band nearest
-    ``speed_mps``."""
+    ``speed_mps``; None for a gait that is no walk (a run has no human reference: cycles.gait_kind)."""
     from fsmtool.analysis import reference as ref
 
+    if gait.get("kind") not in (None, WALK):
+        return None
     named = gait.get("reference")
     key = named.get("key") if isinstance(named, dict) else named if isinstance(named, str) else None
     return ref.choose(key, speed_mps)
@@ -72,9 +75,9 @@ def lab_gait(ts: dict, biped, analysis: GaitAnalysis, reference) -> LabGait:
         figures["segments"] = [{"spatiotemporal": placed(g.cycles)} for g in analysis.segments]
     kinetics = clinical_kinetics(dynamics, chosen, biped.channel_set)
     figures["kinetics"] = kinetics_figures(kinetics, dynamics.mass, reference)
-    stance, cycle = vertical_curves(dynamics, chosen)
+    stance, cycle, total = vertical_curves(dynamics, chosen)
     sides = np.array([c.side for c in chosen], int)
-    figures["grf"] = grf_figures(stance, cycle, sides, reference)
+    figures["grf"] = grf_figures(stance, cycle, total, sides, reference)
     return LabGait(figures, kinetics, stance, cycle, sides, reference)
 
 
