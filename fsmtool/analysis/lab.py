@@ -75,9 +75,9 @@ def lab_gait(ts: dict, biped, analysis: GaitAnalysis, reference) -> LabGait:
         figures["segments"] = [{"spatiotemporal": placed(g.cycles)} for g in analysis.segments]
     kinetics = clinical_kinetics(dynamics, chosen, biped.channel_set)
     figures["kinetics"] = kinetics_figures(kinetics, dynamics.mass, reference)
-    stance, cycle, total = vertical_curves(dynamics, chosen)
+    stance, cycle = vertical_curves(dynamics, chosen)
     sides = np.array([c.side for c in chosen], int)
-    figures["grf"] = grf_figures(stance, cycle, total, sides, reference)
+    figures["grf"] = grf_figures(stance, cycle, sides, reference)
     return LabGait(figures, kinetics, stance, cycle, sides, reference)
 
 
