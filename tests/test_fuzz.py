@@ -521,3 +521,224 @@ def test_fuzz_run_folders(tmp_path):
 def test_fuzz_run_folders_long(tmp_path):
     figures = run_folder_fuzz(tmp_path, FOLDER_MUTANTS_SLOW)
     assert figures["refused"] > 0 and figures["compared"] > 0
+
+
+# -- checkpoints and search files (issue 18: resumes and search files) ---------------------------------
+SEARCH_MUTANTS = 200  # mutants of each kind (checkpoint, search file) in the fast lane; slow: 2000
+SEARCH_MUTANTS_SLOW = 2000
+SEARCH_PATHS = ("states.*.*", "*.*.*", "*", "states.*.targets.*.*", "gains", "states.li.ft.duration",
+                "states..duration", "schedule.99.gains.knee.kp", "states.*.gains.*.kd", "balance.*",
+                "states.*.balance.*", ".", "gains.*.*." * 30, "states.\x1b[2J.duration", "states.*.duration")
+CHECKPOINT_NUMBERS = (0, -1, 1e308, 1.0, 2.0, 1e-300, 10**30, 2**63, 0.5, 10001, 1e6, 8e12)
+
+
+# Finished quick runs of the hostile corpus's stand machine (one generation of two, 0.2 s): their
+# checkpoints are the fuzz's bases, so no search runs here (the fast lane).
+CHECKPOINT_BASES = {"local": "18-05-address-without-ray", "cma": "11-resume-other-settings"}
+
+
+def _checkpoint_setups(tmp: Path) -> list[dict]:
+    """What a resume checks a checkpoint against (the search its options build, the files it reads, by
+    the paths the checkpoint names them), and the checkpoint's data to mutate, for each base."""
+    from fsmtool.load import load_file
+    from fsmtool.optimize.engine import SearchRun
+    from fsmtool.optimize.quick import flags_of, quick_search
+    from fsmtool.optimize.record import files_read
+
+    out, here = [], Path.cwd()
+    for method, case in CHECKPOINT_BASES.items():
+        folder = ROOT / "tests" / "hostile" / case
+        os.chdir(folder)  # the checkpoint names machine.yaml as the command line gave it, from here
+        try:
+            search = quick_search(load_file("machine.yaml"), "machine.yaml", method=method, generations=2,
+                                  population=2, duration=0.2, sigma=0.3, seed=0, gain_range=4.0)
+            files = files_read(search, None)
+        finally:
+            os.chdir(here)
+        out.append({"search": search, "runner": SearchRun(search, None), "files": files,
+                    "flags": flags_of(4.0, None, None),
+                    "data": json.loads((folder / "o" / "checkpoint.json").read_text())})
+    return out
+
+
+def checkpoint_mutant(setups: list[dict], index: int) -> tuple[int, str]:
+    """(which setup, the checkpoint text) of mutant ``index``: data-level or text-level, repeatable."""
+    rng = random.Random(SEED * 7919 + index)
+    which = index % len(setups)
+    data = json.loads(json.dumps(setups[which]["data"]))
+    if rng.random() < 0.25:
+        return which, _text_mutant(rng, json.dumps(data, indent=2))
+    for _ in range(rng.randint(1, 3)):
+        path, value = rng.choice(list(_slots(data)))
+        key = path[-1] if path else None
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and rng.random() < 0.5:
+            new = rng.choice(CHECKPOINT_NUMBERS)
+        elif isinstance(value, list) and value and rng.random() < 0.3:
+            new = value * rng.choice((2, 50, 2000))  # longer than the search holds
+        else:
+            new = _mutate_value(rng, value, key)
+        data = _replace(data, path, new)
+    return which, json.dumps(data, allow_nan=True)
+
+
+def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
+    """('refused' or 'resumed', what is wrong or None): the resume's checks, then, for a checkpoint they
+    take, everything a resume writes from it (history.csv, result.json, best.yaml's header) in memory."""
+    from fsmtool.cli.search import _result, _resume
+    from fsmtool.errors import MachineError
+    from fsmtool.optimize.record import checkpoint_data, history_csv
+
+    search, runner = setup["search"], setup["runner"]
+    keys = runner.space.keys
+    previous = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, CHECK_SECONDS)
+    try:
+        run = _resume(path, search, setup["files"], keys, runner, setup["flags"])
+        history_csv(keys, run.terms, run.records)
+        json.dumps(checkpoint_data(search, setup["files"], keys, run, setup["flags"]), allow_nan=False)
+        json.dumps(_result(runner, run, setup["flags"]), allow_nan=False)
+        f"{run.search.generation:d} {run.search.best_cost:.4g}"  # noqa: B018 - best.yaml's header
+        return "resumed", None
+    except MachineError as exc:
+        lines = [f.render() for f in exc.findings]
+        bad = [line for line in lines if CONTROL.search(line) or "\n" in line]
+        return "refused", f"a finding with a control character: {bad[0]!r}" if bad else None
+    except FsmtoolError as exc:
+        text = str(exc)
+        clean = not CONTROL.search(text) and "\n" not in text
+        return "refused", None if clean else f"not one clean line: {text[:300]!r}"
+    except Hang:
+        return "hung", f"the resume's checks took over {CHECK_SECONDS} s"
+    except Exception as exc:  # noqa: BLE001 - a traceback is exactly what this test looks for
+        return "crashed", f"{type(exc).__name__}: {str(exc)[:300]}"
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def run_checkpoint_fuzz(tmp: Path, count: int) -> dict:
+    setups = _checkpoint_setups(tmp)
+    failures, figures = [], {"mutants": 0, "refused": 0, "resumed": 0}
+    start, cpu = time.perf_counter(), time.process_time()
+    path = tmp / "checkpoint.json"
+    for index in range(count):
+        which, text = checkpoint_mutant(setups, index)
+        path.write_text(text, encoding="utf-8", errors="surrogatepass")
+        outcome, problem = _resume_problem(setups[which], path)
+        figures["mutants"] += 1
+        figures[outcome] = figures.get(outcome, 0) + 1
+        if problem:
+            failures.append(f"checkpoint mutant {index}: {problem}")
+    figures["seconds"] = round(time.perf_counter() - start, 1)
+    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
+    print(f"checkpoint fuzz: {figures}")
+    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
+    return figures
+
+
+def test_fuzz_checkpoints(tmp_path):
+    """Mutated checkpoints of a finished search: each resume is refused in one clean line (exit 1 or 2 on
+    the command line) or taken, and then everything a resume writes from it can be made."""
+    figures = run_checkpoint_fuzz(tmp_path, SEARCH_MUTANTS)
+    assert figures["refused"] > 0 and figures["resumed"] > 0
+
+
+@pytest.mark.slow
+def test_fuzz_checkpoints_long(tmp_path):
+    figures = run_checkpoint_fuzz(tmp_path, SEARCH_MUTANTS_SLOW)
+    assert figures["refused"] > 0 and figures["resumed"] > 0
+
+
+SEARCH_FILES = sorted((ROOT / "machines" / "searches").glob("*.yaml"))
+
+
+def search_mutant(index: int) -> tuple[Path, str]:
+    """(the shipped search file it comes from, the text) of search-file mutant ``index``."""
+    rng = random.Random(SEED * 104_729 + index)
+    origin = SEARCH_FILES[index % len(SEARCH_FILES)]
+    text = origin.read_text(encoding="utf-8")
+    if rng.random() < 0.3:
+        return origin, _text_mutant(rng, text)
+    data = json.loads(json.dumps(yaml.safe_load(text)))
+    for _ in range(rng.randint(1, 3)):
+        path, value = rng.choice(list(_slots(data)))
+        key = path[-1] if path else None
+        if key == "path" and rng.random() < 0.6:
+            new = rng.choice(SEARCH_PATHS)
+        else:
+            new = _mutate_value(rng, value, key)
+        data = _replace(data, path, new)
+    return origin, yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=10**6)
+
+
+def _search_tree(tmp: Path) -> Path:
+    """machines/ as a search file sees it, in ``tmp`` (machines copied, the scenarios linked): the folder a
+    mutant is written in, beside the shipped search files."""
+    tree = tmp / "machines"
+    (tree / "searches").mkdir(parents=True)
+    for path in (ROOT / "machines").glob("*.yaml"):
+        shutil.copy(path, tree / path.name)
+    for path in SEARCH_FILES:
+        shutil.copy(path, tree / "searches" / path.name)
+    for name in ("scenarios",):
+        os.symlink(ROOT / "machines" / name, tree / name)
+        os.symlink(ROOT / "machines" / "searches" / name, tree / "searches" / name)
+    return tree / "searches"
+
+
+def run_search_fuzz(tmp: Path, count: int) -> dict:
+    """Validate ``count`` search-file mutants; a valid one must build its search space (a resume's start)."""
+    from fsmtool.optimize.engine import SearchRun
+    from fsmtool.spec.search import Search
+
+    folder = _search_tree(tmp)
+    failures, figures = [], {"mutants": 0, "valid searches": 0, "spaces built": 0}
+    start, cpu = time.perf_counter(), time.process_time()
+    for index in range(count):
+        origin, text = search_mutant(index)
+        path = folder / f"mutant-{origin.name}"
+        path.write_text(text, encoding="utf-8", errors="surrogatepass")
+        figures["mutants"] += 1
+        try:
+            spec, findings = _check(path)
+        except Hang:
+            failures.append(f"search mutant {index} ({origin.name}): validation hung over {CHECK_SECONDS} s")
+            continue
+        except Exception as exc:  # noqa: BLE001
+            failures.append(f"search mutant {index} ({origin.name}): {type(exc).__name__}: {exc}")
+            continue
+        problems = _problems(findings) + [f"a control character: {f.render()!r}" for f in findings
+                                          if not isinstance(f, FsmtoolError) and CONTROL.search(f.render())]
+        failures += [f"search mutant {index} ({origin.name}): {p}" for p in problems]
+        if isinstance(spec, Search) and not any(getattr(f, "severity", None) is Severity.ERROR
+                                                for f in findings):
+            figures["valid searches"] += 1
+            try:
+                space = SearchRun(spec, None).space
+                zero = space.values([0.0] * space.dimension)
+                assert [float(v) for v in zero] == [float(f"{p.start:.5g}") for p in space.parameters]
+                space.machine_at([0.0] * space.dimension)
+                figures["spaces built"] += 1
+            except FsmtoolError:
+                pass
+            except Exception as exc:  # noqa: BLE001
+                failures.append(f"search mutant {index} ({origin.name}): its space: {type(exc).__name__}: "
+                                f"{exc}")
+    figures["seconds"] = round(time.perf_counter() - start, 1)
+    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
+    print(f"search-file fuzz: {figures}")
+    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
+    return figures
+
+
+def test_fuzz_search_files(tmp_path):
+    """Mutated shipped search files (parameter paths among them): located one-line findings without a
+    control character, or a valid search whose space builds and starts at the machine's own values."""
+    figures = run_search_fuzz(tmp_path, SEARCH_MUTANTS)
+    assert figures["valid searches"] > 0
+
+
+@pytest.mark.slow
+def test_fuzz_search_files_long(tmp_path):
+    figures = run_search_fuzz(tmp_path, SEARCH_MUTANTS_SLOW)
+    assert figures["valid searches"] > 0
