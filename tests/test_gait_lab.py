@@ -129,6 +129,23 @@ def test_a_standing_bodys_ground_force_is_its_weight(standing):
     assert np.abs(dyn.grf[:, :, :2]).max() < 0.05 * dyn.weight  # standing still: no shear to speak of
 
 
+@pytest.mark.physics
+def test_a_coarser_control_step_is_measured_by_forward_dynamics():
+    """At 2 ms a control step (4 physics steps) the recorded qvel's differences are no one step's qacc: the
+    states are evaluated by mj_forward with the recorded torques, which it applies exactly."""
+    from fsmtool.analysis.inverse import _discrete, inverse_dynamics
+    from fsmtool.load import load_file
+    from fsmtool.sim.simulate import simulate
+
+    run = simulate(load_file(ROOT / "machines" / "stand.yaml"), duration=2.0, record=True, control_dt=0.002)
+    ts, dt = run.timeseries, run.metrics["control_dt_s"]
+    assert not _discrete(run.biped.model, dt)
+    index = np.arange(len(ts["time"]) // 2, len(ts["time"]) - 1, 5)
+    dyn = inverse_dynamics(run.biped, ts["qpos"], ts["qvel"], dt, index, ts["torque"])
+    assert np.allclose(dyn.actuator, ts["torque"][index], atol=1e-9)
+    assert (dyn.grf[:, :, 2].sum(axis=1) / dyn.weight).mean() == pytest.approx(1.0, abs=0.01)
+
+
 def test_the_movement_analysis_profile_draws_a_bar_per_score(tmp_path):
     from fsmtool.report.kinetics import map_figure
 

@@ -18,16 +18,19 @@ PERCENT = np.linspace(0.0, 100.0, N_POINTS)  # [%] of stance or of the cycle
 SPLIT = 50.0  # [%] of stance: the first hump is looked for before it, the second after
 
 
-def vertical_curves(dynamics, cycles: list[Cycle]) -> tuple[np.ndarray, np.ndarray]:
-    """((n, N_POINTS) over each cycle's stance, (n, N_POINTS) over the cycle) [BW] of the cycle's foot."""
+def vertical_curves(dynamics, cycles: list[Cycle]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """((n, N_POINTS) over each cycle's stance, (n, N_POINTS) over the cycle) [BW] of the cycle's foot, and
+    (n,) [BW] both feet's mean force over each cycle (1 when the body neither rises nor sinks)."""
     weight = dynamics.grf[:, :, 2] / dynamics.weight  # (S, 2)
-    stance, cycle = [], []
+    stance, cycle, total = [], [], []
     for c in cycles:
         column = weight[:, c.side:c.side + 1]
         stance.append(resample(dynamics.index, column, c.start, max(c.toe_off - 1, c.start + 1))[:, 0])
-        cycle.append(resample(dynamics.index, column, c.start, c.end)[:, 0])
+        both = resample(dynamics.index, weight, c.start, c.end)
+        cycle.append(both[:, c.side])
+        total.append(float(both[:-1].sum(axis=1).mean()))
     empty = np.zeros((0, N_POINTS))
-    return (np.array(stance) if stance else empty), (np.array(cycle) if cycle else empty)
+    return (np.array(stance) if stance else empty), (np.array(cycle) if cycle else empty), np.array(total)
 
 
 def humps(curve: np.ndarray, stance_percent: float) -> dict:
@@ -54,9 +57,10 @@ def human_stance(reference) -> tuple[np.ndarray, np.ndarray] | None:
     return reference.band("vertical_grf", PERCENT * toe_off / 100.0)
 
 
-def grf_figures(stance: np.ndarray, cycle: np.ndarray, sides: np.ndarray, reference) -> dict:
-    """metrics.json's ``gait.grf``: per foot the two humps of its mean stance curve and the mean of both
-    feet's force over a cycle (1 BW when the body neither rises nor sinks: a check of the forces)."""
+def grf_figures(stance: np.ndarray, cycle: np.ndarray, total: np.ndarray, sides: np.ndarray,
+                reference) -> dict:
+    """metrics.json's ``gait.grf``: per foot the two humps of its mean stance curve, and both feet's mean
+    force over a cycle (``total``: 1 BW when the body neither rises nor sinks, a check of the forces)."""
     out = {"unit": "BW", "feet": {}, "human": None}
     for s, name in enumerate(SIDE_NAMES):
         mine = sides == s
@@ -65,10 +69,8 @@ def grf_figures(stance: np.ndarray, cycle: np.ndarray, sides: np.ndarray, refere
         on = cycle[mine] > 0
         share = 100.0 * float(on.mean())  # the foot's stance share as the force sees it
         out["feet"][name] = {"cycles": int(mine.sum()), **humps(stance[mine].mean(axis=0), share)}
-    if len(out["feet"]) == 2:
-        # both feet over one cycle: left cycles' mean plus right cycles' mean shifted by half a cycle
-        left, right = cycle[sides == 0].mean(axis=0), cycle[sides == 1].mean(axis=0)
-        out["cycle_mean_total_bw"] = round(float(left[:-1].mean() + right[:-1].mean()), 4)
+    if total.size:
+        out["cycle_mean_total_bw"] = round(float(total.mean()), 4)
     human = human_stance(reference)
     if human is not None:
         toe_off = reference.scalars["toe_off_percent"][0]

@@ -2,13 +2,14 @@
 run's states (MuJoCo's ``mj_inverse`` on the recorded qpos and qvel, qacc by finite differences).
 
 The net joint moment is what a gait lab's inverse dynamics measures: the generalized force the joint's own
-structures put on the segments. In MuJoCo that is the joint's component of ``qfrc_inverse`` (the actuator,
-with the recording's qacc exactly the integrator's, so it equals the recorded torque: tests/test_kinetics.py)
+structures put on the segments. In MuJoCo that is the joint's component of ``qfrc_inverse`` (the actuator:
+with the recording's qacc the integrator's own it equals the recorded torque, tests/test_gait_lab.py)
 plus its passive force (springs, damping) and its joint-limit and friction-loss constraint forces, minus
 what the motor's rotor inertia (``armature``) takes: ``tau_net = qfrc_inverse + qfrc_passive
 + J'f(non-contact rows) - armature qacc`` at the leg channels' dofs. Ground contacts and pushes are
-external: they are not a joint's. The mass is the biped's (the root body's subtree: no ball).
-MuJoCo is imported when the pass runs (the rest of fsmtool.analysis is numpy only).
+external: they are not a joint's. The mass is the biped's (the root body's subtree: no ball). Where the
+recording's qacc is not the integrator's (RK4, a coarser control step), ``mj_forward`` with the recorded
+torques stands in for the inverse. MuJoCo is imported when the pass runs.
 """
 
 from __future__ import annotations
@@ -110,14 +111,29 @@ class _FootForces:
         return out
 
 
-def inverse_dynamics(biped, qpos: np.ndarray, qvel: np.ndarray, dt: float, index: np.ndarray) -> Dynamics:
+def _discrete(model, dt: float) -> bool:
+    """Whether finite differences of the recorded qvel are the integrator's own qacc: an Euler-family
+    integrator (with MuJoCo's discrete inverse) and a control step of one physics step."""
+    import mujoco
+
+    euler = (mujoco.mjtIntegrator.mjINT_EULER, mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+             mujoco.mjtIntegrator.mjINT_IMPLICIT)
+    return model.opt.integrator in euler and abs(dt - model.opt.timestep) <= 1e-9 * dt
+
+
+def inverse_dynamics(biped, qpos: np.ndarray, qvel: np.ndarray, dt: float, index: np.ndarray,
+                     torque: np.ndarray | None = None) -> Dynamics:
     """Joint moments, powers and foot forces at the recorded steps ``index`` of ``qpos`` (T, nq), ``qvel``
-    (T, nv), recorded every ``dt`` [s] on ``biped`` (the Biped the run used: its model is the run's world)."""
+    (T, nv), recorded every ``dt`` [s] on ``biped`` (the Biped the run used: its model is the run's world).
+
+    Where the recording's qacc is the integrator's (``_discrete``): ``mj_inverse``, pushes included. Else
+    (RK4, a control step of several physics steps) with the recorded ``torque`` (T, L) [N m]: ``mj_forward``
+    at each state with the torque applied, exact but for a push acting then (not recorded)."""
     import mujoco
 
     model = copy.copy(biped.model)  # the run's model is shared: its options stay as they are
-    if model.opt.integrator in (mujoco.mjtIntegrator.mjINT_EULER, mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
-                                mujoco.mjtIntegrator.mjINT_IMPLICIT):
+    inverse = _discrete(model, dt) or torque is None
+    if inverse and model.opt.integrator != mujoco.mjtIntegrator.mjINT_RK4:
         model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_INVDISCRETE  # qacc as the integrator took it
     data = mujoco.MjData(model)
     legs = np.asarray(biped.channel_set.legs)
@@ -127,11 +143,20 @@ def inverse_dynamics(biped, qpos: np.ndarray, qvel: np.ndarray, dt: float, index
     s = index.size
     feet, ankle = _FootForces(model, biped, s), np.zeros((s, 2, 3))
     qacc = (qvel[index + 1] - qvel[index]) / dt
-    generalized = np.zeros((s, 3, model.nv))  # qfrc_inverse, qfrc_passive, the joint constraints' J'f
+    ctrl = None if inverse else np.clip(np.asarray(torque)[index] * biped.ctrl_per_torque, biped.ctrl_low,
+                                         biped.ctrl_high)
+    generalized = np.zeros((s, 3, model.nv))  # the actuation, qfrc_passive, the joint constraints' J'f
     for row, step in enumerate(index.tolist()):
-        data.qpos, data.qvel, data.qacc = qpos[step], qvel[step], qacc[row]
-        mujoco.mj_inverse(model, data)
-        generalized[row, 0], generalized[row, 1] = data.qfrc_inverse, data.qfrc_passive
+        data.qpos, data.qvel = qpos[step], qvel[step]
+        if inverse:
+            data.qacc = qacc[row]
+            mujoco.mj_inverse(model, data)
+            generalized[row, 0] = data.qfrc_inverse
+        else:
+            data.ctrl[biped.leg_ctrl] = ctrl[row]
+            mujoco.mj_forward(model, data)
+            generalized[row, 0], qacc[row] = data.qfrc_actuator, data.qacc
+        generalized[row, 1] = data.qfrc_passive
         # MuJoCo orders the constraint rows equality, friction loss, limits, then contacts
         structural = data.ne + data.nf + data.nl
         if structural:

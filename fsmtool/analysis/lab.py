@@ -61,7 +61,7 @@ def lab_gait(ts: dict, biped, analysis: GaitAnalysis, reference) -> LabGait:
     marks = [i for c in cycles for i in (c.start, c.toe_off, c.end)]
     index = samples([(c.start, c.end) for c in chosen], marks, time.size)
     dynamics = inverse_dynamics(biped, np.asarray(ts["qpos"]), np.asarray(ts["qvel"]),
-                                float(time[1] - time[0]), index)
+                                float(time[1] - time[0]), index, np.asarray(ts["torque"]))
     com = np.asarray(ts["com"], float)
 
     def ankle_at(step: int) -> np.ndarray:
@@ -75,9 +75,9 @@ def lab_gait(ts: dict, biped, analysis: GaitAnalysis, reference) -> LabGait:
         figures["segments"] = [{"spatiotemporal": placed(g.cycles)} for g in analysis.segments]
     kinetics = clinical_kinetics(dynamics, chosen, biped.channel_set)
     figures["kinetics"] = kinetics_figures(kinetics, dynamics.mass, reference)
-    stance, cycle = vertical_curves(dynamics, chosen)
+    stance, cycle, total = vertical_curves(dynamics, chosen)
     sides = np.array([c.side for c in chosen], int)
-    figures["grf"] = grf_figures(stance, cycle, sides, reference)
+    figures["grf"] = grf_figures(stance, cycle, total, sides, reference)
     return LabGait(figures, kinetics, stance, cycle, sides, reference)
 
 
