@@ -50,11 +50,12 @@ def test_the_walks_30_s_cycles_are_one_clear_cycle_against_the_human_bands(walk3
     assert gait["asymmetry"]["step_time"] < 0.05
     assert 0.8 < gait["stride_length_m"]["mean"] < 1.05  # 1.26 m/s at 0.71 s a stride
     assert 40 < gait["toe_off_percent"]["left"] < 65
-    for kind in ("hip", "knee", "ankle"):
-        sim = gait["human"][kind]
+    for variable in ("thigh", "knee", "ankle"):
+        sim = gait["human"][variable]
         assert -1 <= sim["r"] <= 1 and sim["rms_deg"] > 0 and 0 <= sim["score"] <= 1
-    assert gait["human"]["hip"]["r"] > 0.8 and gait["human"]["knee"]["r"] > 0.6  # the human pattern
+    assert gait["human"]["thigh"]["r"] > 0.8 and gait["human"]["knee"]["r"] > 0.6  # the human pattern
     assert 0 < gait["naturalness"] < 1
+    assert gait["reference"]["key"] == "pinzone2014" and 10 < gait["gait_profile_score_deg"] < 30
     width, height = _svg_size(walk30 / "cycles.svg")
     assert width == 1100 and 700 < height < 1000
     assert (walk30 / "joints-last.svg").stat().st_size > 20_000  # a 30 s run: the zoom too
@@ -73,7 +74,9 @@ def test_the_recording_read_back_gives_the_same_gait(walk30):
 
     run = read_run(walk30)
     again = analyse(gait_series(run.arrays, run.arrays), composite=False).to_metrics()
-    assert again == json.loads(json.dumps(run.metrics["gait"]))
+    live = json.loads(json.dumps(run.metrics["gait"]))
+    # the gait-lab figures (events, kinetics, ...) need the raw state, which timeseries.npz does not keep
+    assert again == {k: live[k] for k in again} and again["human"] and again["reference"]
 
 
 def test_a_composite_is_cut_per_segment(tmp_path):
