@@ -170,7 +170,7 @@ def _kinetics_table(kinetics: dict) -> str:
             f, human = joint[what], joint[what].get("human")
             versus = (f"{human['r']:.2f}</td><td>{human['rms']:.2f}</td><td>{human['min']:.2f} .. "
                       f"{human['max']:.2f}") if human else "-</td><td>-</td><td>-"
-            rows.append(f"<tr><th>{kind} {what.split('_')[0]} [{unit}]</th><td>{f['min']:.2f} .. "
+            rows.append(f"<tr><th>{TITLES[kind][0]} {what.split('_')[0]} [{unit}]</th><td>{f['min']:.2f} .. "
                         f"{f['max']:.2f}</td><td>{versus}</td></tr>")
     return ("<table><tr><th>kinetics (mean cycle, both legs)</th><th>range</th><th>r</th><th>RMS</th>"
             f"<th>human range</th></tr>{''.join(rows)}</table>")
