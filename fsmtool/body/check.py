@@ -39,8 +39,10 @@ def names_of(model, objtype, count: int) -> list[str]:
     return [n for n in (mujoco.mj_id2name(model, objtype, i) for i in range(count)) if n]
 
 
-def closest(word: str, names: list[str]) -> str:
-    """'did you mean ...' text naming the closest names, then every name."""
+def closest(word: str, names: list[str], what: str = "names") -> str:
+    """'did you mean ...' text naming the closest names, then every name (or that there are none)."""
+    if not names:
+        return f"the model has no named {what}"
     near = difflib.get_close_matches(word, names, n=3, cutoff=0.4)
     hint = f"did you mean {', '.join(repr(n) for n in near)}? " if near else ""
     return f"{hint}available: {', '.join(names)}"
@@ -183,7 +185,8 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
         where = pointer + "/joint"  # a joint given as a plain name is located at the name itself
         jid = mujoco.mj_name2id(model, obj.mjOBJ_JOINT, ref.joint)
         if jid < 0:
-            out.append((where, f"joint {quote(ref.joint)} not in model; {closest(ref.joint, joints)}"))
+            hint = closest(ref.joint, joints, "joints")
+            out.append((where, f"joint {quote(ref.joint)} not in model; {hint}"))
             continue
         if ref.joint in seen:
             out.append((where, f"joint {quote(ref.joint)} is bound twice ({seen[ref.joint]} and {pointer})"))
@@ -199,7 +202,7 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
     bodies = names_of(model, obj.mjOBJ_BODY, model.nbody)
     for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
         if leg.foot is not None and mujoco.mj_name2id(model, obj.mjOBJ_BODY, leg.foot) < 0:
-            message = f"body {quote(leg.foot)} not in model; {closest(leg.foot, bodies)}"
+            message = f"body {quote(leg.foot)} not in model; {closest(leg.foot, bodies, 'bodies')}"
             out.append((f"/model/legs/{side}/foot", message))
     return out
 

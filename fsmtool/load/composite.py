@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
@@ -56,7 +57,7 @@ def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, lis
     return composite, sort_findings(findings + check_composite(composite) + analysis_findings(data, source))
 
 
-MAX_LISTED = 12  # sibling files a "not found" message names
+MAX_SCANNED = 1000  # files of the composite's folder a "not found" message looks through for a near name
 
 
 def _referenced_machine(path: Path, written: str, source: SourceMap, pointer: str,
@@ -71,7 +72,7 @@ def _referenced_machine(path: Path, written: str, source: SourceMap, pointer: st
     problem = examine(path)
     if problem is not None and problem.reason == "missing":
         findings.append(error(f"{named} not found ({quote(str(path), 120)} {problem.message})"
-                              f"{_siblings(path, written)}", "composite.missing-machine", where))
+                              f"{_siblings(path, written, source)}", "composite.missing-machine", where))
         return None
     if problem is not None:
         rule = "composite.not-a-file" if problem.reason == "not-a-file" else "composite.unreadable-machine"
@@ -110,16 +111,23 @@ def _kind_of_value(data) -> str:
     return kinds.get(type(data), "a value")
 
 
-def _siblings(path: Path, written: str) -> str:
-    """"; did you mean ...? files there: ..." from the folder the segment points into."""
+def _siblings(path: Path, written: str, source: SourceMap) -> str:
+    """"; did you mean 'walk.yaml'?" when the segment names a file in the composite's own folder: never a
+    list of what a folder holds (a path into someone else's folder must not show its file names)."""
     try:
-        siblings = sorted(p.name for p in path.parent.glob("*.yaml")) if path.parent.is_dir() else []
-    except OSError:
+        home = Path(source.path).parent if source.path else Path.cwd()
+        if os.path.realpath(path.parent) != os.path.realpath(home):  # realpath: no error on a loop
+            return ""
+        siblings = []
+        with os.scandir(path.parent) as entries:
+            for entry in entries:
+                if len(siblings) >= MAX_SCANNED:
+                    break
+                if entry.name.endswith(".yaml"):
+                    siblings.append(entry.name)
+    except (OSError, ValueError):  # ValueError: a NUL in the path
         return ""
-    hint = suggest(Path(written).name, siblings)
-    shown = ", ".join(quote(s) for s in siblings[:MAX_LISTED])
-    shown += ", ..." if len(siblings) > MAX_LISTED else ""
-    return f"{hint}; files there: {shown}" if siblings else hint
+    return suggest(Path(written).name, sorted(siblings))
 
 
 def _ramp(raw) -> Ramp | None:

@@ -163,6 +163,9 @@ _PATTERN_WORDS = {
                   "without '..'",
     STATE_NAME_PATTERN: "a plain state name: letters, digits, '_' or '-', not starting with '-' (no '.', "
                         "space or control character)",
+    # model.package, as schemas/machine.schema.json states it (another pattern is shown as a pattern)
+    r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$": "a Python package name: words of letters, digits "
+                                                          "and '_' joined by '.', none starting with a digit",
 }
 
 
@@ -245,12 +248,19 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
         need = "must not be empty" if n == 1 else f"needs at least {n} {unit}"
         return [error(f"{what} {need}", rule, at)]
     if kind == "pattern":
-        wanted = _PATTERN_WORDS.get(err.validator_value, f"match the pattern {quote(err.validator_value)}")
-        return [error(f"{what} must be {wanted}; got {show(err.instance)}", "schema.pattern", at)]
+        words = _PATTERN_WORDS.get(err.validator_value)
+        wanted = f"be {words}" if words else f"match the pattern {quote(err.validator_value)}"
+        return [error(f"{what} must {wanted}; got {show(err.instance)}", "schema.pattern", at)]
+    if kind in ("oneOf", "anyOf"):  # jsonschema's own message quotes the whole value, unshortened
+        return [error(f"{what} is none of the forms it may take; got {show(err.instance)}",
+                      "schema." + ("one-of" if kind == "oneOf" else "any-of"), at)]
     if kind in ("maxItems", "maxLength"):
         unit = "items" if kind == "maxItems" else "characters"
         return [error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
                       "schema.max-items" if kind == "maxItems" else "schema.max-length", at)]
     rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
-    message, cut = excerpt(err.message, 200)
+    text, value = err.message, repr(err.instance)
+    if text.startswith(value):  # jsonschema's messages open with the value: quoted as every message does
+        text = show(err.instance) + text[len(value):]
+    message, cut = excerpt(text, 200)
     return [error(f"{what}: {message}{'...' if cut else ''}", rule, at)]

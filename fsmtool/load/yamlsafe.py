@@ -61,6 +61,7 @@ class _Builder:
         self.anchors: dict[str, tuple] = {}  # name -> (value, node count, pointer of its definition)
         self.open_anchors: set[str] = set()  # anchors of containers still being read (recursion)
         self.nodes = 0
+        self.expanded = 0  # of those nodes, how many came from aliases
         self.documents = 0
         self.root = None
 
@@ -70,11 +71,14 @@ class _Builder:
         if stop:
             raise _Stop
 
-    def count(self, n: int, pos: Position) -> None:
+    def count(self, n: int, pos: Position, *, alias: bool = False) -> None:
         self.nodes += n
+        self.expanded += n if alias else 0
         if self.nodes > MAX_NODES:
-            self.fail(f"the document expands to more than {MAX_NODES} nodes (alias bombs are refused)",
-                      "yaml.too-large", pos, stop=True)
+            # the reason said is the one that holds: plain keys by the ten thousand are no alias bomb
+            why = "expands to more than {} nodes (alias bombs are refused)" if self.expanded else \
+                "has more than {} nodes (keys, values and list items; fsmtool's files have a few hundred)"
+            self.fail(f"the document {why.format(MAX_NODES)}", "yaml.too-large", pos, stop=True)
 
     # -- placing a value into its parent ------------------------------------------------------------
     def child_pointer(self, pos: Position) -> str | None:
@@ -213,7 +217,7 @@ class _Builder:
         if ev.anchor not in self.anchors:
             self.fail(f"undefined alias {quote('*' + ev.anchor)}", "yaml.alias", pos, stop=True)
         value, size, origin = self.anchors[ev.anchor]
-        self.count(size, pos)
+        self.count(size, pos, alias=True)
         if pointer is None:
             if not isinstance(value, str):
                 self.fail("a mapping key must be a plain name", "yaml.key-type", pos, stop=True)

@@ -15,7 +15,7 @@ from functools import cache
 import numpy as np
 
 from fsmtool.body.biped import Biped
-from fsmtool.errors import FsmtoolError
+from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.sim import fsm
 from fsmtool.sim.feedback import Layout, aligned_zeros, column_writer, compile_gains, has_blends, live_columns
 from fsmtool.sim.metrics import MetricsAccumulator, SimResult
@@ -70,9 +70,9 @@ def control_steps(biped: Biped, options: RunOptions) -> int:
         return 1
     ratio = options.control_dt / biped.timestep
     k = round(ratio)
-    if k < 1 or abs(ratio - k) > 1e-6:
-        raise FsmtoolError(f"control_dt {options.control_dt} s is not a positive multiple of the "
-                           f"physics timestep {biped.timestep} s")
+    if k < 1 or abs(ratio - k) > 1e-6:  # the period comes from --control-dt only: a usage error
+        raise UsageError(f"control_dt {options.control_dt:g} s is not a positive multiple of the "
+                         f"physics timestep {biped.timestep:g} s (--control-dt)")
     return k
 
 

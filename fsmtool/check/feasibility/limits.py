@@ -7,6 +7,19 @@ from dataclasses import dataclass, field
 
 from fsmtool.findings import Finding, error, locate
 
+# Beyond this a figure in a message is shown in three significant digits (1.76e+14 N m), not in full:
+# a model's mass of 1e300 kg would else print a 300-digit torque.
+FULL_FIGURE = 1e6
+
+
+def figure(value: float, decimals: int = 0) -> str:
+    """``value`` as a message shows it: fixed-point with ``decimals``, or 3 significant digits when huge."""
+    value = float(value)
+    if math.isfinite(value) and abs(value) < FULL_FIGURE:
+        return f"{value:.{decimals}f}"
+    return f"{value:.3g}"
+
+
 # Joint velocity limits [rad/s] per joint kind. MJCF has no velocity limits (MuJoCo's motors have none);
 # 20 rad/s is about the peak knee speed of human sprinting (20-25 rad/s in the swing) and of fast
 # electric leg actuators. The shipped run folds its swing knee 2.5 rad in 0.18 s at the end of the

@@ -7,6 +7,7 @@ import numpy as np
 from fsmtool.body.channels import channel_labels
 from fsmtool.body.played import Phase, available_time, joint_pose, role_channels
 from fsmtool.check.feasibility.dynamics import BOTH
+from fsmtool.check.feasibility.limits import figure
 from fsmtool.check.feasibility.static import pose_mode
 from fsmtool.findings import Finding, locate, warning
 from fsmtool.spec.machine import Interpolation, Machine
@@ -87,7 +88,7 @@ def check_pd(engine, machine: Machine, src: Phase, dst: Phase) -> list[Finding]:
     for (role, joint, k, step, gains, inertia), reach in zip(rows, times, strict=True):
         if reach <= horizon:
             continue
-        when = f"after {reach:.2f} s" if np.isfinite(reach) else "not within the state"
+        when = f"after {figure(reach, 2)} s" if np.isfinite(reach) else "not within the state"
         pointer = f"/states/{dst.index}/targets/{role}"
         if role not in dst.state.targets:
             pointer = f"/states/{dst.index}/duration"
@@ -96,16 +97,16 @@ def check_pd(engine, machine: Machine, src: Phase, dst: Phase) -> list[Finding]:
         limit = planted.torque[k]
         if gains.kp * abs(step) > limit:
             findings.append(warning(
-                f"state {dst.label}: {role} ({shown}) PD saturates at {limit:.0f} N m for the "
+                f"state {dst.label}: {role} ({shown}) PD saturates at {figure(limit)} N m for the "
                 f"{step:+.2f} rad step from {src.label} (kp {gains.kp:g} N m/rad asks "
-                f"{gains.kp * abs(step):.0f} N m) and "
-                f"reaches {REACH:.0%} of it {when}; the state lasts {horizon:.2f} s",
+                f"{figure(gains.kp * abs(step))} N m) and "
+                f"reaches {REACH:.0%} of it {when}; the state lasts {figure(horizon, 2)} s",
                 "feasibility.pd-saturation", location))
         else:
             findings.append(warning(
                 f"state {dst.label}: {role} ({shown}) PD (kp {gains.kp:g} N m/rad, "
-                f"kd {gains.kd:g} N m s/rad, inertia {inertia:.2f} kg m^2) reaches {REACH:.0%} of the "
+                f"kd {gains.kd:g} N m s/rad, inertia {figure(inertia, 2)} kg m^2) reaches {REACH:.0%} of the "
                 f"{step:+.2f} rad step from "
-                f"{src.label} {when}; the state lasts {horizon:.2f} s",
+                f"{src.label} {when}; the state lasts {figure(horizon, 2)} s",
                 "feasibility.pd-settling", location))
     return findings

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from fsmtool.body.played import Phase, joint_pose, legs_of
-from fsmtool.check.feasibility.limits import Limits
+from fsmtool.check.feasibility.limits import Limits, figure
 from fsmtool.findings import Finding, error, locate
 from fsmtool.spec.machine import Exit, Machine, Stance
 
@@ -71,16 +71,18 @@ def _pose_findings(biped, machine: Machine, phase: Phase, limits: Limits) -> lis
     if swing >= 0:
         gap = float(soles[swing][:, 2].min()) - ground
         if gap < -limits.ground_tolerance:
-            out.append(error(f"{name}: key pose puts the swing foot {-gap:.3f} m below the ground while the "
-                             f"stance foot is planted flat (tolerance {limits.ground_tolerance:g} m)",
+            out.append(error(f"{name}: key pose puts the swing foot {figure(-gap, 3)} m below the ground "
+                             "while the stance foot is planted flat "
+                             f"(tolerance {limits.ground_tolerance:g} m)",
                              "feasibility.swing-foot-below-ground", locate(machine.source, base)))
     if phase.state.exit == Exit.NEVER:
         support = np.concatenate([soles[side][:, :2] for side in planted])
         com = np.array(data.subtree_com[biped.root_body][:2])
         outside = _outside(support, com)
         if outside > limits.support_margin:
-            out.append(error(f"{name}: held pose puts the centre of mass {outside:.3f} m outside the support "
-                             f"polygon of the planted soles (CoM at x = {com[0]:+.3f}, y = {com[1]:+.3f} m); "
+            out.append(error(f"{name}: held pose puts the centre of mass {figure(outside, 3)} m outside the "
+                             "support polygon of the planted soles "
+                             f"(CoM at x = {com[0]:+.3f}, y = {com[1]:+.3f} m); "
                              "the pose falls", "feasibility.com-outside-support",
                              locate(machine.source, base)))
     return out

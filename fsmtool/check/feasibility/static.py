@@ -7,7 +7,7 @@ import numpy as np
 from fsmtool.body.played import SIDE_LETTER as SIDE
 from fsmtool.body.played import Phase, joint_pose
 from fsmtool.check.feasibility.dynamics import BOTH
-from fsmtool.check.feasibility.limits import Limits
+from fsmtool.check.feasibility.limits import Limits, figure
 from fsmtool.findings import Finding, error, locate
 from fsmtool.spec.machine import Exit, Machine, Stance
 
@@ -43,8 +43,8 @@ def check_pose(engine, machine: Machine, phase: Phase, limits: Limits) -> tuple[
         if height < -limits.ground_tolerance:
             swing = "r" if mode == "l" else "l"
             findings.append(error(
-                f"{name}: key pose puts the swing foot (foot_{swing}) {-height:.3f} m below the ground "
-                f"while the stance foot (foot_{mode}) is planted flat "
+                f"{name}: key pose puts the swing foot (foot_{swing}) {figure(-height, 3)} m below the "
+                f"ground while the stance foot (foot_{mode}) is planted flat "
                 f"(tolerance {limits.ground_tolerance:g} m)", "feasibility.swing-foot-below-ground",
                 locate(machine.source, _target_pointer(phase, "swing_knee"))))
     if phase.state.exit == Exit.NEVER:
@@ -56,7 +56,7 @@ def check_pose(engine, machine: Machine, phase: Phase, limits: Limits) -> tuple[
             gap = com_x - toe if ahead else heel - com_x
             side = "ahead of the toe" if ahead else "behind the heel"
             findings.append(error(
-                f"{name}: held pose puts the centre of mass {gap:.3f} m {side} of the support (CoM at "
+                f"{name}: held pose puts the centre of mass {figure(gap, 3)} m {side} of the support (CoM at "
                 f"x = {com_x:+.3f} m, support from {heel:+.3f} to {toe:+.3f} m around the ankle); "
                 f"the pose falls {'forward' if ahead else 'backward'}",
                 "feasibility.com-outside-support", locate(machine.source, _target_pointer(phase, "torso"))))
@@ -71,8 +71,8 @@ def check_pose(engine, machine: Machine, phase: Phase, limits: Limits) -> tuple[
         ok = False
         what = "holding its key pose" if phase.state.exit == Exit.NEVER else "its key pose, even at rest,"
         findings.append(error(
-            f"{name}: {what} needs {abs(holding[k]):.0f} N m at {names[k]} (torque limit "
-            f"{planted.torque[k]:.0f} N m)", "feasibility.torque-limit",
+            f"{name}: {what} needs {figure(abs(holding[k]))} N m at {names[k]} (torque limit "
+            f"{figure(planted.torque[k])} N m)", "feasibility.torque-limit",
             locate(machine.source, f"/states/{phase.index}/targets")))
         break  # the worst joint says enough
     return findings, ok
