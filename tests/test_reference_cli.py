@@ -78,3 +78,20 @@ def test_a_malformed_reference_is_a_schema_finding(tmp_path, capsys, name):
     assert main(["validate", "--no-feasibility", str(machine)]) == 1
     out = capsys.readouterr().out
     assert "/analysis/reference" in out or "reference" in out
+
+
+def test_a_composite_names_its_reference_and_an_unknown_one_is_located(tmp_path, capsys):
+    (tmp_path / "walk.yaml").write_text(WALK.read_text(encoding="utf-8"), encoding="utf-8")
+    text = ("version: 1\nkind: composite\nname: two_walks\nanalysis: {reference: %s}\nschedule:\n"
+            "  - machine: walk.yaml\n    until: 2.0\n  - machine: walk.yaml\n    until: 4.0\n")
+    path = tmp_path / "two.yaml"
+    path.write_text(text % "schwartz2008-slow", encoding="utf-8")
+    assert load_file(path).analysis.reference == "schwartz2008-slow"
+    assert main(["simulate", str(path), "--no-feasibility", "--out", str(tmp_path / "run")]) == 0
+    gait = gait_of(tmp_path / "run")
+    assert gait["reference"]["key"] == "schwartz2008-slow"
+    assert all(s["reference"]["key"] == "schwartz2008-slow" for s in gait["segments"] if s["reference"])
+    path.write_text(text % "elders", encoding="utf-8")
+    assert main(["validate", "--no-feasibility", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert "two.yaml:4:" in out and "unknown human reference 'elders'" in out
