@@ -30,7 +30,7 @@ def time_case(case: Path) -> float:
         try:
             _setup(spec.get("setup"), cwd, undo)
             start = time.perf_counter()
-            _run(spec["args"], cwd, home, 120.0)
+            _run(spec["args"], cwd, home, 120.0, spec.get("env"))
             return time.perf_counter() - start
         finally:
             for step in undo:

@@ -22,7 +22,7 @@ ROOT = HOSTILE.parent.parent
 CASES = sorted(p for p in HOSTILE.iterdir() if (p / "case.yaml").is_file())
 KEYS = {"description", "args", "exit", "stdout", "stderr", "not_stdout", "not_stderr", "output_lines",
         "rule", "line", "findings", "timeout", "setup", "outputs", "forbid_writes_outside", "exists",
-        "absent", "slow"}
+        "absent", "slow", "env"}
 # [s] hang detection: a case still running after this is killed and fails. The bound (an answer
 # under 5 s on 2 cores) is a speed figure, measured by benchmarks/bench_hostile.py, not asserted here: a
 # timed assertion would fail on a busy shared machine.
@@ -91,9 +91,15 @@ def _written_outside(before: dict, after: dict, allowed: list[str]) -> list[str]
                   if not any(p == a or p.startswith(a.rstrip("/") + "/") for a in allowed))
 
 
-def _run(args: list[str], cwd: Path, home: Path, timeout: float) -> tuple[int | None, str, str]:
+def _run(args: list[str], cwd: Path, home: Path, timeout: float,
+         extra_env: dict | None = None) -> tuple[int | None, str, str]:
     env = dict(os.environ, HOME=str(home), MPLCONFIGDIR=str(home / "mpl"), TMPDIR=str(home),
                PYTHONPATH=str(ROOT), PYTHONDONTWRITEBYTECODE="1", MUJOCO_GL="egl")
+    for key, value in (extra_env or {}).items():  # a case's `env`: null removes the variable
+        if value is None:
+            env.pop(key, None)
+        else:
+            env[key] = str(value)
     proc = subprocess.Popen([sys.executable, "-m", "fsmtool", *map(str, args)], cwd=cwd, env=env,
                             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True)
@@ -157,7 +163,8 @@ def test_hostile_case(case: Path, spec: dict, tmp_path: Path):
     try:
         _setup(spec.get("setup"), cwd, undo)
         before = _snapshot(sandbox)
-        rc, out, err = _run(spec["args"], cwd, home, float(spec.get("timeout", DEFAULT_TIMEOUT)))
+        rc, out, err = _run(spec["args"], cwd, home, float(spec.get("timeout", DEFAULT_TIMEOUT)),
+                            spec.get("env"))
         after = _snapshot(sandbox)
     finally:
         for step in undo:

@@ -72,11 +72,12 @@ FRAME_SIZE = (1280, 720)  # [px] the largest offscreen frame fsmtool renders (vi
 
 def ensure_view(spec, root: str) -> str:
     """The name of a camera that follows the biped, added to the root body when the model has none;
-    the offscreen buffer is widened to FRAME_SIZE when smaller. Neither changes the physics."""
+    the offscreen buffer is FRAME_SIZE, whatever the model asks (only fsmtool renders offscreen, and a
+    model's offwidth of 100 000 px cannot be allocated). Neither changes the physics."""
     import mujoco
 
     glob = spec.visual.global_
-    glob.offwidth, glob.offheight = max(glob.offwidth, FRAME_SIZE[0]), max(glob.offheight, FRAME_SIZE[1])
+    glob.offwidth, glob.offheight = FRAME_SIZE
     if spec.camera(CAMERA) is not None:
         return CAMERA
     name = f"{PREFIX}{CAMERA}"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import sys
 import time
 
@@ -28,6 +29,29 @@ def has_display(environ=os.environ, platform: str = sys.platform) -> bool:
     if not platform.startswith("linux"):
         return True
     return bool(environ.get("DISPLAY") or environ.get("WAYLAND_DISPLAY"))
+
+
+def window_problem() -> str | None:
+    """Why GLFW (the viewer's window system) cannot start here, in its own words; None when it can."""
+    import warnings
+
+    from fsmtool.findings import quote
+
+    try:
+        import glfw
+    except Exception as exc:  # noqa: BLE001 - a missing or broken GLFW library raises anything
+        return f"GLFW cannot be loaded ({type(exc).__name__})"
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")  # GLFW reports through warnings, which would print raw
+        try:
+            started = glfw.init()
+        except Exception as exc:  # noqa: BLE001
+            return f"GLFW does not start ({type(exc).__name__})"
+    if started:
+        return None
+    said = [match.group(1) for w in caught if (match := re.search(r"b'(.*)'", str(w.message)))]
+    shown = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY") or ""
+    return f"{'; '.join(said) or 'GLFW does not start'} (DISPLAY {quote(shown)})"
 
 
 class Restart(Exception):
@@ -120,6 +144,10 @@ def run(args) -> int:
         raise FsmtoolError(NO_DISPLAY)
     if os.environ.get("MUJOCO_GL") in ("egl", "osmesa"):
         os.environ.pop("MUJOCO_GL")  # offscreen-only backends: the viewer needs a window (glfw)
+    problem = window_problem()
+    if problem is not None:  # before "live in the viewer": else GLFW's raw error would follow it
+        raise FsmtoolError(f"fsmtool view cannot open a window: {problem}; on a machine without a usable "
+                           "display use `fsmtool simulate MACHINE --video` to get report.mp4")
     from fsmtool.body import body_of
     from fsmtool.report.plots import state_labels
     from fsmtool.sim.program import compile_program

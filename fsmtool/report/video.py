@@ -67,6 +67,11 @@ def _renderer(model, width: int, height: int):
     try:
         renderer = mujoco.Renderer(model, height, width)
     except Exception as exc:  # noqa: BLE001 - every GL failure means the same to the user
+        size = (int(model.vis.global_.offwidth), int(model.vis.global_.offheight))
+        if (width, height) != (32, 32) and _small_renders():  # the renderer works: the buffer is the fault
+            raise RenderError(f"cannot make the model's offscreen buffer of {size[0]} x {size[1]} px "
+                              f"(MUJOCO_GL={backend}: {exc}); a video is at most {MAX_SIZE[0]} x "
+                              f"{MAX_SIZE[1]} px") from None
         raise RenderError(f"no offscreen renderer works here (MUJOCO_GL={backend}): {exc}. {_hint()}") \
             from None
     renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
@@ -80,6 +85,15 @@ def check_renderer() -> None:
 
     model = mujoco.MjModel.from_xml_string("<mujoco><worldbody><geom size='1'/></worldbody></mujoco>")
     _renderer(model, 32, 32).close()
+
+
+def _small_renders() -> bool:
+    """Whether a 32 x 32 px render of a one-geom model works here (then a failure is the model's)."""
+    try:
+        check_renderer()
+    except RenderError:
+        return False
+    return True
 
 
 @cache

@@ -1,0 +1,6 @@
+description: "a model asking for a 100 000 x 100 000 px offscreen buffer (was 'no offscreen renderer works here ... install EGL') renders its video in fsmtool's own buffer"
+args: ["simulate", "machine.yaml", "--duration", "0.2", "--no-feasibility", "--video", "--out", "out"]
+exit: 0
+outputs: ["out"]
+exists: ["out/report.mp4"]
+not_stderr: ["EGL", "offscreen"]
