@@ -155,8 +155,8 @@ def test_the_movement_analysis_profile_draws_a_bar_per_score(tmp_path):
                                          "ankle": {"left": 5.0, "right": 6.0}}}
     root = ET.parse(map_figure(gait, tmp_path / "map.svg")).getroot()
     texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
-    assert {"thigh (L)", "thigh (R)", "knee (L)", "ankle (R)", "GPS", "GPS sagittal"} <= set(texts)
-    assert "knee (R)" not in texts
+    assert {"thigh L", "thigh R", "knee L", "ankle R", "GPS", "GPS sagittal"} <= set(texts)
+    assert "knee R" not in texts
     widths = sorted(float(r.get("width")) for r in root.iter(f"{SVG}rect") if r.get("fill") != "white"
                     and r.get("fill") not in ("none",) and r.get("height") and float(r.get("height")) < 30)
     assert len(widths) == 7 and widths[-1] > 1.5 * widths[0]  # knee's 12 deg against ankle's 5

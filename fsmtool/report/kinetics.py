@@ -21,6 +21,9 @@ KINETICS, GRF, MAP = "kinetics.svg", "grf.svg", "map.svg"
 LAB_FILES = (KINETICS, GRF, MAP)
 WIDTH = 1100  # [px]
 GPS_COLOUR = "#444444"
+# the MAP's row labels: short enough for the axes' left margin (svg.LEFT)
+SHORT = {"pelvis_obliquity": "obliquity", "pelvis_rotation": "pel. rot.", "hip_adduction": "hip add.",
+         "hip_rotation": "hip rot."}
 
 
 def _save(chart: Chart, path: Path) -> Path:
@@ -109,7 +112,7 @@ def map_figure(gait: dict, path: Path) -> Path | None:
     gvs = gait.get("gait_variable_scores_deg") or {}
     if not gvs:
         return None
-    rows = [(f"{v} ({SIDE_NAMES[s][0].upper()})", per.get(SIDE_NAMES[s]), SIDE_COLOURS[s])
+    rows = [(f"{SHORT.get(v, v)[:9]} {SIDE_NAMES[s][0].upper()}", per.get(SIDE_NAMES[s]), SIDE_COLOURS[s])
             for v, per in gvs.items() for s in range(2) if per.get(SIDE_NAMES[s]) is not None]
     for key, label in (("gait_profile_score_sagittal_deg", "GPS sagittal"),
                        ("gait_profile_score_deg", "GPS")):
@@ -117,9 +120,11 @@ def map_figure(gait: dict, path: Path) -> Path | None:
             rows.append((label, gait[key], GPS_COLOUR))
     reference = (gait.get("reference") or {}).get("key", "the reference")
     top = max(value for _, value, _ in rows) or 1.0
-    chart = Chart(900, f"movement analysis profile against {reference}: Gait Variable Scores (RMS "
-                  "difference from the reference mean over the cycle)\nand the Gait Profile Score (RMS of "
-                  "the GVS), Baker et al. 2009; no control band drawn (none shipped with a citation)")
+    chart = Chart(900, f"movement analysis profile against {reference}: Gait Variable Scores per leg "
+                  "(RMS difference from the reference mean\nover the cycle) and the Gait Profile Score (RMS "
+                  "of the GVS), Baker et al. 2009; obliquity, pel. rot.: the pelvis's\n(the torso's roll, "
+                  "heading); hip add., hip rot.: the hip's adduction, rotation; no band of typical scores "
+                  "(none is shipped with a citation)")
     n = len(rows)
     at = n - 1 - np.arange(n)  # the first row on top
     ax = chart.add(24 * n + 20, xlim=(0.0, 1.15 * top), ylim=(-0.6, n - 0.4), xlabel="[deg]",
@@ -159,8 +164,9 @@ def _spatiotemporal_table(st: dict, reference: str) -> str:
         rows.append(f"<tr><th>{LABELS.get(name, name)} [{f['unit']}]</th>"
                     f"<td{flag}>{f['mean']:.{digits}f} +- {f['sd']:.{digits}f}</td>"
                     f"<td>{_band(human, digits)}</td></tr>")
-    return (f"<table><tr><th>spatio-temporal</th><th>this gait (mean +- SD over cycles)</th><th>human "
-            f"({reference}, mean +- SD)</th></tr>{''.join(rows)}</table>")
+    return (f"<table><tr><th>spatio-temporal</th><th>this gait (mean +- SD over cycles; marked: outside "
+            f"the human mean +- 1 SD)</th><th>human ({reference}, mean +- SD; -: the reference gives none)"
+            f"</th></tr>{''.join(rows)}</table>")
 
 
 def _kinetics_table(kinetics: dict) -> str:
