@@ -194,7 +194,7 @@ def test_a_report_holds_the_gait_labs_figures_and_files(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_walks_vertical_force_has_two_humps_and_averages_its_weight():
+def test_a_walks_vertical_force_humps_and_its_mean_weight():
     from fsmtool.analysis.lab import lab_gait
     from fsmtool.analysis.series import run_series
     from fsmtool.load import load_file
@@ -203,12 +203,17 @@ def test_a_walks_vertical_force_has_two_humps_and_averages_its_weight():
     run = simulate(load_file(ROOT / "machines" / "simbicon_walk.yaml"), duration=12.0, record=True)
     lab = lab_gait(run.timeseries, run.biped, analyse(run_series(run)), reference("schwartz2008-free"))
     grf = lab.figures["grf"]
-    for foot in ("left", "right"):
+    for foot in ("left", "right"):  # SIMBICON's stiff landing: an impact, no loading hump, a push-off
         f = grf["feet"][foot]
-        assert f["first_peak"]["stance_percent"] < 50 < f["second_peak"]["stance_percent"]
-        assert f["valley"]["bw"] < min(f["first_peak"]["bw"], f["second_peak"]["bw"])
+        assert f["impact"]["stance_percent"] < 10 and f["impact"]["bw"] > 1.5
+        assert f["first_peak"] is None and f["valley"] is None
+        assert 50 < f["second_peak"]["stance_percent"] < 100
     assert grf["cycle_mean_total_bw"] == pytest.approx(1.0, abs=0.03)
-    assert grf["human"]["reference"] == "schwartz2008-free" and grf["human"]["first_peak"]["bw"] > 1.0
+    human = grf["human"]  # Schwartz's children: two humps above 1 BW about a valley near mid-stance
+    assert human["reference"] == "schwartz2008-free" and human["impact"] is None
+    assert human["first_peak"]["stance_percent"] < human["valley"]["stance_percent"] \
+        < human["second_peak"]["stance_percent"]
+    assert min(human["first_peak"]["bw"], human["second_peak"]["bw"]) > 1.0 > human["valley"]["bw"]
     assert lab.grf_stance.shape == (lab.grf_sides.size, 101)
 
 

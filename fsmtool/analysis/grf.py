@@ -16,6 +16,8 @@ from fsmtool.analysis.kinetics import resample
 
 PERCENT = np.linspace(0.0, 100.0, N_POINTS)  # [%] of stance or of the cycle
 SPLIT = 50.0  # [%] of stance: the first hump is looked for before it, the second after
+IMPACT = 10.0  # [%] of stance: a peak this early is the landing's impact (a human's first hump is near 25 %)
+PROMINENCE = 0.05  # [BW] a hump stands at least this far above the valley (else it is a ripple)
 
 
 def vertical_curves(dynamics, cycles: list[Cycle]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -33,19 +35,37 @@ def vertical_curves(dynamics, cycles: list[Cycle]) -> tuple[np.ndarray, np.ndarr
     return (np.array(stance) if stance else empty), (np.array(cycle) if cycle else empty), np.array(total)
 
 
-def humps(curve: np.ndarray, stance_percent: float) -> dict:
-    """The two peaks [BW] of a mean stance curve (before and after SPLIT % of stance) and the valley
-    between them, each with its timing in % of stance and % of the cycle (``stance_percent`` of it)."""
-    first, second = PERCENT <= SPLIT, PERCENT >= SPLIT
-    a = int(np.flatnonzero(first)[np.argmax(curve[first])])
-    b = int(np.flatnonzero(second)[np.argmax(curve[second])])
-    v = a + int(np.argmin(curve[a:b + 1]))
+def _peak(curve: np.ndarray, low: float, high: float) -> int | None:
+    """The highest local maximum of ``curve`` between ``low`` and ``high`` [% of stance], or None (a
+    curve that only falls or only rises there has no hump)."""
+    inner = np.arange(1, curve.size - 1)
+    local = inner[(curve[inner] > curve[inner - 1]) & (curve[inner] >= curve[inner + 1])
+                  & (PERCENT[inner] >= low) & (PERCENT[inner] <= high)]
+    return int(local[np.argmax(curve[local])]) if local.size else None
 
-    def point(i: int) -> dict:
+
+def humps(curve: np.ndarray, stance_percent: float) -> dict:
+    """The humps of a mean stance curve [BW]: the landing's ``impact`` (a peak in the first IMPACT % of
+    stance, which a human walk's force does not have), the ``first_peak`` (weight acceptance, up to SPLIT %)
+    and ``second_peak`` (push-off, after it), the ``valley`` between those two, each with its timing in %
+    of stance and % of the cycle (``stance_percent`` of it); a hump the curve does not have is null, and
+    so is the valley then. Humps less than PROMINENCE above the valley are none."""
+    impact, first, second = _peak(curve, 0.0, IMPACT), _peak(curve, IMPACT, SPLIT), _peak(curve, SPLIT, 100.0)
+    valley = None
+    if first is not None and second is not None:
+        valley = first + int(np.argmin(curve[first:second + 1]))
+        if min(curve[first], curve[second]) - curve[valley] < PROMINENCE:
+            first, second, valley = (None, second, None) if curve[first] < curve[second] else \
+                (first, None, None)
+
+    def point(i: int | None) -> dict | None:
+        if i is None:
+            return None
         return {"bw": round(float(curve[i]), 4), "stance_percent": round(float(PERCENT[i]), 1),
                 "cycle_percent": round(float(PERCENT[i] * stance_percent / 100.0), 1)}
 
-    return {"first_peak": point(a), "valley": point(v), "second_peak": point(b)}
+    return {"impact": point(impact), "first_peak": point(first), "valley": point(valley),
+            "second_peak": point(second)}
 
 
 def human_stance(reference) -> tuple[np.ndarray, np.ndarray] | None:

@@ -187,11 +187,13 @@ def _grf_table(grf: dict) -> str:
     feet = {**grf.get("feet", {}), **({"human": grf["human"]} if grf.get("human") else {})}
     for foot, f in feet.items():
         cells = "".join(f"<td>{f[k]['bw']:.2f} BW at {f[k]['stance_percent']:.0f} % of stance</td>"
-                        for k in ("first_peak", "valley", "second_peak"))
+                        if f.get(k) else "<td>none</td>" for k in ("impact", "first_peak", "valley",
+                                                                   "second_peak"))
         rows.append(f"<tr><th>{foot}</th>{cells}</tr>")
     total = grf.get("cycle_mean_total_bw")
     note = f"<p>Both feet over a cycle: {total:.3f} BW on average (1 for a level gait).</p>" if total else ""
-    return ("<table><tr><th>vertical GRF</th><th>first peak (loading)</th><th>mid-stance valley</th>"
+    return ("<table><tr><th>vertical GRF</th><th>landing impact (first 10 % of stance)</th>"
+            "<th>first peak (loading)</th><th>mid-stance valley</th>"
             f"<th>second peak (push-off)</th></tr>{''.join(rows)}</table>{note}")
 
 
