@@ -111,6 +111,21 @@ class _FootForces:
         return out
 
 
+def ankle_positions(biped, qpos: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """(k, 2, 3) [m] both ankles' positions at the recorded ``steps`` of ``qpos`` (T, nq): the kinematics
+    alone (a few microseconds a state), for the feet's placement at every heel strike of a run."""
+    import mujoco
+
+    model = biped.model
+    data, sites = mujoco.MjData(model), _ankle_sites(model, biped)
+    out = np.zeros((len(steps), 2, 3))
+    for row, step in enumerate(np.asarray(steps, int).tolist()):
+        data.qpos = qpos[step]
+        mujoco.mj_kinematics(model, data)
+        out[row] = data.site_xpos[sites]
+    return out
+
+
 def _discrete(model, dt: float) -> bool:
     """Whether finite differences of the recorded qvel are the integrator's own qacc: an Euler-family
     integrator (with MuJoCo's discrete inverse) and a control step of one physics step."""

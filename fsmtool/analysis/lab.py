@@ -15,7 +15,7 @@ from fsmtool.analysis.cycles import WALK
 from fsmtool.analysis.events import foot_placement, gait_events, spatiotemporal
 from fsmtool.analysis.gait import GaitAnalysis
 from fsmtool.analysis.grf import grf_figures, vertical_curves
-from fsmtool.analysis.inverse import inverse_dynamics, samples
+from fsmtool.analysis.inverse import ankle_positions, inverse_dynamics, samples
 from fsmtool.analysis.kinetics import Kinetics, clinical_kinetics, kinetic_cycles, kinetics_figures
 
 
@@ -58,14 +58,17 @@ def lab_gait(ts: dict, biped, analysis: GaitAnalysis, reference) -> LabGait:
                                    for g in analysis.segments]
         return LabGait(figures, reference=reference)
     chosen = kinetic_cycles(cycles)
-    marks = [i for c in cycles for i in (c.start, c.toe_off, c.end)]
+    marks = [i for c in chosen for i in (c.start, c.toe_off, c.end)]  # the curves' ends exact
     index = samples([(c.start, c.end) for c in chosen], marks, time.size)
-    dynamics = inverse_dynamics(biped, np.asarray(ts["qpos"]), np.asarray(ts["qvel"]),
-                                float(time[1] - time[0]), index, np.asarray(ts["torque"]))
+    qpos = np.asarray(ts["qpos"])
+    dynamics = inverse_dynamics(biped, qpos, np.asarray(ts["qvel"]), float(time[1] - time[0]), index,
+                                np.asarray(ts["torque"]))
     com = np.asarray(ts["com"], float)
+    strikes = np.unique([c.start for c in cycles])
+    at_strike = ankle_positions(biped, qpos, strikes)  # every cycle's, by kinematics alone
 
     def ankle_at(step: int) -> np.ndarray:
-        return dynamics.ankle[min(int(np.searchsorted(index, step)), index.size - 1)]
+        return at_strike[int(np.searchsorted(strikes, step))]
 
     def placed(mine):
         return spatiotemporal(mine, foot_placement(mine, com, ankle_at, spatial), reference)
