@@ -33,6 +33,7 @@ def simulate(*args: str) -> int:
     return main(["simulate", *args, "--duration", DURATION, "--no-feasibility"])
 
 
+@pytest.mark.slow
 def test_the_default_reference_is_recorded_in_metrics(tmp_path):
     assert simulate(str(WALK), "--out", str(tmp_path / "run")) == 0
     gait = gait_of(tmp_path / "run")
@@ -80,6 +81,7 @@ def test_a_malformed_reference_is_a_schema_finding(tmp_path, capsys, name):
     assert "/analysis/reference" in out or "reference" in out
 
 
+@pytest.mark.slow
 def test_a_composite_names_its_reference_and_an_unknown_one_is_located(tmp_path, capsys):
     (tmp_path / "walk.yaml").write_text(WALK.read_text(encoding="utf-8"), encoding="utf-8")
     text = ("version: 1\nkind: composite\nname: two_walks\nanalysis: {reference: %s}\nschedule:\n"
