@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from functools import cache
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
@@ -67,20 +68,31 @@ def shown(value) -> str:
     return printable(str(value)[:100])
 
 
-def strict_integers(raw, schema_name: str, path) -> None:
-    """FsmtoolError at a number with a fraction's point where the schema asks for an integer (2.0): JSON
-    Schema counts it an integer, but fsmtool writes none, and a float count would reach the messages,
-    the history and the files (generation 2.0)."""
+@cache
+def _strict(schema_name: str):
+    """The schema's validator with an integer that is an int only (JSON Schema also takes 2.0)."""
     import jsonschema
 
-    from fsmtool.findings import quote
     from fsmtool.load.schema import load_schema
 
     base = jsonschema.validators.validator_for(load_schema(schema_name))
     checker = base.TYPE_CHECKER.redefine("integer",
                                          lambda _, v: isinstance(v, int) and not isinstance(v, bool))
-    strict = jsonschema.validators.extend(base, type_checker=checker)(load_schema(schema_name))
-    for err in strict.iter_errors(raw):
+    return jsonschema.validators.extend(base, type_checker=checker)(load_schema(schema_name))
+
+
+def strictly_valid(raw, schema_name: str) -> bool:
+    """Whether ``raw`` fits the schema with integers that are ints: one pass over a checkpoint that does."""
+    return next(_strict(schema_name).iter_errors(raw), None) is None
+
+
+def strict_integers(raw, schema_name: str, path) -> None:
+    """FsmtoolError at a number with a fraction's point where the schema asks for an integer (2.0): JSON
+    Schema counts it an integer, but fsmtool writes none, and a float count would reach the messages,
+    the history and the files (generation 2.0)."""
+    from fsmtool.findings import quote
+
+    for err in _strict(schema_name).iter_errors(raw):
         if err.validator == "type" and isinstance(err.instance, float):
             where = "".join(f"[{s}]" if isinstance(s, int) else f".{s}" for s in err.absolute_path)
             raise FsmtoolError(f"checkpoint '{path}': {quote(where.lstrip('.'))} must be an integer, got "

@@ -68,17 +68,19 @@ def read_search_checkpoint(path: Path, limit: int = MAX_SEARCH_CHECKPOINT_BYTES,
     """The checked contents of a search checkpoint of at most ``limit`` bytes, its lists within ``bounds``
     (resume.list_bounds) before the schema; UsageError when absent, MachineError on its shape."""
     from fsmtool.load.schema import validate_against_schema
-    from fsmtool.optimize.checkpoint import read_json, strict_integers
+    from fsmtool.optimize.checkpoint import read_json, strict_integers, strictly_valid
     from fsmtool.optimize.resume import check_lengths
 
     raw = read_json(path, limit)
     if bounds is not None:
         check_lengths(raw, bounds, path)
+    if strictly_valid(raw, "search-checkpoint"):  # one pass over a checkpoint that fits, the usual case
+        return raw
     findings = validate_against_schema(raw, "search-checkpoint", SourceMap(path=str(path)))
     if findings:
         raise MachineError(findings)
     strict_integers(raw, "search-checkpoint", path)
-    return raw
+    raise FsmtoolError(f"checkpoint '{path}' does not fit its schema")  # not reached: one of the two says why
 
 
 def mismatches(saved: dict, search, files: list[dict], keys: list[str], flags: dict | None) -> list[str]:
