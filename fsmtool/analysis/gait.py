@@ -52,7 +52,8 @@ class SegmentGait:
         return np.array([c.side == s for c in self.cycles], bool)
 
     def clinical_cycles(self) -> dict[str, np.ndarray]:
-        """Every cycle as the clinical variables [deg] (normative.SAGITTAL, and SPATIAL on a 3D body)."""
+        """Every cycle as the clinical variables [deg] (normative.SAGITTAL, and SPATIAL on a 3D body); a
+        SegmentGait built without ``trunk`` has its torso pitch taken as 0 (thigh = hip)."""
         trunk = self.trunk if self.trunk is not None else np.zeros((*self.angle.shape[:2], 1))
         return clinical_cycles(self.angle, trunk, self.spatial, np.array([c.side for c in self.cycles], int))
 

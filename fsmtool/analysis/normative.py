@@ -96,8 +96,8 @@ def similarity(variable: str, percent: np.ndarray, curve_deg: np.ndarray,
 
 def naturalness(percent: np.ndarray, curves_deg: dict[str, np.ndarray], ref: Reference | None = None) -> dict:
     """Per variable ``similarity`` of the mean curves (those the reference has) and the naturalness: the
-    mean score of the sagittal ones (thigh, knee, ankle)."""
+    mean score of the sagittal ones (thigh, knee, ankle; None if the reference has none of them)."""
     ref = ref or default()
     joints = {v: similarity(v, percent, c, ref) for v, c in curves_deg.items() if CURVE[v] in ref.curves}
-    overall = float(np.mean([joints[v]["score"] for v in SAGITTAL]))
-    return {"joints": joints, "naturalness": round(overall, 4)}
+    sagittal = [joints[v]["score"] for v in SAGITTAL if v in joints]
+    return {"joints": joints, "naturalness": round(float(np.mean(sagittal)), 4) if sagittal else None}
