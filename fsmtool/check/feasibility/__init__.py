@@ -31,11 +31,12 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
     if is_spatial(machine.model):  # a 3D body: the static checks on its own kinematics (spatial.py)
         from fsmtool.check.feasibility.spatial import check_spatial_poses
 
-        return check_spatial_poses(machine, limits)
+        return check_spatial_poses(machine, limits) + _gain_findings(machine)
     try:
         engine = engine_for(machine.model, machine.physics)
     except ModelError as exc:
         return [Finding(Severity.ERROR, str(exc), "feasibility.model", locate(machine.source, "/model"))]
+    findings += _gain_findings(machine)
     pairs = phases(machine)
     holdable = {}
     for index, state in enumerate(machine.states):
@@ -50,6 +51,13 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
         if not moves:
             findings += check_pd(engine, machine, src, dst)
     return findings
+
+
+def _gain_findings(machine: Machine) -> list[Finding]:
+    """The gains the model's timestep and motors cannot carry (gains.py), on any body."""
+    from fsmtool.check.feasibility.gains import check_gains
+
+    return check_gains(machine)
 
 
 def check_switch(before: Machine, after: Machine, from_state: str | None = None,
