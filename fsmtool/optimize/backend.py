@@ -117,13 +117,17 @@ class RayBackend:
 
     def where(self) -> str:
         """Which cluster the batches go to, for the CLI to say: a private local Ray or the one named."""
-        cpus = int(self.ray.cluster_resources().get("CPU", 0))
-        nodes = sum(1 for n in self.ray.nodes() if n.get("Alive"))
+        try:
+            cpus = int(self.ray.cluster_resources().get("CPU", 0))
+            nodes = sum(1 for n in self.ray.nodes() if n.get("Alive"))
+            gcs = self.ray.get_runtime_context().gcs_address if self.address else None
+        except Exception:  # noqa: BLE001 - Ray Client may not answer these: the address alone then
+            cpus, nodes, gcs = None, None, None
+        size = f"{nodes} node(s), {cpus} CPUs" if cpus is not None else "its size unknown"
         if not self.address:
-            return f"a private local Ray started for this search ({cpus} CPUs)"
-        gcs = self.ray.get_runtime_context().gcs_address
+            return f"a private local Ray started for this search ({size})"
         return (f"the Ray cluster at {printable(str(gcs or self.address))} (--address "
-                f"{printable(self.address)}; {nodes} node(s), {cpus} CPUs)")
+                f"{printable(self.address)}; {size})")
 
     def map(self, tasks: list[BatchTask]) -> list[list[dict]]:
         futures = [self.remote.remote(t) for t in tasks]
