@@ -44,11 +44,13 @@ def test_the_default_reference_is_recorded_in_metrics(tmp_path):
     assert gait["gait_profile_score_sagittal_deg"] > 0
 
 
-def test_the_machine_key_picks_the_band_nearest_the_speed_and_the_option_overrides_it(tmp_path):
+def test_the_machine_key_picks_the_band_nearest_the_speed_and_the_option_overrides_it(tmp_path, capsys):
     machine = with_reference(tmp_path, "schwartz2008")
     assert load_file(machine).analysis.reference == "schwartz2008"
     assert simulate(str(machine), "--out", str(tmp_path / "family")) == 0
     family = gait_of(tmp_path / "family")
+    printed = capsys.readouterr().out  # the summary says what the gait was scored against
+    assert f"gait against {family['reference']['key']}: Gait Profile Score " in printed
     speed = family["stride_length_m"]["mean"] / family["stride_time_s"]["mean"]  # [m/s] the cycles' own
     assert family["reference"]["key"] == nearest(speed, "schwartz2008").key
     assert family["reference"]["key"].startswith("schwartz2008-")

@@ -96,6 +96,17 @@ def _simulate(args, spec, scenario, duration, control_dt):
     return result
 
 
+def _human_line(gait) -> list[str]:
+    """The gait against its human reference in one line (none without a report or a reference)."""
+    if not isinstance(gait, dict) or not gait.get("reference") or not gait.get("human"):
+        return []
+    human = gait["human"]
+    shapes = ", ".join(f"{v} r {human[v]['r']:.2f}" for v in ("thigh", "knee", "ankle") if v in human)
+    return [f"  gait against {gait['reference']['key']}: Gait Profile Score "
+            f"{gait['gait_profile_score_sagittal_deg']:.1f} deg (sagittal; {shapes}), naturalness "
+            f"{gait['naturalness']:.2f}"]
+
+
 def _reference(name: str | None) -> str | None:
     """--reference checked against the shipped human references (a usage error names the choices)."""
     if name is None:
@@ -217,6 +228,7 @@ def summary(metrics: dict, out: Path, report: bool = False) -> str:
 
             what += f" {direction_words(event['angle_deg'])}"
         lines.append(f"  {event['t']:6.2f} s  {what:<14} {up}")
+    lines += _human_line(metrics.get("gait"))
     high = {j: s for j, s in (metrics.get("torque_at_limit") or {}).items() if s > LIMIT_SHARE_WARN}
     if high:
         listed = ", ".join(f"{joint} {100 * share:.0f}%" for joint, share in high.items())
