@@ -107,6 +107,11 @@ def _stages(machine: str, duration: float, out: Path) -> dict[str, float]:
     t = time.process_time()
     gait_figures(analysis, gait, run.timeseries, program.channels, out)
     stages["cycle figure + zoom (SVG)"] = time.process_time() - t
+    from fsmtool.report.bundle import write_lab
+
+    t = time.process_time()
+    write_lab(run.timeseries, run.biped, analysis, gait, run.metrics.get("mean_speed_mps"), out)
+    stages["gait lab (inverse dynamics, GRF, 3 SVG)"] = time.process_time() - t
     runs = []
     for name in ("a", "b"):
         _cli("simulate", machine, "--duration", str(duration), "--no-feasibility", "--out", str(out / name))
