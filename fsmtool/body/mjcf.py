@@ -105,17 +105,18 @@ class _Survey:
             raise self.fail(f"is not well-formed XML{where}: {expat.ErrorString(exc.code)} at line "
                             f"{exc.lineno}") from None
         for tag, value, w in files:
-            self.named(tag, value, w)
+            self.named(tag, value, w, path.parent)
 
-    def named(self, tag: str, value: str, weight: int) -> None:
+    def named(self, tag: str, value: str, weight: int, here: Path) -> None:
         """A file the MJCF names: refused when it is not a regular file or too large; an include (or an
-        attached model) is surveyed too. A file not there is left to MuJoCo's own message."""
+        attached model) is surveyed too. Every folder MuJoCo may look in is tried (the naming file's, the
+        top file's, the <compiler> folders); a file in none is left to MuJoCo's own message."""
         from fsmtool.load.reading import examine
 
         if "\x00" in value or not value:
             raise self.fail(f"names the file {quote(value)} in its <{tag}>, which is no file name")
-        folders = [self.folder, *(self.folder / self.dirs[d] for d in _DIRS if d in self.dirs)]
-        for folder in folders:
+        folders = [here, self.folder, *(self.folder / self.dirs[d] for d in _DIRS if d in self.dirs)]
+        for folder in dict.fromkeys(folders):
             path = folder / value
             if not os.path.lexists(path):
                 continue
@@ -126,7 +127,6 @@ class _Survey:
                 raise self.fail(f"names the file {quote(value)} in its <{tag}>, which {what}")
             if tag in _INCLUDED or tag in _MODELS:
                 self.parse(path, weight, value)
-            return
 
 
 def _count(text: str | None) -> int:
