@@ -2,7 +2,8 @@
 
 The casadi model of the transition checks is the planar chain; a 3D body gets the static checks here:
 the swing foot above the ground with the stance sole flat on it, and a held pose's centre of mass over
-the support polygon of the planted soles (joint ranges are the semantic checks'). The key pose is put on
+the support polygon of the planted soles, read from their real geometry (joint ranges are the semantic
+checks'). The key pose is put on
 the model exactly as the interpreter reads it (fsmtool.body.played.joint_pose, channel signs and offsets),
 so nothing here is a second model.
 """
@@ -20,6 +21,8 @@ from fsmtool.spec.machine import Exit, Machine, Stance
 def check_spatial_poses(machine: Machine, limits: Limits) -> list[Finding]:
     """Findings of every key pose of a machine on a 3D body, as played on either side."""
     from fsmtool.body import body_of
+    from fsmtool.errors import ModelError
+    from fsmtool.findings import Severity
 
     biped = body_of(machine).biped
     findings: list[Finding] = []
@@ -27,24 +30,81 @@ def check_spatial_poses(machine: Machine, limits: Limits) -> list[Finding]:
         stances = [state.stance] + ([state.stance.mirrored()] if machine.symmetric and
                                     state.stance is not Stance.BOTH else [])
         for stance in stances:
-            found = _pose_findings(biped, machine, Phase(index, state, stance), limits)
+            try:
+                found = _pose_findings(biped, machine, Phase(index, state, stance), limits)
+            except ModelError as exc:
+                where = locate(machine.source, "/model")
+                return [Finding(Severity.ERROR, str(exc), "feasibility.model", where)]
             findings += found
             if found:
                 break  # one side says enough
     return findings
 
 
-def sole_corners(biped, data, side: int) -> np.ndarray:
-    """(4, 3) [m] the lowest four corners of a foot's box geoms (the sole), world frame."""
+# A sole point counts as touching the ground within this of the foot's lowest point: the stance foot
+# is laid flat by the key pose's rule, so its contacts are level to round-off; a tilted one touches on
+# its lowest edge or corner only.
+CONTACT_SLACK = 1e-3  # [m]
+_CIRCLE = 16  # points on a vertical cylinder's bottom disk
+
+
+def sole_points(biped, data, side: int) -> np.ndarray:
+    """(k, 3) [m] where a foot can meet the floor, world frame: the lowest points of each of its colliding
+    geoms (a box's face, a capsule's contact line, a sphere's point, a cylinder's rim, an ellipsoid's
+    point, a mesh's lowest hull vertices), those within CONTACT_SLACK of the foot's lowest."""
     model = biped.model
-    corners = []
+    points = []
     for g in np.flatnonzero(model.geom_bodyid == biped.foot_bodies[side]):
-        half = model.geom_size[g]
+        if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0:
+            continue  # a visual geom: it collides with nothing
+        points.append(_lowest(model, data, int(g)))
+    if not points:
+        import mujoco
+
+        from fsmtool.errors import ModelError
+
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(biped.foot_bodies[side]))
+        raise ModelError(f"foot body {name!r} has no geom that collides: no sole to stand on")
+    cloud = np.concatenate(points)
+    return cloud[cloud[:, 2] <= cloud[:, 2].min() + CONTACT_SLACK]
+
+
+def _lowest(model, data, g: int) -> np.ndarray:
+    """(k, 3) [m] the lowest points of one geom in the world frame (down is -z)."""
+    import mujoco
+
+    kind, size = int(model.geom_type[g]), model.geom_size[g]
+    centre, rot = data.geom_xpos[g], data.geom_xmat[g].reshape(3, 3)
+    down = np.array([0.0, 0.0, -1.0])
+    types = mujoco.mjtGeom
+    if kind == types.mjGEOM_SPHERE:
+        return (centre + size[0] * down)[None]
+    if kind == types.mjGEOM_CAPSULE:  # the segment's ends, each sphere's lowest point: a line or a point
+        axis = rot[:, 2] * size[1]
+        return np.array([centre - axis, centre + axis]) + size[0] * down
+    if kind == types.mjGEOM_ELLIPSOID:  # the support point of an ellipsoid x' S^-2 x = 1 along -z
+        local = rot.T @ down
+        scaled = size**2 * local
+        return (centre + rot @ (scaled / np.sqrt(local @ scaled)))[None]
+    if kind == types.mjGEOM_CYLINDER:  # each end disk's lowest rim point (its whole rim when level)
+        axis, radial = rot[:, 2], down - (down @ rot[:, 2]) * rot[:, 2]
+        if np.linalg.norm(radial) < 1e-9:
+            angles = np.linspace(0.0, 2 * np.pi, _CIRCLE, endpoint=False)
+            rim = size[0] * (np.cos(angles)[:, None] * rot[:, 0] + np.sin(angles)[:, None] * rot[:, 1])
+            return np.concatenate([centre + s * size[1] * axis + rim for s in (-1, 1)])
+        radial = size[0] * radial / np.linalg.norm(radial)
+        return np.array([centre + s * size[1] * axis + radial for s in (-1, 1)])
+    if kind == types.mjGEOM_BOX:
         signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
-        local = signs * half
-        corners.append(data.geom_xpos[g] + local @ data.geom_xmat[g].reshape(3, 3).T)
-    points = np.concatenate(corners)
-    return points[np.argsort(points[:, 2])[:4]]
+        return centre + (signs * size) @ rot.T
+    if kind == types.mjGEOM_MESH:  # MuJoCo collides a mesh by its convex hull, whose lowest points are
+        mesh = int(model.geom_dataid[g])
+        start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
+        return centre + model.mesh_vert[start:start + count].astype(float) @ rot.T
+    from fsmtool.errors import ModelError
+
+    name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
+    raise ModelError(f"foot geom {name!r} is a plane, height field or SDF: no sole to stand on")
 
 
 def posed_data(biped, pose: dict[str, float]):
@@ -64,7 +124,7 @@ def _pose_findings(biped, machine: Machine, phase: Phase, limits: Limits) -> lis
     data = posed_data(biped, joint_pose(phase.state, phase.stance, spatial=True))
     stance, swing = legs_of(phase.stance)
     planted = [0, 1] if swing < 0 else [stance]
-    soles = {side: sole_corners(biped, data, side) for side in (0, 1)}
+    soles = {side: sole_points(biped, data, side) for side in (0, 1)}
     ground = min(float(soles[side][:, 2].min()) for side in planted)  # the planted soles rest on z = 0
     name, out = f"state {phase.label}", []
     base = f"/states/{phase.index}/targets"
@@ -76,27 +136,52 @@ def _pose_findings(biped, machine: Machine, phase: Phase, limits: Limits) -> lis
                              f"(tolerance {limits.ground_tolerance:g} m)",
                              "feasibility.swing-foot-below-ground", locate(machine.source, base)))
     if phase.state.exit == Exit.NEVER:
-        support = np.concatenate([soles[side][:, :2] for side in planted])
+        support = np.concatenate([soles[side][soles[side][:, 2] <= ground + CONTACT_SLACK, :2]
+                                  for side in planted])
         com = np.array(data.subtree_com[biped.root_body][:2])
-        outside = _outside(support, com)
+        outside, towards = _outside(support, com)
         if outside > limits.support_margin:
+            low, high = support.min(axis=0), support.max(axis=0)
             out.append(error(f"{name}: held pose puts the centre of mass {figure(outside, 3)} m outside the "
-                             "support polygon of the planted soles "
-                             f"(CoM at x = {com[0]:+.3f}, y = {com[1]:+.3f} m); "
-                             "the pose falls", "feasibility.com-outside-support",
+                             f"support polygon of the planted soles, {towards} "
+                             f"(CoM at x = {com[0]:+.3f}, y = {com[1]:+.3f} m; support from x = "
+                             f"{low[0]:+.3f} to {high[0]:+.3f} m, y = {low[1]:+.3f} to {high[1]:+.3f} m); "
+                             f"the pose falls {towards}", "feasibility.com-outside-support",
                              locate(machine.source, base)))
     return out
 
 
-def _outside(points: np.ndarray, p: np.ndarray) -> float:
-    """[m] how far ``p`` lies outside the convex hull of 2D ``points`` (<= 0 inside)."""
+def _outside(points: np.ndarray, p: np.ndarray) -> tuple[float, str]:
+    """[m] how far ``p`` lies outside the convex hull of 2D ``points`` (<= 0 inside), and which way.
+
+    A hull of two points (one capsule's contact line) or one (a sphere's) has no inside: the distance
+    to it is how far outside.
+    """
     hull = _hull(points)
-    worst = -np.inf
+    if len(hull) == 0:  # every point the same (one sphere)
+        hull = points[:1]
+    if len(hull) < 3:
+        a, b = hull[0], hull[-1]
+        edge = b - a
+        t = float(np.clip((p - a) @ edge / max(float(edge @ edge), 1e-24), 0.0, 1.0))
+        gap = p - (a + t * edge)
+        return float(np.linalg.norm(gap)), _direction(gap)
+    worst, towards = -np.inf, "forward"
     for a, b in zip(hull, np.roll(hull, -1, axis=0), strict=True):
         edge = b - a
         normal = np.array([edge[1], -edge[0]]) / max(np.linalg.norm(edge), 1e-12)  # outward (hull is CCW)
-        worst = max(worst, float(normal @ (p - a)))
-    return worst
+        distance = float(normal @ (p - a))
+        if distance > worst:
+            worst, towards = distance, _direction(normal)
+    return worst, towards
+
+
+def _direction(vector: np.ndarray) -> str:
+    """The body's way (+x forward, +y left) a horizontal vector points most along."""
+    x, y = vector
+    if abs(x) >= abs(y):
+        return "forward" if x > 0 else "backward"
+    return "to the left" if y > 0 else "to the right"
 
 
 def _hull(points: np.ndarray) -> np.ndarray:
