@@ -31,6 +31,10 @@ def _task():
     return BatchTask(space, np.zeros((1, space.dimension)), Scenario(), 0.05, 0)
 
 
+class Elsewhere:
+    """A task's part of a module only this process imports (tests/ is on no Ray worker's path)."""
+
+
 @pytest.mark.slow
 def test_without_an_address_a_private_local_ray_starts_whatever_ray_address_names(monkeypatch):
     """RAY_ADDRESS (like Ray's current-cluster file in the temporary folder, anyone's to write) names
@@ -52,6 +56,11 @@ def test_without_an_address_a_private_local_ray_starts_whatever_ray_address_name
         message = str(failed.value)
         assert message.startswith("a Ray task failed on node ") and "\x1b" not in message, message
         assert "ray::" not in message and "Error" in message and "\n" not in message
+        with pytest.raises(FsmtoolError) as failed:  # a module the worker cannot import, as on a node
+            backend.map([replace(task, space=Elsewhere())])  # without fsmtool: named, not Ray's banner
+        message = str(failed.value)
+        assert "ModuleNotFoundError" in message and "test_optimize_ray" in message, message
+        assert "\x1b" not in message and "\n" not in message and "ray::" not in message
     finally:
         backend.close()
 

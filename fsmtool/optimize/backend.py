@@ -154,6 +154,9 @@ def ray_failure(exc) -> str:
     """': CAUSE on node IP' for a failed task: the exception the task raised (a node without fsmtool:
     ModuleNotFoundError) rather than Ray's first line (``ray::run_batch_task()`` in colour codes)."""
     cause = getattr(exc, "cause", None)
+    for _ in range(3):  # Ray's own wrappers (RaySystemError of a module a worker cannot import) hold it
+        if isinstance(cause, BaseException) and cause.args and isinstance(cause.args[0], BaseException):
+            cause = cause.args[0]
     if isinstance(cause, BaseException) and not isinstance(cause, type(exc)):
         text = f"{type(cause).__name__}: {_first_line(str(cause), 240)}"
     else:
