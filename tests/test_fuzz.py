@@ -742,3 +742,172 @@ def test_fuzz_search_files(tmp_path):
 def test_fuzz_search_files_long(tmp_path):
     figures = run_search_fuzz(tmp_path, SEARCH_MUTANTS_SLOW)
     assert figures["valid searches"] > 0
+
+
+# -- MJCF bindings: mutated model XML and `model:` mappings (issue 18) -------------------------------------
+# Each mutant is a machine bound to a copy of a bundled MJCF, one or both mutated; validation must give a
+# result or a clear error within CHECK_SECONDS, every message on one line with no raw control character.
+MJCF_MUTANTS = int(os.environ.get("FSMTOOL_FUZZ", "200"))  # fast lane; the slow test runs 2000
+MJCF_SLOW_MUTANTS = max(2000, MJCF_MUTANTS)
+MJCF_SIMULATED = 20  # valid mutants the slow test also simulates (SIM_DURATION each); the fast one 3
+# No FIFO or /dev/zero here: in-process, a regression would block or fill memory instead of failing; the
+# hostile corpus (18-09-*) runs those in a subprocess with a timeout.
+MJCF_BASES = ("biped2d", "biped3d")
+ATTRIBUTE_VALUES = ("0", "-1", "1e308", "-1e308", "inf", "-inf", "nan", "1e-300", "", "1 2 3 4 5 6 7 8 9 10",
+                    "abc", "1e999", "0x10", "\x01", "\u202e1", "9" * 400, "a" * 5000, "0 0 0", "-0.001")
+# The model's own physics: what issue 18 found unbounded (a timestep of 0, a mass of inf)
+PHYSICAL_ATTRIBUTES = ("timestep", "gravity", "mass", "diaginertia", "armature", "gear", "offwidth")
+XML_INSERTS = ('<include file="model.xml"/>', '<include file="machine.yaml"/>',
+               '<include file="missing.xml"/>', '<include file="."/>',
+               '<include file="../../../../etc/passwd"/>',
+               '<!DOCTYPE mujoco [<!ENTITY a "aaaaaaaaaa">]>', '&a;', '<option timestep="0"/>',
+               '<option timestep="10"/>', '<option gravity="0 0 1e300"/>', '<option integrator="RK4"/>',
+               '<replicate count="1000" offset="1 0 0"><geom size="0.1"/></replicate>',
+               '<body><joint type="free"/><geom size="0.1"/></body>', '<body name="torso"/>',
+               '<global offwidth="100000" offheight="100000"/>', '<mesh name="m" file="."/>',
+               "<" * 3, "]]>", "<![CDATA[", "\x00", "\x1b[2J", "<!--", "-->", '"', "'", "&", "<a>" * 120)
+BINDING_VALUES = ("", "nope", "root_x", "hip_l", "knee_r", "torso", "world", "\n", "\x1b[2J", "a" * 300, 1,
+                  None, [], {}, {"joint": "hip_l", "sign": -1}, {"joint": "knee_l", "offset": 1e308},
+                  {"joint": "ankle_l", "sign": 0}, "../model.xml", "/dev/zero", "/proc/self/status",
+                  "model.xml/", ".", "os", "fsmtool", "sys.path", "1bad")
+
+
+def _mjcf_base(name: str) -> tuple[str, str]:
+    """(the machine text bound explicitly to model.xml, the MJCF text) of a bundled model."""
+    from fsmtool.body.bind import bundled_binding
+    from fsmtool.body.locate import bundled_path
+    from fsmtool.load.model import model_data
+
+    machine = ROOT / "machines" / ("stand3d.yaml" if name == "biped3d" else "stand.yaml")
+    data, _, _ = parse_yaml(machine.read_text(encoding="utf-8"), str(machine))
+    binding = model_data(bundled_binding(name))
+    binding.pop("name", None)
+    data["model"] = {**binding, "mjcf": "model.xml"}
+    return json.dumps(data), bundled_path(name).read_text(encoding="utf-8")
+
+
+def _xml_mutant(rng: random.Random, text: str) -> str:
+    import re
+
+    for _ in range(rng.randint(1, 3)):
+        choice = rng.randrange(5)
+        attrs = list(re.finditer(r'(\w+)="([^"]*)"', text))
+        if choice <= 1 and attrs:  # an attribute's value: at the bounds and beyond, physics' most often
+            named = rng.choice(PHYSICAL_ATTRIBUTES)  # one of these in half the cases, evenly
+            physical = [m for m in attrs if m.group(1) == named]
+            m = rng.choice(physical if physical and rng.random() < 0.5 else attrs)
+            text = text[:m.start(2)] + rng.choice(ATTRIBUTE_VALUES) + text[m.end(2):]
+        elif choice == 2:  # an element or a piece of markup somewhere
+            at = rng.choice([m.end() for m in re.finditer(">", text)] or [0])
+            text = text[:at] + rng.choice(XML_INSERTS) + text[at:]
+        elif choice == 3:  # a line removed or repeated
+            lines = text.splitlines(keepends=True)
+            i = rng.randrange(len(lines))
+            lines[i:i + 1] = [] if rng.random() < 0.5 else [lines[i]] * rng.randint(2, 40)
+            text = "".join(lines)
+        else:  # cut short
+            text = text[:rng.randrange(len(text) + 1)]
+    return text
+
+
+def _binding_mutant(rng: random.Random, machine: str) -> str:
+    data = json.loads(machine)
+    slots = [(path, value) for path, value in _slots(data["model"], ("model",)) if path[1:]]
+    for _ in range(rng.randint(1, 2)):
+        path, value = rng.choice(slots)
+        # a fresh copy: a list or mapping of BINDING_VALUES placed twice would become one object
+        new = json.loads(json.dumps(rng.choice(BINDING_VALUES))) if rng.random() < 0.7 else \
+            _mutate_value(rng, json.loads(json.dumps(value)), path[-1])
+        try:
+            _replace(data, path, new)
+        except (KeyError, IndexError, TypeError):  # a slot an earlier mutation replaced
+            pass
+    return json.dumps(data)
+
+
+def mjcf_mutant(index: int) -> tuple[str, str, str]:
+    """(base model, machine text, MJCF text) of MJCF mutant ``index``: the same for the same index."""
+    rng = random.Random(SEED * 7919 + index)
+    name = MJCF_BASES[index % len(MJCF_BASES)]
+    machine, xml = _MJCF_CACHE.get(name) or _MJCF_CACHE.setdefault(name, _mjcf_base(name))
+    kind = rng.randrange(3)  # the XML, the binding, or both
+    if kind != 1:
+        xml = _xml_mutant(rng, xml)
+    if kind != 0:
+        machine = _binding_mutant(rng, machine)
+    return name, machine, xml
+
+
+_MJCF_CACHE: dict = {}
+
+
+def _raw_control(text: str) -> bool:
+    """Whether ``text`` holds a control character other than newline and tab (a message must not)."""
+    return any((ord(c) < 32 and c not in "\n\t") or ord(c) == 127 for c in text)
+
+
+def _mjcf_problems(index: int, spec, findings) -> list[str]:
+    out = [f"mjcf mutant {index}: {p}" for p in _problems(findings)]
+    for f in findings:
+        text = str(f) if isinstance(f, FsmtoolError) else f.render()
+        if _raw_control(text):
+            out.append(f"mjcf mutant {index}: a raw control character in {text!r}")
+    return out
+
+
+def run_mjcf_fuzz(tmp: Path, count: int, simulate_at_most: int, capfd) -> dict:
+    """Validate ``count`` MJCF mutants in-process; simulate up to ``simulate_at_most`` valid ones."""
+    failures, figures = [], {"mutants": 0, "valid": 0, "simulated": 0}
+    start = time.perf_counter()
+    for index in range(count):
+        name, machine, xml = mjcf_mutant(index)
+        folder = tmp / f"x{index}"
+        folder.mkdir()
+        (folder / "model.xml").write_text(xml, encoding="utf-8", errors="surrogatepass")
+        path = folder / "machine.yaml"
+        path.write_text(machine, encoding="utf-8")
+        figures["mutants"] += 1
+        try:
+            spec, findings = _check(path)
+        except Hang:
+            failures.append(f"mjcf mutant {index} ({name}): validation hung over {CHECK_SECONDS} s")
+            continue
+        except Exception as exc:  # noqa: BLE001 - a traceback is what this test looks for
+            failures.append(f"mjcf mutant {index} ({name}): {type(exc).__name__}: {exc}")
+            continue
+        failures += _mjcf_problems(index, spec, findings)
+        valid = spec is not None and not any(getattr(f, "severity", None) is Severity.ERROR for f in findings)
+        if valid:
+            figures["valid"] += 1
+            if figures["simulated"] < simulate_at_most:
+                figures["simulated"] += 1
+                problem = _simulate_spec(spec)
+                if problem:
+                    failures.append(f"mjcf mutant {index} ({name}): {problem}")
+        shutil.rmtree(folder)
+    printed = capfd.readouterr()
+    if _raw_control(printed.out + printed.err):  # MuJoCo's own printing included (fd level)
+        failures.append(f"raw control characters printed: {(printed.out + printed.err)[:300]!r}")
+    figures["seconds"] = round(time.perf_counter() - start, 1)
+    print(f"mjcf fuzz: {figures}")
+    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; figures {figures})"
+    return figures
+
+
+def test_mjcf_mutants_are_different_and_repeatable():
+    assert mjcf_mutant(5) == mjcf_mutant(5)
+    assert len({mjcf_mutant(i)[1:] for i in range(40)}) > 36
+    assert {mjcf_mutant(i)[0] for i in range(4)} == set(MJCF_BASES)
+
+
+def test_mjcf_fuzz_validation(tmp_path, capfd):
+    """A few hundred mutated MJCF bindings validate in-process: a result or one clear error each."""
+    figures = run_mjcf_fuzz(tmp_path, MJCF_MUTANTS, 3, capfd)
+    assert figures["mutants"] == MJCF_MUTANTS and 0 < figures["valid"] < MJCF_MUTANTS
+
+
+@pytest.mark.slow
+def test_mjcf_fuzz_2000(tmp_path, capfd):
+    """2000 MJCF mutants, the first valid ones also simulated (finite metrics, a fall at worst)."""
+    figures = run_mjcf_fuzz(tmp_path, MJCF_SLOW_MUTANTS, MJCF_SIMULATED, capfd)
+    assert figures["simulated"] == min(MJCF_SIMULATED, figures["valid"])
