@@ -10,7 +10,11 @@ shipped run and walks, docs/gait-analysis.md). ``clean_contact`` turns it into s
   or scuffing foot and counts as air;
 - gaps of up to DEBOUNCE between longer touches are chatter within one stance; a longer gap is the foot
   off the ground;
-- a stance shorter than MIN_STANCE is a bounce or a scuff, not a stance, and counts as air.
+- a stance shorter than MIN_STANCE is a bounce or a scuff, not a stance, and counts as air;
+- a gap shorter than MIN_SWING between two stances is the foot lifting within one stance, not a swing:
+  dm_control's walker's flat capsule foot hops 1 mm off the ground for 27 ms as its stance ankle turns
+  toe up, and lands again before the other foot does (the hop would cut each stride in two, and the
+  27 ms with no foot down read as a run's flight).
 
 A touch-down is the first contact of a stance, a toe-off the first sample in the air after it. These are
 the analysis's own thresholds: metrics.json's ``steps`` keeps its own rule (fsmtool/sim/strikes.py), which
@@ -36,6 +40,10 @@ FLICKER = 0.010
 # stance (0.5-3 ms, up to 20 ms where a flicker touch is left out), short against a run's flight (0.1 s)
 DEBOUNCE = 0.020
 MIN_STANCE = 0.05  # [s] a shorter stance is a bounce or a scuff (a running stance is about 0.25 s)
+# [s] a foot off the ground for less than this between two stances has not swung: a swing lasts 0.3 s or
+# more in human walking and running and 0.33-0.8 s on the shipped gaits; a foot that lifts within a stance
+# (dm_walker: 27 ms, 1 mm) is down again well within it. Not a run's flight: that is both feet at once
+MIN_SWING = 0.1
 MIN_FLIGHT = 0.02  # [s] a cycle with more than this with no foot on the ground has a flight phase
 # [-] a gait is a walk (a run) when at least this share of its cycles are walking (running) cycles
 KIND_SHARE = 0.8
@@ -72,8 +80,9 @@ def _shorter(n: int, seconds: float, dt: float) -> bool:
 
 
 def clean_contact(contact: np.ndarray, dt: float) -> np.ndarray:
-    """(T,) one foot's stances from its recorded contact (T,) at ``dt`` [s]: flicker, chatter and scuffs
-    sorted out by FLICKER, DEBOUNCE and MIN_STANCE (the module's docstring)."""
+    """(T,) one foot's stances from its recorded contact (T,) at ``dt`` [s]: flicker, chatter, scuffs and
+    lifts within a stance sorted out by FLICKER, DEBOUNCE, MIN_STANCE and MIN_SWING (the module's
+    docstring)."""
     raw = np.asarray(contact, bool)
     on = raw.copy()
     if on.size < 2 or dt <= 0:
@@ -96,6 +105,9 @@ def clean_contact(contact: np.ndarray, dt: float) -> np.ndarray:
     for a, b in _runs(on, True):
         if _shorter(b - a, MIN_STANCE, dt):
             on[a:b] = False
+    for a, b in _runs(on, False):
+        if _shorter(b - a, MIN_SWING, dt):  # a lift within one stance, not a swing
+            on[a:b] = True
     return on
 
 
