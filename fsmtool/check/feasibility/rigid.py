@@ -1,0 +1,207 @@
+"""The rigid-body dynamics of any MJCF as casadi functions of MuJoCo's own qpos and qvel (adam-robotics).
+
+adam's algorithms (CRBA, RNEA, forward kinematics, centre of mass) run on a tree built here from the
+compiled ``mujoco.MjModel``: adam 0.5.0's own MuJoCo reader gives each joint of a body an edge of its
+own and puts the child's frame at the joint's anchor, which is wrong for bodies with several joints
+(biped3d's hips) or with anchored joints (gymnasium's Walker2d). Here each MuJoCo body is a chain of
+one link per joint, the links at the joints' anchors, the body's inertia and its children offset back
+from the last anchor, so the tree is MuJoCo's exactly. Hinge and slide joints; a free root joint is
+adam's floating base (its qvel mapped to adam's mixed base velocity).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fsmtool.errors import ModelError
+
+_FREE, _BALL, _SLIDE, _HINGE = 0, 1, 2, 3  # mjtJoint values
+_WORLD = "world"
+
+
+@dataclass(frozen=True)
+class Rigid:
+    """casadi Functions of (qpos) or (qpos, qvel), MuJoCo's coordinates, and what they were built from."""
+
+    nq: int
+    nv: int
+    mass_matrix: object  # Function q -> M (nv x nv), armature included [kg m^2, kg]
+    bias: object  # Function (q, v) -> Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias) [N m, N]
+    positions: object  # Function q -> (3, nbody - 1): every body's frame origin in the world [m]
+    rotations: object  # Function q -> (3, 3 (nbody - 1)): every body's frame rotation, side by side
+    com: object  # Function q -> (3,) centre of mass of the whole model [m]
+    total_mass: float  # [kg]
+
+
+def _rpy(quat: np.ndarray) -> np.ndarray:
+    """URDF's fixed-axis roll, pitch, yaw of a MuJoCo quaternion: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    r = _matrix(quat)
+    pitch = np.arctan2(-r[2, 0], np.hypot(r[0, 0], r[1, 0]))
+    if np.hypot(r[0, 0], r[1, 0]) > 1e-12:
+        return np.array([np.arctan2(r[2, 1], r[2, 2]), pitch, np.arctan2(r[1, 0], r[0, 0])])
+    return np.array([0.0, pitch, np.arctan2(-r[0, 1], r[1, 1])])  # pitch +-90 deg: the roll taken 0
+
+
+def _factory(model, math):
+    """An adam ModelFactory of MuJoCo's tree: one link per joint, each at its joint's anchor."""
+    from adam.model.abc_factories import ModelFactory
+    from adam.model.mj_factory.mujoco_model import (
+        MujocoInertia,
+        MujocoInertial,
+        MujocoJoint,
+        MujocoLink,
+        MujocoOrigin,
+    )
+    from adam.model.std_factories.std_joint import StdJoint
+    from adam.model.std_factories.std_link import StdLink
+
+    zero = np.zeros(3)
+
+    class Joint(StdJoint):
+        def motion_subspace(self):
+            if self.type != "prismatic":
+                return super().motion_subspace()
+            # adam 0.5.0 stacks zeros(3) three times here (a 12-row subspace); a slide's is (axis, 0)
+            z = self.math.zeros(1)
+            return self.math.vertcat(self.axis[0], self.axis[1], self.axis[2], z, z, z)
+
+    def link(name: str, body: int | None, anchor: np.ndarray):
+        if body is None:  # a virtual link between two joints of one body, or the world
+            inertial = MujocoInertial(0.0, MujocoInertia(0, 0, 0, 0, 0, 0), MujocoOrigin(zero, zero))
+        else:
+            ixx, iyy, izz = (float(v) for v in model.body_inertia[body])
+            centre = np.array(model.body_ipos[body], float) - anchor  # from the link's frame at the anchor
+            origin = MujocoOrigin(centre, _rpy(model.body_iquat[body]))
+            inertia = MujocoInertia(ixx, 0, 0, iyy, 0, izz)  # principal axes: the origin's rotation
+            inertial = MujocoInertial(float(model.body_mass[body]), inertia, origin)
+        return StdLink(MujocoLink(name, inertial, [], []), math)
+
+    def joint(name, parent, child, kind, axis, xyz, rpy):
+        return Joint(MujocoJoint(name, parent, child, kind, axis, MujocoOrigin(xyz, rpy), None), math)
+
+    links, joints, anchors, names = [], [], {0: zero}, {0: _WORLD}
+    free_root = any(int(model.jnt_type[j]) == _FREE for j in range(model.njnt))
+    if not free_root:
+        links.append(link(_WORLD, None, zero))
+    for b in range(1, model.nbody):
+        parent = int(model.body_parentid[b])
+        own = [j for j in np.flatnonzero(model.jnt_bodyid == b) if int(model.jnt_type[j]) != _FREE]
+        anchor = np.array(model.jnt_pos[own[-1]], float) if own else zero
+        names[b], anchors[b] = f"body{b}", anchor
+        links.append(link(names[b], b, anchor))
+        if free_root and parent == 0:
+            continue  # the floating base
+        xyz = np.array(model.body_pos[b], float) - anchors[parent]
+        rpy = _rpy(np.array(model.body_quat[b], float))
+        if not own:
+            joints.append(joint(f"fixed{b}", names[parent], names[b], "fixed", None, xyz, rpy))
+            continue
+        rot = _matrix(model.body_quat[b])
+        previous_name, previous_anchor = names[parent], None
+        for k, j in enumerate(own):
+            here = np.array(model.jnt_pos[j], float)
+            child = names[b] if k == len(own) - 1 else f"body{b}joint{k}"
+            if child != names[b]:
+                links.append(link(child, None, zero))
+            origin = (xyz + rot @ here, rpy) if previous_anchor is None else (here - previous_anchor, zero)
+            kind = "revolute" if int(model.jnt_type[j]) == _HINGE else "prismatic"
+            joints.append(joint(f"joint{j}", previous_name, child, kind, np.array(model.jnt_axis[j], float),
+                                *origin))
+            previous_name, previous_anchor = child, here
+
+    class Factory(ModelFactory):
+        def build_link(self):  # pragma: no cover - the links are built above
+            raise NotImplementedError
+
+        def build_joint(self):  # pragma: no cover
+            raise NotImplementedError
+
+        def get_links(self):
+            return links
+
+        def get_joints(self):
+            return joints
+
+        def get_frames(self):
+            return []
+
+    return Factory(math, "mjcf"), names, anchors, free_root
+
+
+def _matrix(quat) -> np.ndarray:
+    w, x, y, z = np.asarray(quat, float) / np.linalg.norm(quat)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def _check_joints(mujoco, model) -> None:
+    for j in range(model.njnt):
+        kind = int(model.jnt_type[j])
+        root = int(model.body_parentid[model.jnt_bodyid[j]]) == 0
+        if kind == _BALL or (kind == _FREE and not root):
+            name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or f"#{j}"
+            what = "a ball joint" if kind == _BALL else "a free joint below the root"
+            raise ModelError(f"joint {name!r} is {what}; the feasibility model takes hinges, slides and "
+                             "one free root joint")
+
+
+def build_rigid(model) -> Rigid:
+    """The casadi dynamics of MjModel ``model`` in its own coordinates (qpos, qvel), by adam's algorithms."""
+    import casadi as ca
+    import mujoco
+    from adam.casadi.casadi_like import SpatialMath
+    from adam.core import RBDAlgorithms
+    from adam.model import Model
+
+    _check_joints(mujoco, model)
+    math = SpatialMath()
+    factory, names, anchors, free_root = _factory(model, math)
+    order = [j for j in range(model.njnt) if int(model.jnt_type[j]) != _FREE]
+    rbd = RBDAlgorithms(model=Model.build(factory=factory, joints_name_list=[f"joint{j}" for j in order]),
+                        math=math)
+    q, v = ca.SX.sym("q", model.nq), ca.SX.sym("v", model.nv)
+    s = ca.vertcat(*[q[model.jnt_qposadr[j]] - model.qpos0[model.jnt_qposadr[j]] for j in order])
+    # adam's generalised velocity (base twist in the mixed representation, joint rates) is T v
+    n = len(order)
+    t = ca.SX.zeros(6 + n, model.nv)
+    for k, j in enumerate(order):
+        t[6 + k, model.jnt_dofadr[j]] = 1
+    if free_root:
+        free = next(j for j in range(model.njnt) if int(model.jnt_type[j]) == _FREE)
+        a, d = int(model.jnt_qposadr[free]), int(model.jnt_dofadr[free])
+        quat = q[a + 3:a + 7] / ca.norm_2(q[a + 3:a + 7])  # MuJoCo normalises it too
+        rot = _symbolic_matrix(ca, quat)
+        base = ca.vertcat(ca.horzcat(rot, q[a:a + 3]), ca.DM([[0, 0, 0, 1]]))
+        t[0:3, d:d + 3] = ca.SX.eye(3)  # MuJoCo's linear velocity is the world one already
+        t[3:6, d + 3:d + 6] = rot  # its angular velocity is in the body frame, adam's mixed one the world's
+    else:
+        base = ca.SX.eye(4)  # the world link is adam's base, fixed
+    nu = t @ v
+    mass, _ = rbd.crba(base, s)
+    gravity = np.concatenate([model.opt.gravity, np.zeros(3)])
+    h = rbd.rnea(base, s, nu[:6], nu[6:], gravity).array
+    # d(T)/dt v vanishes: T is constant but for R, and d(R w_body)/dt at fixed w_body is R (w x w) = 0
+    full_mass = t.T @ mass.array @ t + ca.diag(ca.DM(model.dof_armature))
+    frames = [rbd.forward_kinematics(names[b], base, s).array for b in range(1, model.nbody)]
+    positions = [f[:3, 3] - f[:3, :3] @ ca.DM(anchors[b]) for b, f in zip(range(1, model.nbody), frames,
+                                                                            strict=True)]
+    return Rigid(
+        nq=model.nq, nv=model.nv,
+        mass_matrix=ca.Function("M", [q], [full_mass], {"cse": True}),
+        bias=ca.Function("h", [q, v], [t.T @ h], {"cse": True}),
+        positions=ca.Function("positions", [q], [ca.horzcat(*positions)], {"cse": True}),
+        rotations=ca.Function("rotations", [q], [ca.horzcat(*[f[:3, :3] for f in frames])], {"cse": True}),
+        com=ca.Function("com", [q], [rbd.CoM_position(base, s).array], {"cse": True}),
+        total_mass=float(np.sum(model.body_mass[1:])),
+    )
+
+
+def _symbolic_matrix(ca, quat):
+    w, x, y, z = (quat[i] for i in range(4))
+    return ca.vertcat(
+        ca.horzcat(1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)),
+        ca.horzcat(2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)),
+        ca.horzcat(2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)))
