@@ -1,12 +1,13 @@
 # yaml-language-server: $schema=../schemas/machine.schema.json
 #
 # A 3D walk with human timing and human sagittal joint curves on biped3d (issue 20). Four states per step,
-# SIMBICON's balance in both planes, found by CMA-ES against the adult reference curves and gait events
+# SIMBICON's balance in both planes, found by CMA-ES against the reference curves (pinzone2014: children
+# and adolescents) and the issue's adult gait-event bands
 # (machines/searches/natural_walk3d.yaml; docs/authoring.md, "A 3D walk that looks human").
 version: 1
 name: natural_walk3d
 description: >-
-  Draft (work in progress, issue 20): a four-state 3D walk on biped3d, tuned by CMA-ES towards the adult reference curves; 1.32 m/s, cadence 147 steps/min, double support 13 %, knee 24 deg at heel strike over 30 s. Not yet the issue's figures.
+  Draft (work in progress, issue 20): a four-state 3D walk on biped3d, tuned by CMA-ES towards the human reference curves (pinzone2014); 1.32 m/s, cadence 147 steps/min, double support 13 %, knee 24 deg at heel strike over 30 s. Not yet the issue's figures.
 model: biped3d
 units: radians
 symmetric: true

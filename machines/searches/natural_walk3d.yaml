@@ -2,14 +2,14 @@
 #
 # How machines/natural_walk3d.yaml was found (docs/authoring.md, "A 3D walk that looks human"): CMA-ES over
 # every sagittal key-pose angle and the swing thigh's roll of the four states, the timed states' durations,
-# both planes' balance feedback and the sagittal gains, scored on the adult reference curves (tracking: the
+# both planes' balance feedback and the sagittal gains, scored on the reference curves, pinzone2014 (tracking: the
 # Gait Profile Score of thigh, knee and ankle) and the gait events' human bands, trained on flat ground and
 # on side pushes a little stronger than the ones it must hold.
 version: 1
 kind: search
 name: natural_walk3d
 description: >-
-  A 3D walk that looks human: the mean cycle after 2 s against the adult curves and gait events (cadence,
+  A 3D walk that looks human: the mean cycle after 2 s against the pinzone2014 curves and gait events (cadence,
   toe-off, double support, push-off, the knee at heel strike), at 1.3 m/s, on its line and heading, under
   170 N side pushes in training; held out: issue 14's +-150 N x 0.2 s side pushes every 3 s.
 machine: ../natural_walk3d.yaml
@@ -69,7 +69,7 @@ parameters:
 objective:
   fall: 1000
   speed: {weight: 100, target: 1.3}  # [m/s]
-  tracking: 4  # per degree of Gait Profile Score (thigh, knee, ankle against the adult mean)
+  tracking: 4  # per degree of Gait Profile Score (thigh, knee, ankle against the reference's mean)
   cadence: 3  # per step/min outside 100-125
   toe_off: 4  # per % outside 57-64
   double_support: 4  # per % outside 14-26
