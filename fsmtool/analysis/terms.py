@@ -3,7 +3,9 @@ events' distance from the human bands, one number per simulation, like ``gait.ba
 
 Both score the steady cycles that start after ``after`` seconds (the issue's "mean cycle after 2 s"), against
 the reference a choice names (fsmtool.analysis.reference.choose: None the default family, at the gait's
-speed). A simulation without such a cycle gets ``NO_CYCLE``: worse than any gait that walks, never nan.
+speed): a search passes its machine's ``analysis.reference``, as fsmtool/optimize/backend.py does for the
+naturalness and walking terms (a recorded program does not carry the choice). A simulation without such
+a cycle gets ``NO_CYCLE``: worse than any gait that walks, never nan.
 """
 
 from __future__ import annotations

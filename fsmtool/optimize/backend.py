@@ -61,8 +61,9 @@ def run_batch_task(task: BatchTask) -> list[dict]:
         from fsmtool.analysis.walk_terms import batch_figures
         from fsmtool.optimize.objective import NOT_FINITE
 
-        walks = batch_figures(result.timeseries, programs[0], biped)
-        values = batch_naturalness(result.timeseries, programs[0])
+        reference = task.space.spec.analysis.reference  # the machine's (composite's) choice; None: default
+        walks = batch_figures(result.timeseries, programs[0], biped, reference)
+        values = batch_naturalness(result.timeseries, programs[0], reference)
         for run, value, walk in zip(out, values, walks, strict=True):
             run["naturalness"] = float(value)
             run["gait"] = {k: v if np.isfinite(v) else NOT_FINITE for k, v in walk.items()}
