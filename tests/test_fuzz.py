@@ -347,6 +347,24 @@ NPZ_EDITS = ("nan", "inf", "1e308", "void", "text", "int8", "object", "rows", "c
              "names", "extra", "reverse")
 
 
+def _gait_block() -> dict:
+    """metrics.json's gait as the report writes it for a walk: its reference's record, the human figures,
+    the Gait Profile and Variable Scores and the spatio-temporal figures with their human bands."""
+    from fsmtool.analysis.reference import DEFAULT_REFERENCE, reference
+
+    ref = reference(DEFAULT_REFERENCE)
+    human = {v: {"r": 0.9, "rms_deg": 12.5, "score": 0.48} for v in ("thigh", "knee", "ankle")}
+    band = {"mean": 1.19, "sd": 0.17}
+    return {"cycles": {"left": 2, "right": 2}, "kind": "walk", "stride_length_m": {"mean": 1.2, "sd": 0.01},
+            "stride_time_s": {"mean": 1.0, "sd": 0.0}, "cadence_steps_per_min": 120.0,
+            "toe_off_percent": {"left": 60.0, "right": 60.0}, "double_support_share": 0.2,
+            "flight_share": 0.0, "reference": ref.describe(), "human": human, "naturalness": 0.48,
+            "gait_variable_scores_deg": {v: {"left": 12.5, "right": 12.5} for v in human},
+            "gait_profile_score_deg": 12.5, "gait_profile_score_sagittal_deg": 12.5,
+            "spatiotemporal": {"speed_mps": {"mean": 1.2, "sd": 0.0, "unit": "m/s", "human": band},
+                               "step_width_m": {"mean": None, "sd": None, "unit": "m", "human": None}}}
+
+
 def _run_base(tmp: Path) -> dict:
     """The files of a small run folder, as bytes: a synthetic 3 s walk of 1 s strides at 1.2 m/s, written
     as simulate writes it (legs swinging sinusoidally, each foot down 60 % of its stride)."""
@@ -370,7 +388,8 @@ def _run_base(tmp: Path) -> dict:
     write_timeseries(tmp / "timeseries.npz", ts, ["lift", "reach"], channels)
     metrics = {"machine": "walk", "kind": "machine", "model": "biped2d", "fell": False, "duration_s": 3.0,
                "simulated_s": 3.0, "distance_m": 3.6, "mean_speed_mps": 1.2, "sum_abs_joint_velocity": 90.0,
-               "fall": None, "timeline": [{"t": 0.0, "machine": "walk", "state": "lift", "stance": "left"}]}
+               "fall": None, "timeline": [{"t": 0.0, "machine": "walk", "state": "lift", "stance": "left"}],
+               "gait": _gait_block()}
     files = {"timeseries.npz": (tmp / "timeseries.npz").read_bytes(),
              "metrics.json": json.dumps(metrics).encode(),
              MANIFEST: json.dumps(manifest("simulate", "walk", ["metrics.json", "timeseries.npz"])).encode()}

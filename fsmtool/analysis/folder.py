@@ -39,13 +39,19 @@ NEEDED = {"time": None, "phase": None, "angle": "channels", "torque": "legs", "c
 KINDS = {"time": "real", "phase": "index", "angle": "real", "torque": "real", "com": "real",
          "com_vel": "real", "contact": "contact", "channels": "names", "phase_segment": "index",
          "phase_hip_world": "real", "segment_names": "names"}
-# metrics.json's fields that compare reads: (required, what it must be, its bound); any other is not read
+# metrics.json's fields that compare reads: (required, what it must be, its bound); any other is not read.
+# A dotted key is a field of an object, checked where its parents are objects. Of the gait compare reads
+# the record of its reference (the key: whose curves to score it against again); its figures (human,
+# scores, spatio-temporal) compare computes again from timeseries.npz, which is checked below.
 METRICS = {"machine": (True, "name", None), "fell": (True, "bool", None),
            "simulated_s": (True, "number", (0.0, L.MAX_DURATION)),
            "kind": (False, ("machine", "composite"), None), "model": (False, "text", None),
            "mean_speed_mps": (False, "number", (-L.MAX_RUN_SPEED, L.MAX_RUN_SPEED)),
            "distance_m": (False, "number", (-L.MAX_RUN_DISTANCE, L.MAX_RUN_DISTANCE)),
-           "sum_abs_joint_velocity": (False, "number", (0.0, L.MAX_RUN_EFFORT))}
+           "sum_abs_joint_velocity": (False, "number", (0.0, L.MAX_RUN_EFFORT)),
+           "gait": (False, "object", None), "gait.reference": (False, "object", None),
+           "gait.reference.key": (True, "reference", None), "gait.reference.title": (False, "title", None)}
+MAX_TITLE_LENGTH = 300  # [characters] of a reference's title (the shipped ones have at most 112)
 
 
 @dataclass(frozen=True)
@@ -113,22 +119,43 @@ def _field_problem(value, want, bound) -> str | None:
     if want == "text" and not (isinstance(value, str) and 0 < len(value) <= L.MAX_NAME_LENGTH
                                and value.isprintable()):
         return f"must be a line of at most {L.MAX_NAME_LENGTH} printable characters"
+    if want == "title" and not (isinstance(value, str) and 0 < len(value) <= MAX_TITLE_LENGTH
+                                and value.isprintable()):
+        return f"must be a line of at most {MAX_TITLE_LENGTH} printable characters"
+    if want == "object" and not isinstance(value, dict):
+        return "must be an object"
+    if want == "reference":
+        from fsmtool.analysis.reference import reference_keys
+
+        if not (isinstance(value, str) and value in reference_keys()):
+            return f"must be a shipped reference's key ({', '.join(reference_keys())})"
     if isinstance(want, tuple) and value not in want:
         return "must be " + " or ".join(f"'{w}'" for w in want)
     return None
 
 
+def _field(metrics: dict, key: str) -> dict | None:
+    """The object that holds the dotted ``key``'s field, or None where an object on the way is missing
+    or null (a run without a gait; a run's gait not scored: reference null)."""
+    node = metrics
+    for part in key.split(".")[:-1]:
+        node = node.get(part) if isinstance(node, dict) else None
+    return node if isinstance(node, dict) else None
+
+
 def check_metrics(metrics: dict, shown: str) -> dict:
     """``metrics`` (a run's metrics.json) when every field compare reads has its type and range."""
     for key, (required, want, bound) in METRICS.items():
-        if key not in metrics or (metrics[key] is None and not required):
-            if required:
+        holder, name = _field(metrics, key), key.rsplit(".", 1)[-1]
+        value = holder.get(name) if holder is not None else None
+        if holder is None or name not in holder or (value is None and not required):
+            if required and holder is not None and name not in holder:
                 raise UsageError(f"'{shown}' lacks '{key}': it was written by an older fsmtool or by hand; "
                                  "simulate the machine again")
             continue
-        problem = _field_problem(metrics[key], want, bound)
+        problem = _field_problem(value, want, bound)
         if problem:
-            raise UsageError(f"'{shown}': '{key}' {problem}, got {_shown(metrics[key])}")
+            raise UsageError(f"'{shown}': '{key}' {problem}, got {_shown(value)}")
     return metrics
 
 
