@@ -4,3 +4,4 @@ exit: 0
 outputs: ["out"]
 exists: ["out/report.mp4"]
 not_stderr: ["EGL", "offscreen"]
+slow: true
