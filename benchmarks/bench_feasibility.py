@@ -2,7 +2,9 @@
 
 Run: python benchmarks/bench_feasibility.py [--repeat N] [FILE ...]
 Prints, per machine, the median wall time of a fresh `fsmtool validate` process (what a user waits for)
-next to the same with --no-feasibility, then an in-process breakdown (model, NLP build, checks).
+next to the same with --no-feasibility and the budget it is held to (issue 21: 1.5 s on a planar body,
+3 s on a 3D one), then an in-process breakdown (imports, the rigid-body model, NLP build, checks).
+Timings are printed, never asserted: a shared machine's load moves them.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from pathlib import Path
 from fsmtool.errors import FsmtoolError
 
 ROOT = Path(__file__).resolve().parent.parent
-BUDGET = 2.0  # [s] issue 5: validate with feasibility on a shipped machine
+BUDGET = {"planar": 1.5, "3d": 3.0}  # [s] issue 21: validate with feasibility on a shipped machine
 
 
 def _wall(args: list[str], repeat: int) -> tuple[float, float]:
@@ -48,14 +50,31 @@ def _breakdown(path: Path) -> dict[str, float]:
     import mujoco  # noqa: F401
 
     t1 = time.perf_counter()
-    eng = engine.engine_for(machine.model)
+    import adam.casadi  # noqa: F401  (and scipy, which adam imports)
+
     t2 = time.perf_counter()
-    check_machine_feasibility(machine)  # builds the planted models, witnesses and NLPs it needs
+    eng = engine.engine_for(machine.model)
     t3 = time.perf_counter()
-    check_machine_feasibility(machine)
+    check_machine_feasibility(machine)  # builds the planted models, witnesses and NLPs it needs
     t4 = time.perf_counter()
-    return {"import casadi+mujoco": t1 - t0, "symbolic model": t2 - t1, "checks (cold)": t3 - t2,
-            "checks (warm)": t4 - t3, "NLPs built": len(eng._nlp)}
+    check_machine_feasibility(machine)
+    t5 = time.perf_counter()
+    return {"import casadi+mujoco": t1 - t0, "import adam": t2 - t1, "symbolic model": t3 - t2,
+            "checks (cold)": t4 - t3, "checks (warm)": t5 - t4, "NLPs built": len(eng._nlp)}
+
+
+def _files() -> list[Path]:
+    """Every shipped machine and composite, those binding other packages' models included."""
+    folders = (ROOT / "machines" / "dm_walker", ROOT / "machines" / "walker2d")
+    bound = [path for folder in folders for path in sorted(folder.glob("*.yaml"))]
+    return sorted((ROOT / "machines").glob("*.yaml")) + bound
+
+
+def _kind(path: Path) -> str:
+    from fsmtool.body import body_of
+    from fsmtool.load import load_file
+
+    return "3d" if body_of(load_file(str(path))).biped.channel_set.spatial else "planar"
 
 
 def main() -> int:
@@ -63,18 +82,17 @@ def main() -> int:
     parser.add_argument("files", nargs="*", type=Path)
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    files = args.files or sorted((ROOT / "machines").glob("*.yaml"))
+    files = args.files or _files()
     load = os.getloadavg()[0]
     print(f"load average {load:.1f} on {os.cpu_count()} cores; seconds, median of {args.repeat}")
-    print(f"{'file':<46} {'wall':>6} {'cpu':>6} {'wall --no-feasibility':>22}")
-    worst = 0.0
+    print(f"{'file':<46} {'wall':>6} {'cpu':>6} {'wall --no-feasibility':>22} {'budget':>7}")
     for path in files:
         rel = str(path.relative_to(ROOT)) if path.is_absolute() else str(path)
+        budget = BUDGET[_kind(ROOT / rel)]
         full, cpu = _wall([rel], args.repeat)
         bare, _ = _wall(["--no-feasibility", rel], args.repeat)
-        worst = max(worst, full)
-        print(f"{rel:<46} {full:6.2f} {cpu:6.2f} {bare:22.2f}  {'ok' if full < BUDGET else 'OVER'}")
-    print(f"worst: {worst:.2f} s wall (budget {BUDGET:.1f} s)")
+        print(f"{rel:<46} {full:6.2f} {cpu:6.2f} {bare:22.2f} {budget:7.1f}  "
+              f"{'within' if cpu <= budget else 'OVER'} (CPU)")
     first = files[0] if files[0].is_absolute() else ROOT / files[0]
     try:
         parts = _breakdown(first)

@@ -68,17 +68,9 @@ def build_planted(sym: SymbolicModel, mode: str) -> Planted:
     jac = ca.jacobian(q, r)
     qd = jac @ v
     qdd = jac @ a + ca.jacobian(qd, r) @ v
-    # d'Alembert in the reduced coordinates: the planted foot's reaction does no virtual work, so each
-    # coordinate's torque is the virtual work of the bodies' inertial and gravity forces along it.
-    # Planar bodies: only the hinge-axis component of the angular terms does work (w x Iw is normal to it).
-    points = sym.bodies(q)
-    pdot = ca.jtimes(points, r, v)
-    pdd = ca.jtimes(points, r, a) + ca.jtimes(pdot, r, v)
-    force = (pdd - ca.repmat(ca.DM(sym.gravity), 1, points.shape[1])) @ ca.diag(ca.DM(sym.masses))
-    angles = ca.DM(sym.angle_map) @ jac  # constant: body pitch rates per reduced coordinate
-    tau = ca.jacobian(ca.vec(points), r).T @ ca.vec(force)
-    tau += angles.T @ (ca.DM(sym.axis_inertia) * (angles @ a))
-    tau += jac.T @ (ca.DM(sym.armature) * qdd + ca.DM(sym.damping) * qd)
+    # d'Alembert in the reduced coordinates: the planted foot's reaction does no virtual work along
+    # them, so each coordinate's torque is the model's generalised force M qdd + h projected on it.
+    tau = jac.T @ (sym.mass_matrix(q) @ qdd + sym.bias(q, qd))
     if mode == BOTH:
         tau = tau / 2  # two identical legs in the same place share the load equally
     outs = sym.frames(q)

@@ -1,4 +1,8 @@
-"""Symbolic casadi model of a planar biped read from the compiled MuJoCo model: kinematics and dynamics."""
+"""Symbolic casadi model of a planar biped read from the compiled MuJoCo model: kinematics and dynamics.
+
+The dynamics are the model's own (rigid.py: adam-robotics on MuJoCo's tree) in fsmtool's convention;
+what is planar here is the planted-foot reduction it serves (dynamics.py).
+"""
 
 from __future__ import annotations
 
@@ -38,14 +42,7 @@ class SymbolicModel:
     frames: object  # Function q -> (foot_l origin 3, foot_l R 3x3, foot_r origin, foot_r R, com 3)
     mass_matrix: object  # Function q -> M (nq x nq) incl. armature
     bias: object  # Function (q, v) -> C(q, v) v + g(q) + damping v   [N m or N]
-    bodies: object  # Function q -> centre of mass of every body but the world, (3, nbody - 1) [m]
-    masses: np.ndarray  # [kg] per body but the world
-    axis_inertia: np.ndarray  # [kg m^2] inertia of each body about the common hinge axis
-    angle_map: np.ndarray  # (nbody - 1, nq): a body's pitch is angle_map @ (q - qpos0) [rad]
     qpos0: np.ndarray
-    armature: np.ndarray  # [kg m^2] rotor inertia per dof
-    damping: np.ndarray  # [N m s/rad] passive damping per dof
-    gravity: np.ndarray  # [m/s^2]
 
 
 def _quat2mat(quat: np.ndarray) -> np.ndarray:
@@ -57,13 +54,6 @@ def _quat2mat(quat: np.ndarray) -> np.ndarray:
             [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
         ]
     )
-
-
-def _rotation(ca, axis: np.ndarray, angle):
-    """Rodrigues' rotation about a fixed unit axis by a symbolic angle."""
-    axis = axis / np.linalg.norm(axis)
-    k = ca.DM([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return ca.DM.eye(3) + ca.sin(angle) * k + (1 - ca.cos(angle)) * (k @ k)
 
 
 def _name(mujoco, m, objtype, index: int) -> str:
@@ -122,32 +112,6 @@ def _convention(biped, nq: int) -> tuple[np.ndarray, np.ndarray]:
     return sign, offset
 
 
-def _chain(ca, m, q, sign: np.ndarray):
-    """World position and rotation of every body (symbolic in q) and the hinges above each one."""
-    pos = [ca.SX.zeros(3)]
-    rot = [ca.SX.eye(3)]
-    axes: list[list] = [[]]  # per body: (dof, world axis in the convention) of the hinges above it
-    for b in range(1, m.nbody):
-        p = m.body_parentid[b]
-        x = pos[p] + rot[p] @ m.body_pos[b]
-        r = rot[p] @ _quat2mat(m.body_quat[b])
-        chain = list(axes[p])
-        for j in np.flatnonzero(m.jnt_bodyid == b):
-            adr = m.jnt_qposadr[j]
-            angle = q[adr] - m.qpos0[adr]  # MuJoCo measures joints from qpos0
-            if int(m.jnt_type[j]) == _HINGE:
-                anchor = x + r @ m.jnt_pos[j]
-                chain.append((m.jnt_dofadr[j], r @ m.jnt_axis[j] * sign[adr]))
-                r = r @ _rotation(ca, m.jnt_axis[j], angle)
-                x = anchor - r @ m.jnt_pos[j]
-            else:
-                x = x + (r @ m.jnt_axis[j]) * angle
-        pos.append(x)
-        rot.append(r)
-        axes.append(chain)
-    return pos, rot, axes
-
-
 def _torque_limits(mujoco, m) -> np.ndarray:
     """[N m] actuator force limit per qpos entry (inf where unactuated or unlimited)."""
     torque = np.full(m.nq, np.inf)
@@ -172,6 +136,8 @@ def build_symbolic(m, biped) -> SymbolicModel:
     import casadi as ca
     import mujoco
 
+    from fsmtool.check.feasibility.rigid import build_rigid
+
     _check_planar(mujoco, m, int(m.dof_jntid[biped.channel_dof[0]]))
     nq = m.nq
     if m.nv != nq:
@@ -179,59 +145,28 @@ def build_symbolic(m, biped) -> SymbolicModel:
     sign, offset = _convention(biped, nq)
     c = ca.SX.sym("q", nq)
     v = ca.SX.sym("v", nq)
-    # biped2d's channels are the convention already: its expressions stay exactly as they were
-    q = c if (sign == 1).all() and not offset.any() else ca.DM(offset) + ca.DM(sign) * c
-    pos, rot, axes = _chain(ca, m, q, sign)
-    mass = ca.SX.zeros(nq, nq)
-    potential = 0
-    com = ca.SX.zeros(3)
-    pitch_axis = m.jnt_axis[int(m.dof_jntid[biped.channel_dof[0]])]
-    points, axis_inertia = [], []
-    angle_map = np.zeros((m.nbody - 1, nq))
-    for b in range(1, m.nbody):
-        xi = pos[b] + rot[b] @ m.body_ipos[b]
-        points.append(xi)
-        # every hinge turns about the pitch axis (checked; signed alike), so a body's pitch is their sum
-        for dof, _ in axes[b]:
-            angle_map[b - 1, dof] = 1.0
-        local = _quat2mat(m.body_iquat[b]) @ np.diag(m.body_inertia[b]) @ _quat2mat(m.body_iquat[b]).T
-        axis_inertia.append(float(pitch_axis @ local @ pitch_axis))
-        ri = rot[b] @ _quat2mat(m.body_iquat[b])
-        jp = ca.jacobian(xi, c)
-        jr = ca.SX.zeros(3, nq)
-        for dof, axis in axes[b]:
-            jr[:, dof] = axis
-        inertia = ri @ ca.diag(m.body_inertia[b]) @ ri.T
-        mass += m.body_mass[b] * (jp.T @ jp) + jr.T @ inertia @ jr
-        potential -= m.body_mass[b] * ca.dot(ca.DM(m.opt.gravity), xi)
-        com += m.body_mass[b] * xi
-    mass += ca.diag(ca.DM(m.dof_armature))
-    total = float(np.sum(m.body_mass[1:]))
-    # Lagrange: M a + (dM/dt) v - 1/2 d(v'Mv)/dq + dV/dq; MuJoCo's passive damping is added as a load.
-    mv = mass @ v
-    bias = ca.jacobian(mv, c) @ v - 0.5 * ca.gradient(ca.dot(v, mv), c) + ca.gradient(potential, c)
-    bias += ca.DM(m.dof_damping) * v
+    feet = tuple(int(b) for b in biped.foot_bodies)
+    rigid = build_rigid(m, feet)
+    # q_model = offset + sign q and v_model = sign v (nq == nv: hinges and slides), so the generalised
+    # forces in the convention are sign times MuJoCo's; passive damping is added as a load
+    q = ca.DM(offset) + ca.DM(sign) * c
+    flip = ca.diag(ca.DM(sign))
+    mass = flip @ rigid.mass_matrix(q) @ flip
+    bias = ca.DM(sign) * (rigid.bias(q, ca.DM(sign) * v) + ca.DM(m.dof_damping) * (ca.DM(sign) * v))
+    positions, rotations = rigid.positions(q), rigid.rotations(q)
     names, lower, upper = _names_and_ranges(mujoco, m, biped, sign, offset)
     legs, frames_out = {}, []
     for k, side in enumerate(SIDES):
         joints = tuple(int(biped.channel_qpos[1 + 2 * kind + k]) for kind in range(3))
-        foot = int(biped.foot_bodies[k])
-        legs[side] = Leg(side, joints, tuple(names[i] for i in joints), foot, _sole(mujoco, m, foot))
-        frames_out += [pos[foot], rot[foot]]
+        legs[side] = Leg(side, joints, tuple(names[i] for i in joints), feet[k], _sole(mujoco, m, feet[k]))
+        frames_out += [positions[:, k], rotations[:, 3 * k:3 * k + 3]]
     return SymbolicModel(
         nq=nq, names=tuple(names), lower=lower, upper=upper, torque=_torque_limits(mujoco, m), legs=legs,
-        root=(int(biped.root_x), int(biped.root_z), int(biped.channel_qpos[0])), total_mass=total,
-        frames=ca.Function("frames", [c], frames_out + [com / total]),
+        root=(int(biped.root_x), int(biped.root_z), int(biped.channel_qpos[0])), total_mass=rigid.total_mass,
+        frames=ca.Function("frames", [c], frames_out + [rigid.com(q)]),
         mass_matrix=ca.Function("M", [c], [mass]),
         bias=ca.Function("h", [c, v], [bias]),
-        bodies=ca.Function("bodies", [c], [ca.horzcat(*points)]),
-        masses=np.array(m.body_mass[1:], dtype=float),
-        axis_inertia=np.array(axis_inertia),
-        angle_map=angle_map,
         qpos0=np.array(m.qpos0, dtype=float),
-        armature=np.array(m.dof_armature, dtype=float),
-        damping=np.array(m.dof_damping, dtype=float),
-        gravity=np.array(m.opt.gravity, dtype=float),
     )
 
 

@@ -29,8 +29,9 @@ class Rigid:
     nv: int
     mass_matrix: object  # Function q -> M (nv x nv), armature included [kg m^2, kg]
     bias: object  # Function (q, v) -> Coriolis, centrifugal and gravity forces (MuJoCo's qfrc_bias) [N m, N]
-    positions: object  # Function q -> (3, nbody - 1): every body's frame origin in the world [m]
-    rotations: object  # Function q -> (3, 3 (nbody - 1)): every body's frame rotation, side by side
+    bodies: tuple[int, ...]  # the bodies whose frames positions and rotations give, in this order
+    positions: object  # Function q -> (3, len(bodies)): those bodies' frame origins in the world [m]
+    rotations: object  # Function q -> (3, 3 len(bodies)): their frame rotations, side by side
     com: object  # Function q -> (3,) centre of mass of the whole model [m]
     total_mass: float  # [kg]
 
@@ -148,8 +149,9 @@ def _check_joints(mujoco, model) -> None:
                              "one free root joint")
 
 
-def build_rigid(model) -> Rigid:
-    """The casadi dynamics of MjModel ``model`` in its own coordinates (qpos, qvel), by adam's algorithms."""
+def build_rigid(model, bodies: tuple[int, ...] | None = None) -> Rigid:
+    """The casadi dynamics of MjModel ``model`` in its own coordinates (qpos, qvel), by adam's algorithms,
+    with the frames of ``bodies`` (default: every body but the world; each costs a kinematic chain)."""
     import casadi as ca
     import mujoco
     from adam.casadi.casadi_like import SpatialMath
@@ -185,18 +187,40 @@ def build_rigid(model) -> Rigid:
     h = rbd.rnea(base, s, nu[:6], nu[6:], gravity).array
     # d(T)/dt v vanishes: T is constant but for R, and d(R w_body)/dt at fixed w_body is R (w x w) = 0
     full_mass = t.T @ mass.array @ t + ca.diag(ca.DM(model.dof_armature))
-    frames = [rbd.forward_kinematics(names[b], base, s).array for b in range(1, model.nbody)]
-    positions = [f[:3, 3] - f[:3, :3] @ ca.DM(anchors[b]) for b, f in zip(range(1, model.nbody), frames,
-                                                                            strict=True)]
+    bodies = tuple(range(1, model.nbody)) if bodies is None else tuple(int(b) for b in bodies)
+    links, com = _link_frames(rbd, base, s)
+    frames = [links[names[b]] for b in bodies]
+    # a link's frame sits at its last joint's anchor; the body's frame is that far back
+    positions = [f[:3, 3] - f[:3, :3] @ ca.DM(anchors[b]) for b, f in zip(bodies, frames, strict=True)]
     return Rigid(
         nq=model.nq, nv=model.nv,
         mass_matrix=ca.Function("M", [q], [full_mass], {"cse": True}),
         bias=ca.Function("h", [q, v], [t.T @ h], {"cse": True}),
+        bodies=bodies,
         positions=ca.Function("positions", [q], [ca.horzcat(*positions)], {"cse": True}),
         rotations=ca.Function("rotations", [q], [ca.horzcat(*[f[:3, :3] for f in frames])], {"cse": True}),
-        com=ca.Function("com", [q], [rbd.CoM_position(base, s).array], {"cse": True}),
+        com=ca.Function("com", [q], [com], {"cse": True}),
         total_mass=float(np.sum(model.body_mass[1:])),
     )
+
+
+def _link_frames(rbd, base, s):
+    """Every link's world frame in one pass down adam's tree (its joints' own transforms), and the centre
+    of mass; adam's forward_kinematics and CoM_position walk from the root once per link."""
+    base, s = rbd._convert_to_arraylike(base, s)
+    frames, weighted, total = {}, 0, 0.0
+    for node in rbd.model.tree:
+        joint = node.parent_arc
+        if joint is None:
+            frames[node.name] = base
+        else:
+            angle = s[..., joint.idx] if joint.idx is not None else rbd.math.zeros_like(s[..., 0])
+            frames[node.name] = frames[node.parent.name] @ joint.homogeneous(q=angle)
+        mass = float(node.link.inertial.mass.array)
+        if mass > 0:
+            centre = (frames[node.name] @ node.link.homogeneous()).array[:3, 3]
+            weighted, total = weighted + mass * centre, total + mass
+    return {name: frame.array for name, frame in frames.items()}, weighted / total
 
 
 def _symbolic_matrix(ca, quat):
