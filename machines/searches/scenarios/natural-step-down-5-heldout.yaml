@@ -1,0 +1,7 @@
+kind: scenario
+version: 1
+name: natural-step-down-5-heldout
+description: The ground drops by 5 cm at x = 4.3 m (held out; another point of the stride than step-down-5.yaml).
+duration: 20
+terrain:
+  - {kind: step, x: 4.3, height: -0.05}
