@@ -420,6 +420,36 @@ def test_the_files_an_mjcf_names_are_found_as_mujoco_resolves_them(tmp_path):
     assert mjcf_files(bomb) == [bomb]
 
 
+def test_the_files_hashed_are_the_files_the_survey_examines(tmp_path):
+    """One answer to 'which files does this MJCF name' (fsmtool/body/mjcf.py): an include beside the file
+    that includes it and a height field through meshdir, both places MuJoCo reads from, are hashed as
+    they are surveyed; a FIFO the survey refuses leaves the refusal to the model's own checks."""
+    import os
+
+    from fsmtool.body.mjcf import survey
+    from fsmtool.errors import ModelError
+    from fsmtool.optimize.inputs import mjcf_files
+
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "assets").mkdir()
+    (tmp_path / "assets" / "ground.png").write_bytes(b"png")
+    (tmp_path / "sub" / "legs.xml").write_text('<mujoco><include file="feet.xml"/></mujoco>')
+    (tmp_path / "sub" / "feet.xml").write_text('<mujoco><asset><hfield name="h" file="ground.png"/></asset>'
+                                               '</mujoco>')
+    top = tmp_path / "top.xml"
+    top.write_text('<mujoco><compiler meshdir="assets"/><include file="sub/legs.xml"/></mujoco>')
+    files = [top, tmp_path / "sub" / "legs.xml", tmp_path / "sub" / "feet.xml",
+             tmp_path / "assets" / "ground.png"]
+    assert survey(top) == files
+    assert mjcf_files(top) == files
+    os.mkfifo(tmp_path / "assets" / "pipe.png")
+    (tmp_path / "sub" / "feet.xml").write_text('<mujoco><asset><texture name="t" file="pipe.png"/></asset>'
+                                               '</mujoco>')
+    with pytest.raises(ModelError, match="named pipe"):
+        survey(top)
+    assert mjcf_files(top) == [top]
+
+
 @pytest.mark.physics
 def test_a_search_file_of_a_bound_model_is_refused_after_its_mjcf_changed(tmp_path, capsys):
     """The search file's own resume (not only a quick run's) compares the model's files."""

@@ -4,7 +4,9 @@ MuJoCo's parser reads what an MJCF includes (`<include file>`, meshes, textures,
 attached models) on its own, and takes time superlinear in the elements it builds. So before it runs,
 fsmtool reads the MJCF and its includes itself, bounded (fsmtool/load/reading.py: regular files only,
 never blocking), refuses any file the MJCF names that is a FIFO, a device, a directory or too large,
-and counts the elements MuJoCo would build (a `<replicate count>` multiplies what it holds).
+and counts the elements MuJoCo would build (a `<replicate count>` multiplies what it holds). The files it
+finds are the one answer to "which files does this MJCF make MuJoCo read": a search hashes them for its
+resume (fsmtool/optimize/inputs.py).
 """
 
 from __future__ import annotations
@@ -45,6 +47,7 @@ class _Survey:
         self.counts = dict.fromkeys(_BOUNDS, 0)  # weighted: what MuJoCo would build
         self.bytes, self.seen = 0, set()
         self.dirs: dict[str, str] = {}
+        self.files: dict[Path, None] = {}  # every file MuJoCo may read, in the order named (a set)
 
     def fail(self, what: str) -> ModelError:
         """'model PATH <what>': what completes the sentence ("names the file 'x', which is ...")."""
@@ -72,6 +75,7 @@ class _Survey:
         if key in self.seen:  # MuJoCo refuses a file included twice; one survey of it is enough
             return
         self.seen.add(key)
+        self.files[path] = None
         data = self.read(path, named)
         parser = expat.ParserCreate()
         stack: list[int] = [weight]  # each open element's weight: the product of the counts around it
@@ -127,6 +131,8 @@ class _Survey:
                 raise self.fail(f"names the file {quote(value)} in its <{tag}>, which {what}")
             if tag in _INCLUDED or tag in _MODELS:
                 self.parse(path, weight, value)
+            else:
+                self.files[path] = None
 
 
 def _count(text: str | None) -> int:
@@ -138,7 +144,11 @@ def _count(text: str | None) -> int:
     return max(1, math.prod(max(0, n) for n in numbers)) if numbers else 1
 
 
-def survey(path: str | Path) -> None:
-    """ModelError when the MJCF at ``path`` (or a file it names) is not what fsmtool lets MuJoCo read."""
+def survey(path: str | Path) -> list[Path]:
+    """The MJCF at ``path`` and every file it names that MuJoCo may read (its includes, surveyed in turn,
+    and the assets they name, in each folder MuJoCo may look in), in the order named; ModelError when one
+    of them is not what fsmtool lets MuJoCo read."""
     top = Path(path)
-    _Survey(top).parse(top, 1)
+    found = _Survey(top)
+    found.parse(top, 1)
+    return list(found.files)
