@@ -52,6 +52,12 @@ def outside(value: float, band: tuple[float, float]) -> float:
     return max(0.0, low - value, value - high)
 
 
+def _worst(values: list[float], band: tuple[float, float]) -> float:
+    """Of per-leg ``values``, the one farthest from the middle of ``band``."""
+    middle = 0.5 * (band[0] + band[1])
+    return max(values, key=lambda v: abs(v - middle))
+
+
 def _empty() -> dict:
     figures = {"cycles": 0, "cadence": 0.0, "toe_off": 0.0, "double_support": 0.0, "gps": NO_CYCLE_DEG,
                "push_off": 0.0, "push_off_at": 0.0, "strike_knee": NO_CYCLE_DEG}
@@ -74,19 +80,29 @@ def cycle_figures(series, torso: np.ndarray, reference: str | None = None) -> di
     grid = np.linspace(0.0, 100.0, N_POINTS)
     speed = sum(c.stride_length for c in cycles) / max(sum(c.stride_time for c in cycles), 1e-9)  # [m/s]
     percent, human = reference_curves(reference, speed)
+    sides = [[c for c in cycles if c.side == side] for side in (0, 1)]
+    sides = [side for side in sides if side]
     out = {"cycles": len(cycles),
            "cadence": 120.0 / float(np.mean([c.stride_time for c in cycles])),
-           "toe_off": 100.0 * float(np.mean([c.stance_share for c in cycles])),
+           # toe-off per leg; the figure is the leg farther from the band's middle (a limp shows)
+           "toe_off": _worst([100.0 * float(np.mean([c.stance_share for c in side])) for side in sides],
+                             HUMAN_BANDS["toe_off"]),
            "double_support": 100.0 * float(np.mean([c.double_support_share for c in cycles]))}
-    mean = {}
+    mean, variable_scores = {}, []
     for curve in CURVES:
-        mean[curve] = np.degrees(SIGN[curve] * normalised(curves[curve], cycles).mean(axis=0))
+        per_cycle = np.degrees(SIGN[curve] * normalised(curves[curve], cycles))
+        mean[curve] = per_cycle.mean(axis=0)
         biped = np.interp(percent, grid, mean[curve])
         spread = float(np.std(biped))
         out[f"{curve}_r"] = float(np.corrcoef(biped, human[curve])[0, 1]) if spread > 1e-9 else 0.0
         out[f"{curve}_rms"] = float(np.sqrt(np.mean((biped - human[curve]) ** 2)))
-    # the Gait Profile Score (Baker et al. 2009): the RMS of the variables' RMS deviations
-    out["gps"] = float(np.sqrt(np.mean([out[f"{c}_rms"] ** 2 for c in CURVES])))
+        for side in (0, 1):  # Baker's Gait Variable Score: each leg's mean curve against the reference
+            mine = np.array([c.side == side for c in cycles])
+            if mine.any():
+                leg = np.interp(percent, grid, per_cycle[mine].mean(axis=0))
+                variable_scores.append(float(np.sqrt(np.mean((leg - human[curve]) ** 2))))
+    # the Gait Profile Score (Baker et al. 2009): the RMS of every variable's score, both legs
+    out["gps"] = float(np.sqrt(np.mean(np.square(variable_scores))))
     window = (grid >= PUSH_OFF_WINDOW[0]) & (grid <= PUSH_OFF_WINDOW[1])
     out["push_off"] = float(mean["ankle"][window].min())
     out["push_off_at"] = float(grid[int(np.argmin(mean["ankle"]))])
