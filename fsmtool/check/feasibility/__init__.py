@@ -11,7 +11,8 @@ from fsmtool.findings import Finding, Severity, locate
 from fsmtool.spec.machine import Machine
 from fsmtool.spec.model import is_spatial
 
-__all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_switch", "check_switch_poses"]
+__all__ = ["check_composite_feasibility", "check_machine_feasibility", "check_spatial_transitions",
+           "check_switch", "check_switch_poses"]
 
 
 def check_machine_feasibility(machine: Machine) -> list[Finding]:
@@ -51,6 +52,30 @@ def check_machine_feasibility(machine: Machine) -> list[Finding]:
         if not moves:
             findings += check_pd(engine, machine, src, dst)
     return findings
+
+
+def check_spatial_transitions(machine: Machine) -> list[Finding]:
+    """The transition NLPs of a machine on a 3D body, one foot planted (spatial_dynamics.py).
+
+    Not yet part of check_machine_feasibility (docs/feasibility.md, "A 3D body", says why): a
+    12-joint NLP costs seconds where the budget is 3 s, and the shipped draft natural_walk3d asks
+    transitions the same rule refuses in the plane.
+    """
+    from fsmtool.body.played import transitions as phases
+    from fsmtool.check.feasibility.checks import check_transition
+    from fsmtool.check.feasibility.engine import engine_for
+    from fsmtool.check.feasibility.limits import limits_for
+    from fsmtool.errors import ModelError
+
+    limits, findings = limits_for(machine)
+    if findings or not machine.states or not is_spatial(machine.model):
+        return findings
+    try:
+        engine = engine_for(machine.model, machine.physics)
+        return [finding for src, dst in phases(machine)
+                for finding in check_transition(engine, machine, src, dst, limits)]
+    except ModelError as exc:
+        return [Finding(Severity.ERROR, str(exc), "feasibility.model", locate(machine.source, "/model"))]
 
 
 def _gain_findings(machine: Machine) -> list[Finding]:

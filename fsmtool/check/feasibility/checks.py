@@ -33,7 +33,7 @@ def _describe(engine, mode: str, binding, limits_v: np.ndarray) -> str:
         return "the swing foot's clearance above the ground"
     planted = engine.planted(mode)
     name = engine.names(mode)[k]
-    joint_kind, _, side = name.partition("_")
+    joint_kind, _, side = name.rpartition("_") if mode != BOTH else (name, "", "")
     # the role too: an author thinks in stance and swing legs, the model in left and right
     if mode == BOTH:
         name = f"{joint_kind}s of both legs"
@@ -53,9 +53,11 @@ def check_transition(engine, machine: Machine, src: Phase, dst: Phase, limits: L
     The time is transition_time's; at a ``switch`` between machines, always ``dst``'s duration.
     """
     mode = transition_mode(src.stance, dst.stance)
+    if engine.spatial and mode == BOTH:
+        return []  # a 3D double support is not reduced (engine.SpatialEngine): its static checks only
     planted = engine.planted(mode)
-    start = engine.reduced(joint_pose(src.state, src.stance), mode)
-    end = engine.reduced(joint_pose(dst.state, dst.stance), mode)
+    start = engine.reduced(joint_pose(src.state, src.stance, spatial=engine.spatial), mode)
+    end = engine.reduced(joint_pose(dst.state, dst.stance, spatial=engine.spatial), mode)
     start, end = np.clip(start, planted.lower, planted.upper), np.clip(end, planted.lower, planted.upper)
     velocity = np.array([limits.velocity_of(name) for name in planted.names])
     if np.max(np.abs(end - start)) < 1e-6:

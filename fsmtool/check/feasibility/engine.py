@@ -15,7 +15,9 @@ from fsmtool.spec.model import ModelRef, Physics
 
 
 class Engine:
-    """The symbolic model of one MJCF; reductions and NLPs are built on first use and kept."""
+    """The symbolic model of one planar MJCF; reductions and NLPs are built on first use and kept."""
+
+    spatial = False
 
     def __init__(self, body):
         self.path = body.path
@@ -82,11 +84,68 @@ class Engine:
         return p.names
 
 
+# Intervals of a 3D transition NLP: twelve joints at the planar 12 knots take 4 s to differentiate and
+# 5 s to solve here; at 8 the shortest time of natural_walk3d's 'swing' moved by 0.02 % (0.09687 s
+# against 0.09685 s) for 2.6 s and 0.75 s.
+KNOTS_3D = 8
+
+
+class SpatialEngine:
+    """A 3D body's planted models (one foot planted; spatial_dynamics.py) and their NLPs, built on first use.
+
+    No double support (its two feet close a loop the reduction does not take) and no mirrored NLP: the
+    left- and right-planted problems are built each on its own.
+    """
+
+    spatial = True
+
+    def __init__(self, body):
+        from fsmtool.check.feasibility.rigid import build_rigid
+
+        self.path = body.path
+        self.body = body
+        biped = body.biped
+        self.rigid = build_rigid(body.model, (biped.root_body, *biped.foot_bodies))
+        self._planted: dict[str, Planted] = {}
+        self._nlp: dict = {}
+        self._profile: dict = {}
+
+    def planted(self, mode: str) -> Planted:
+        from fsmtool.check.feasibility.spatial_dynamics import build_planted3d
+
+        if mode == BOTH:
+            raise ModelError("the 3D transition checks plant one foot; double support is not reduced")
+        if mode not in self._planted:
+            self._planted[mode] = build_planted3d(self.body, self.rigid, mode)
+        return self._planted[mode]
+
+    def nlp(self, mode: str):
+        from fsmtool.check.feasibility.transition import TransitionNLP
+
+        if mode not in self._nlp:
+            self._nlp[mode] = TransitionNLP(self.planted(mode), knots=KNOTS_3D)
+        return self._nlp[mode]
+
+    def profile(self, mode: str):
+        from fsmtool.check.feasibility.transition import ProfileCheck
+
+        if mode not in self._profile:
+            self._profile[mode] = ProfileCheck(self.planted(mode))
+        return self._profile[mode]
+
+    def reduced(self, pose: dict[str, float], mode: str) -> np.ndarray:
+        return np.array([pose.get(name, 0.0) for name in self.planted(mode).names])
+
+    def names(self, mode: str) -> tuple[str, ...]:
+        return self.planted(mode).names
+
+
 @functools.lru_cache(maxsize=8)
-def _engine(model: ModelRef, physics: Physics, mtime: float) -> Engine:
-    return Engine(load_body(model, physics))
+def _engine(model: ModelRef, physics: Physics, mtime: float):
+    body = load_body(model, physics)
+    return SpatialEngine(body) if body.biped.channel_set.spatial else Engine(body)
 
 
-def engine_for(model: ModelRef, physics: Physics = KEEP_PHYSICS) -> Engine:
-    """The cached engine of a model as bound (rebuilt when its MJCF file changes)."""
+def engine_for(model: ModelRef, physics: Physics = KEEP_PHYSICS) -> Engine | SpatialEngine:
+    """The cached engine of a model as bound (rebuilt when its MJCF file changes): planar or 3D."""
     return _engine(model, physics, model_file(model).stat().st_mtime)

@@ -41,17 +41,20 @@ class TransitionResult:
 class TransitionNLP:
     """A cached nlpsol for one planted mode; every pose, limit and floor enters through bounds."""
 
-    def __init__(self, planted: Planted, knots: int = KNOTS):
+    def __init__(self, planted: Planted, knots: int = KNOTS, graph: str = "SX"):
+        """``graph`` "MX" keeps the dynamics as calls of the planted Functions (a 3D body's twelve joints:
+        its expressions inlined at every knot take seconds to differentiate); "SX" inlines them."""
         import casadi as ca
 
         self.planted = planted
         self.knots = knots
         n = len(planted.names)
         self.n = n
-        t = ca.SX.sym("T")
-        q = ca.SX.sym("q", n, knots + 1)
-        v = ca.SX.sym("v", n, knots + 1)
-        a = ca.SX.sym("a", n, knots)
+        sym = getattr(ca, graph).sym
+        t = sym("T")
+        q = sym("q", n, knots + 1)
+        v = sym("v", n, knots + 1)
+        a = sym("a", n, knots)
         h = t / knots
         dyn = []
         for k in range(knots):
