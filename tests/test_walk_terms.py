@@ -135,3 +135,14 @@ def test_a_walking_term_is_weighted_and_its_figures_kept_out_of_the_stored_runs(
 def test_a_bad_weight_is_a_finding_at_its_line(tmp_path, body, rule):
     [finding] = findings_of(write_search(tmp_path, body))
     assert finding.rule == rule and finding.location.line == 6
+
+
+def test_a_limp_counts_toe_off_by_the_worse_leg():
+    from gait_synthetic import contacts
+
+    ts, tables = recording(duration=DURATION, curves=human_curve)
+    right = contacts(ts["time"], stance=0.5)[:, 1]  # the right foot lifts at 50 %, the left at 60 %
+    ts["contact"] = np.stack([ts["contact"][:, 0], right], axis=1)
+    limp = W.cycle_figures(gait_series(ts, tables), np.asarray(ts["angle"])[:, 0])
+    assert limp["toe_off"] == pytest.approx(50.0, abs=0.5)
+    assert walk_term("toe_off", limp) == pytest.approx(7.0, abs=0.5)

@@ -13,7 +13,7 @@ method: cma
 generations: 30
 population: 16
 sigma: 0.12
-duration: 20
+duration: 24
 seed: 4
 holdout_every: 5
 parameters:
@@ -32,7 +32,7 @@ parameters:
   - {path: states.load.gains.swing_ankle.kp, range: 3}
   - {path: states.swing.gains.swing_ankle.kp, range: 3}
 objective:
-  fall: 1000
+  fall: 20000  # a fall late in a run still costs about as much as the shape terms
   speed: {weight: 300, target: 1.28}
   cadence: 3
   toe_off: 10

@@ -2,7 +2,7 @@
 #
 # Stage 1 of the natural walk (docs/authoring.md, "A natural walk"): from the hand-written key poses
 # (natural_walk/start.yaml, which falls at 1.4 s) to a walk with human timing, on flat ground, 10 s runs.
-# Its best (545 evaluations: no fall, cadence and events in the bands, GPS 11.8 deg, but 0.49 m/s) with
+# Its best (641 evaluations: no fall, cadence and events in the bands, GPS 11.8 deg, but 0.49 m/s) with
 # its two stance-knee targets pulled back to the knee's range (the search let them past 0) is
 # natural_walk/stage2.yaml.
 version: 1
