@@ -7,7 +7,7 @@ import math
 import pytest
 
 from fsmtool.load import parse_yaml, read_yaml
-from fsmtool.load.yamlsafe import MAX_DEPTH, MAX_NODES
+from fsmtool.load.builder import MAX_DEPTH, MAX_NODES
 from fsmtool.spec.source import Position
 
 

@@ -13,7 +13,8 @@ from fsmtool.errors import MachineError
 from fsmtool.load import check_file, load_file
 from fsmtool.load.kinds import check_data
 from fsmtool.load.yamlsafe import parse_yaml
-from fsmtool.sim.world import ground_height, ground_profile, survived
+from fsmtool.sim.scenery import ground_height, ground_profile
+from fsmtool.sim.world import survived
 from fsmtool.spec.scenario import Ball, BallSide, Push, Scenario, Terrain, TerrainKind
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -168,7 +169,7 @@ def test_an_unknown_push_body_is_a_model_error():
 
 def test_friction_is_set_on_every_geom():
     from fsmtool.body import load_body
-    from fsmtool.sim.world import build_model
+    from fsmtool.sim.scenery import build_model
 
     model = build_model(Scenario(friction=0.4), load_body("biped2d"))
     assert np.all(model.geom_friction[:, 0] == 0.4)
@@ -176,7 +177,7 @@ def test_friction_is_set_on_every_geom():
 
 def test_balls_wait_apart_and_behind_all_terrain():
     from fsmtool.body import load_body
-    from fsmtool.sim.world import build_model
+    from fsmtool.sim.scenery import build_model
 
     scenario = Scenario(balls=tuple(Ball(at=float(i)) for i in range(20)),
                         terrain=(Terrain(TerrainKind.SLOPE, -40.0, degrees=-30),))

@@ -191,11 +191,21 @@ def _listed(schema: dict, allowed: list[str], data) -> list[str]:
     return [k for k in allowed if not str(props[k].get("description", "")).startswith(SPATIAL_MARK)]
 
 
+_KEY_KINDS = ("additionalProperties", "required", "dependentRequired")  # about an object's keys
+
+
 def _translate(err, data, source: SourceMap) -> list[Finding]:
+    """The findings of one jsonschema error: about an object's keys (each key located), or its value."""
     path = list(err.absolute_path)
-    pointer = pointer_of(path)
-    kind = err.validator
-    if kind == "additionalProperties" and isinstance(err.instance, dict):
+    if err.validator in _KEY_KINDS and isinstance(err.instance, dict):
+        return _key_findings(err, data, source, path)
+    return [_value_finding(err, subject(path, data), _at(source, pointer_of(path)))]
+
+
+def _key_findings(err, data, source: SourceMap, path: list) -> list[Finding]:
+    """Unknown keys (with a near name or the keys allowed), missing keys, keys missing their partners."""
+    pointer, kind = pointer_of(path), err.validator
+    if kind == "additionalProperties":
         allowed = list(err.schema.get("properties", {}))
         patterns = list(err.schema.get("patternProperties", {}))
         extras = [k for k in err.instance if k not in allowed and not any(re.search(p, k) for p in patterns)]
@@ -207,60 +217,64 @@ def _translate(err, data, source: SourceMap) -> list[Finding]:
             out.append(error(message, "schema.unknown-key", _at(source, f"{pointer}/{escape_pointer(key)}",
                                                                  key=True)))
         return out
-    if kind == "required" and isinstance(err.instance, dict):
+    if kind == "required":
         missing = [k for k in err.validator_value if k not in err.instance]
         at = _at(source, pointer)
         place = where(path, data)
         return [error(f"missing required key '{k}' {place}", "schema.required", at) for k in missing]
-    if kind == "dependentRequired" and isinstance(err.instance, dict):
-        place, out = where(path, data), []
-        for key, needs in err.validator_value.items():
-            if key in err.instance:
-                together = ", ".join([key, *needs])
-                out += [error(f"missing key '{k}' {place}: {together} are given together", "schema.required",
-                              _at(source, pointer)) for k in needs if k not in err.instance]
-        return out[:1]  # every present key names the same missing one: say it once
-    at = _at(source, pointer)
-    what = subject(path, data)
+    place, out = where(path, data), []
+    for key, needs in err.validator_value.items():  # dependentRequired
+        if key in err.instance:
+            together = ", ".join([key, *needs])
+            out += [error(f"missing key '{k}' {place}: {together} are given together", "schema.required",
+                          _at(source, pointer)) for k in needs if k not in err.instance]
+    return out[:1]  # every present key names the same missing one: say it once
+
+
+_BOUNDS = {"minimum": (">=", "schema.minimum"), "exclusiveMinimum": (">", "schema.minimum"),
+           "maximum": ("<=", "schema.maximum"), "exclusiveMaximum": ("<", "schema.maximum")}
+
+
+def _value_finding(err, what: str, at: Location) -> Finding:
+    """What is wrong with one value (``what`` names it), in words: its type, choices, bounds, length, form."""
+    kind = err.validator
     if kind == "type":
         types = err.validator_value if isinstance(err.validator_value, list) else [err.validator_value]
         expected = " or ".join(_TYPE_NAMES.get(t, t) for t in types)
-        if not path and "title" in err.schema:
+        if not err.absolute_path and "title" in err.schema:
             expected += f" ({err.schema['title']})"
         hint = ""
         if "string" in types and isinstance(err.instance, (bool, int, float)):
             hint = "; quote it to make it a string"
-        return [error(f"{what}: expected {expected}, got {show(err.instance)}{hint}", "schema.type", at)]
+        return error(f"{what}: expected {expected}, got {show(err.instance)}{hint}", "schema.type", at)
     if kind in ("enum", "const"):
         choices = err.validator_value if kind == "enum" else [err.validator_value]
         listed = str(choices[0]) if len(choices) == 1 else "one of: " + ", ".join(str(c) for c in choices)
         hint = suggest(err.instance, choices) if isinstance(err.instance, str) else ""
-        return [error(f"{what} must be {listed}; got {show(err.instance)}{hint}", "schema.enum", at)]
-    bounds = {"minimum": (">=", "schema.minimum"), "exclusiveMinimum": (">", "schema.minimum"),
-              "maximum": ("<=", "schema.maximum"), "exclusiveMaximum": ("<", "schema.maximum")}
-    if kind in bounds:
-        op, rule = bounds[kind]
-        return [error(f"{what} must be {op} {_num(err.validator_value)}; got {_num(err.instance)}", rule, at)]
+        return error(f"{what} must be {listed}; got {show(err.instance)}{hint}", "schema.enum", at)
+    if kind in _BOUNDS:
+        op, rule = _BOUNDS[kind]
+        return error(f"{what} must be {op} {_num(err.validator_value)}; got {_num(err.instance)}", rule, at)
     if kind in ("minItems", "minLength"):
         rule = "schema.min-items" if kind == "minItems" else "schema.min-length"
         n = err.validator_value
         unit = "items" if kind == "minItems" else "characters"
         need = "must not be empty" if n == 1 else f"needs at least {n} {unit}"
-        return [error(f"{what} {need}", rule, at)]
+        return error(f"{what} {need}", rule, at)
     if kind == "pattern":
         words = _PATTERN_WORDS.get(err.validator_value)
         wanted = f"be {words}" if words else f"match the pattern {quote(err.validator_value)}"
-        return [error(f"{what} must {wanted}; got {show(err.instance)}", "schema.pattern", at)]
+        return error(f"{what} must {wanted}; got {show(err.instance)}", "schema.pattern", at)
     if kind in ("oneOf", "anyOf"):  # jsonschema's own message quotes the whole value, unshortened
-        return [error(f"{what} is none of the forms it may take; got {show(err.instance)}",
-                      "schema." + ("one-of" if kind == "oneOf" else "any-of"), at)]
+        return error(f"{what} is none of the forms it may take; got {show(err.instance)}",
+                     "schema." + ("one-of" if kind == "oneOf" else "any-of"), at)
     if kind in ("maxItems", "maxLength"):
         unit = "items" if kind == "maxItems" else "characters"
-        return [error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
-                      "schema.max-items" if kind == "maxItems" else "schema.max-length", at)]
+        return error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
+                     "schema.max-items" if kind == "maxItems" else "schema.max-length", at)
     rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
     text, value = err.message, repr(err.instance)
     if text.startswith(value):  # jsonschema's messages open with the value: quoted as every message does
         text = show(err.instance) + text[len(value):]
     message, cut = excerpt(text, 200)
-    return [error(f"{what}: {message}{'...' if cut else ''}", rule, at)]
+    return error(f"{what}: {message}{'...' if cut else ''}", rule, at)

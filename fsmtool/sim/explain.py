@@ -1,6 +1,6 @@
 """What explains a run to its author: which way and how it fell, and how long each joint sat at its limit.
 
-The fall rules and their thresholds are fsmtool.sim.metrics'; this module words and records what they found.
+The fall rules and their thresholds are fsmtool.sim.falls'; this module words and records what they found.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def fall_details(cause: str, pitch: float, hip_height: float, bodies: list[str],
 
     ``pitch`` [rad] and ``hip_height`` [m] (above the lower ankle) at the fall; ``bodies``: the bodies
     other than the feet on the ground then, in the model's order; ``hip_limit`` [m] and ``pitch_limit``
-    [rad]: the rules' thresholds (fsmtool.sim.metrics); ``roll`` [rad]: a 3D body's torso roll.
+    [rad]: the rules' thresholds (fsmtool.sim.falls); ``roll`` [rad]: a 3D body's torso roll.
     """
     way = tilt(pitch, roll)
     angles = f"torso pitch {pitch:+.2f} rad" + ("" if roll is None else f", roll {roll:+.2f} rad")

@@ -1,7 +1,7 @@
-"""The fall rules: when a simulation has fallen, as thresholds, a linear screen and the exact test's bounds.
+"""The fall rules: when a simulation has fallen, as thresholds, a linear screen and the exact test.
 
-metrics.MetricsAccumulator applies the exact rules where the screen fires; the native step (step.c) runs
-the same rules from these numbers.
+metrics.MetricsAccumulator applies the exact test (fall_of) where the screen fires; the native step
+(step.c) runs the same rules from these numbers.
 """
 
 from __future__ import annotations
@@ -10,6 +10,7 @@ import numpy as np
 
 from fsmtool.body.bind import hip_lever_bound
 from fsmtool.body.biped import Biped
+from fsmtool.sim.explain import diverged_details, fall_details
 from fsmtool.sim.feedback import Layout
 
 # A fall: the hips closer than this to the lower ankle, the torso pitched past this, or any body but a
@@ -26,7 +27,7 @@ def fall_hip_height(biped: Biped) -> float:
 def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     """(width, 8) matrix R and bounds b: a simulation whose row x has x @ R <= b everywhere stands.
 
-    The converse needs the exact test (MetricsAccumulator.falls): the hip-height rule is on the lower
+    The converse needs the exact test (fall_of): the hip-height rule is on the lower
     ankle, so the linear screen tests the sum of both ankles' gaps, which a fall always brings below
     twice the limit. A non-finite qpos or qvel makes every product NaN, and NaN <= b is false.
     """
@@ -49,6 +50,30 @@ def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     for k, column in enumerate(biped.nonfoot_contact):
         rules[layout.sensor + column, first + k] = 1.0
     return rules, bounds
+
+
+def fall_of(biped: Biped, layout: Layout, x: np.ndarray, hip_limit: float) -> tuple[str, dict] | None:
+    """The exact fall rules on one simulation's observation row ``x``: the reason and fields of its fall
+    (explain.fall_details), or None while it stands; ``hip_limit`` [m] is fall_hip_height's."""
+    ankle_z = x[layout.sensor + biped.ankle_pos + 2]
+    hip_height = biped.hip_z(x) - ankle_z.min()
+    pitch = biped.torso_pitch(x)
+    roll = biped.torso_roll(x)
+    nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
+    if not np.isfinite(x[:layout.sensor]).all():
+        return "diverged: non-finite state", diverged_details()
+    if nonfoot.any():
+        cause = "body-contact"
+    elif hip_height < hip_limit:
+        cause = "hips-low"
+    elif abs(pitch) > FALL_TORSO_PITCH:
+        cause = "torso-pitch"
+    elif roll is not None and abs(roll) > FALL_TORSO_PITCH:
+        cause = "torso-roll"
+    else:
+        return None
+    bodies = [name for name, on in zip(biped.nonfoot_names, nonfoot, strict=True) if on]
+    return fall_details(cause, pitch, float(hip_height), bodies, hip_limit, FALL_TORSO_PITCH, roll)
 
 
 def _tilt_channels(biped: Biped) -> tuple[int, ...]:

@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.body.biped import Biped
-from fsmtool.sim.explain import at_fall, diverged_details, fall_details
-from fsmtool.sim.falls import FALL_TORSO_PITCH, fall_hip_height, fall_rules
+from fsmtool.sim.explain import at_fall, diverged_details
+from fsmtool.sim.falls import fall_hip_height, fall_of, fall_rules
 from fsmtool.sim.feedback import Layout, live_columns
 from fsmtool.sim.program import Program
 from fsmtool.sim.strikes import STRIKE_MIN_AIRTIME
@@ -208,37 +208,16 @@ class MetricsAccumulator:
         self._contact_screens(np.flatnonzero(changed.any(axis=1)))
 
     def falls(self, now: float, obs: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """The exact fall rules on the simulations the linear screen (fall_rules) flagged.
+        """The exact fall rules (falls.fall_of) on the simulations the linear screen (fall_rules) flagged.
 
         Returns the simulations among ``rows`` that fell, and records the time and reason of each.
         """
-        biped, layout = self.biped, self.layout
         fell = []
         for i in rows:
-            x = obs[i]
-            ankle_z = x[layout.sensor + biped.ankle_pos + 2]
-            hip_height = biped.hip_z(x) - ankle_z.min()
-            pitch = biped.torso_pitch(x)
-            roll = biped.torso_roll(x)
-            nonfoot = x[layout.sensor + biped.nonfoot_contact] > 0
-            if not np.isfinite(x[:layout.sensor]).all():
-                reason, info = "diverged: non-finite state", diverged_details()
-            else:
-                if nonfoot.any():
-                    cause = "body-contact"
-                elif hip_height < self.fall_hip:
-                    cause = "hips-low"
-                elif abs(pitch) > FALL_TORSO_PITCH:
-                    cause = "torso-pitch"
-                elif roll is not None and abs(roll) > FALL_TORSO_PITCH:
-                    cause = "torso-roll"
-                else:
-                    continue
-                bodies = [name for name, on in zip(biped.nonfoot_names, nonfoot, strict=True) if on]
-                reason, info = fall_details(cause, pitch, float(hip_height), bodies, self.fall_hip,
-                                            FALL_TORSO_PITCH, roll)
-            self.fall_time[i], self.fall_reason[i], self.fall_info[i] = now, reason, info
-            fell.append(i)
+            found = fall_of(self.biped, self.layout, obs[i], self.fall_hip)
+            if found is not None:
+                self.fall_time[i], (self.fall_reason[i], self.fall_info[i]) = now, found
+                fell.append(i)
         return np.array(fell, np.intp)
 
     def diverged(self, now: float, sims, messages) -> None:
@@ -278,17 +257,7 @@ class MetricsAccumulator:
             distance = float(com_x[i] - self.com_x0[i])
             log = self.segment_log[i]
             log[-1]["t_end"], log[-1]["com_x_end"] = elapsed, float(com_x[i])
-            segments = []
-            for entry in log:
-                s = entry["index"]
-                span = max(entry["t_end"] - entry["t_start"], 1e-9)
-                seg_dist = entry["com_x_end"] - entry["com_x_start"]
-                samples = max(self.samples[i, s], 1)
-                segments.append({
-                    "machine": self.program.seg_labels[s], "t_start": round(entry["t_start"], 6),
-                    "t_end": round(entry["t_end"], 6), "distance_m": seg_dist,
-                    "mean_speed_mps": seg_dist / span,
-                    "flight_fraction": float(self.flight[i, s] / samples)})
+            segments = _segment_figures(log, self.samples[i], self.flight[i], self.program.seg_labels)
             total = max(self.samples[i].sum(), 1)
             results.append(SimResult(
                 duration_s=end_time,
@@ -311,3 +280,18 @@ class MetricsAccumulator:
             ))
         return results
 
+
+def _segment_figures(log: list[dict], samples: np.ndarray, flight: np.ndarray, labels) -> list[dict]:
+    """One simulation's figures per segment it ran (metrics.json's ``segments``) from its segment log and
+    its control steps (``samples``) and flight steps per segment."""
+    segments = []
+    for entry in log:
+        s = entry["index"]
+        span = max(entry["t_end"] - entry["t_start"], 1e-9)
+        seg_dist = entry["com_x_end"] - entry["com_x_start"]
+        segments.append({
+            "machine": labels[s], "t_start": round(entry["t_start"], 6),
+            "t_end": round(entry["t_end"], 6), "distance_m": seg_dist,
+            "mean_speed_mps": seg_dist / span,
+            "flight_fraction": float(flight[s] / max(samples[s], 1))})
+    return segments
