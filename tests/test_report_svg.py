@@ -150,7 +150,8 @@ def test_the_cycle_figure_shows_every_cycle_the_means_the_human_bands_and_toe_of
           if ln.get("stroke") == SIDE_COLOURS[0] and float(ln.get("x1")) < 550]
     assert len(at) == 3 and np.allclose(at, gait["toe_off_percent"]["left"], atol=0.5)
     texts = ["".join(t.itertext()) for t in root.iter(f"{SVG}text")]
-    assert any(t.startswith("thigh flexion (to vertical): r ") for t in texts) and "joint torque (fsmtool's signs)" in texts
+    assert any(t.startswith("thigh flexion (to vertical): r ") for t in texts)
+    assert "joint torque (fsmtool's signs)" in texts
     assert {"human +-1 SD", "human mean", f"left mean +-1 SD ({n['left']})"} <= set(texts)
     assert any("naturalness" in t for t in texts)
 
