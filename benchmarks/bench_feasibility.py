@@ -50,7 +50,9 @@ def _breakdown(path: Path) -> dict[str, float]:
     import mujoco  # noqa: F401
 
     t1 = time.perf_counter()
-    import adam.casadi  # noqa: F401  (and scipy, which adam imports)
+    from fsmtool.check.feasibility.rigid import _import_adam
+
+    _import_adam()  # adam's algorithms without its own MuJoCo reader (and scipy)
 
     t2 = time.perf_counter()
     eng = engine.engine_for(machine.model)

@@ -45,18 +45,91 @@ def _rpy(quat: np.ndarray) -> np.ndarray:
     return np.array([0.0, pitch, np.arctan2(-r[0, 1], r[1, 1])])  # pitch +-90 deg: the roll taken 0
 
 
+@dataclass
+class _Origin:  # the descriptions adam's StdLink and StdJoint read (URDF's fields)
+    xyz: np.ndarray
+    rpy: np.ndarray
+
+
+@dataclass
+class _Inertia:
+    ixx: float
+    ixy: float
+    ixz: float
+    iyy: float
+    iyz: float
+    izz: float
+
+
+@dataclass
+class _Inertial:
+    mass: float
+    inertia: _Inertia
+    origin: _Origin
+
+
+@dataclass
+class _Link:
+    name: str
+    inertial: _Inertial
+    visuals: list
+    collisions: list
+
+
+@dataclass
+class _Joint:
+    name: str
+    parent: str
+    child: str
+    joint_type: str
+    axis: np.ndarray | None
+    origin: _Origin
+    limit: None
+
+
+_READER = "adam.model.mj_factory.mujoco_model"
+
+
+def _import_adam() -> None:
+    """Import adam's algorithms, but not adam's own MuJoCo reader (unused here): it imports scipy.spatial,
+    0.3 to 0.7 s that would double a planar validate. A later import of the reader gets the real one."""
+    import sys
+    import types
+
+    if "adam.model" in sys.modules or _READER in sys.modules:
+        return
+    stub = types.ModuleType(_READER)
+    stub.MujocoModelFactory = None  # what adam.model's __init__ takes from it
+    sys.modules[_READER] = stub
+    try:
+        import adam.casadi.casadi_like  # noqa: F401
+        import adam.core  # noqa: F401
+        import adam.model
+    finally:
+        del sys.modules[_READER]
+    package = sys.modules.get("adam.model.mj_factory")  # not imported when its module was found stubbed
+    if getattr(package, "mujoco_model", None) is stub:
+        del package.mujoco_model
+    del adam.model.MujocoModelFactory
+
+    def late(name: str):  # PEP 562: adam.model.MujocoModelFactory, should anyone ask, is the real one
+        if name == "MujocoModelFactory":
+            from adam.model.mj_factory.mujoco_model import MujocoModelFactory
+
+            return MujocoModelFactory
+        raise AttributeError(f"module 'adam.model' has no attribute {name!r}")
+
+    adam.model.__getattr__ = late
+
+
 def _factory(model, math):
     """An adam ModelFactory of MuJoCo's tree: one link per joint, each at its joint's anchor."""
     from adam.model.abc_factories import ModelFactory
-    from adam.model.mj_factory.mujoco_model import (
-        MujocoInertia,
-        MujocoInertial,
-        MujocoJoint,
-        MujocoLink,
-        MujocoOrigin,
-    )
     from adam.model.std_factories.std_joint import StdJoint
     from adam.model.std_factories.std_link import StdLink
+
+    MujocoOrigin, MujocoInertia, MujocoInertial, MujocoLink, MujocoJoint = (  # noqa: N806
+        _Origin, _Inertia, _Inertial, _Link, _Joint)
 
     zero = np.zeros(3)
 
@@ -154,6 +227,8 @@ def build_rigid(model, bodies: tuple[int, ...] | None = None) -> Rigid:
     with the frames of ``bodies`` (default: every body but the world; each costs a kinematic chain)."""
     import casadi as ca
     import mujoco
+
+    _import_adam()
     from adam.casadi.casadi_like import SpatialMath
     from adam.core import RBDAlgorithms
     from adam.model import Model
