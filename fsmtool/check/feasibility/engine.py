@@ -85,8 +85,8 @@ class Engine:
 
 
 # Intervals of a 3D transition NLP: twelve joints at the planar 12 knots take 4 s to differentiate and
-# 5 s to solve here; at 8 the shortest time of natural_walk3d's 'swing' moved by 0.02 % (0.09687 s
-# against 0.09685 s) for 2.6 s and 0.75 s.
+# 5 s to solve here, at 8 2.6 s and 0.75 s; natural_walk3d's shortest times moved from 0.0968 to
+# 0.0969 s ('swing') and from 0.206 to 0.197 s ('loading', limits checked at fewer points).
 KNOTS_3D = 8
 
 
