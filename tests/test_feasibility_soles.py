@@ -10,6 +10,8 @@ import pytest
 
 pytest.importorskip("casadi")
 
+from tests_binding import bound_mapping, machine_head  # noqa: E402
+
 from fsmtool.body import body_of  # noqa: E402
 from fsmtool.check.feasibility import check_machine_feasibility  # noqa: E402
 from fsmtool.check.feasibility.spatial import posed_data, sole_points  # noqa: E402
@@ -32,20 +34,6 @@ FEET = {
 MESH = ('<asset><mesh name="sole" vertex="-0.07 -0.05 -0.068  0.2 -0.05 -0.068  0.2 0.05 -0.068  '
         '-0.07 0.05 -0.068  -0.05 -0.04 0  0.15 -0.04 0  0.15 0.04 0  -0.05 0.04 0"/></asset>')
 STAND = (ROOT / "machines" / "stand3d.yaml").read_text().split("units:", 1)[1]
-HEAD = """version: 1
-name: feet
-model:
-  mjcf: feet.xml
-  torso: torso
-  root: {forward: root_x, up: root_z, pitch: root_pitch, lateral: root_y, yaw: root_yaw, roll: root_roll}
-  legs:
-    left: {hip: hip_l, knee: knee_l, ankle: ankle_l, hip_roll: hip_roll_l, ankle_roll: ankle_roll_l,
-           hip_yaw: hip_yaw_l}
-    right: {hip: hip_r, knee: knee_r, ankle: ankle_r, hip_roll: hip_roll_r, ankle_roll: ankle_roll_r,
-            hip_yaw: hip_yaw_r}
-"""
-
-
 def _machine(tmp_path: Path, feet: str, **targets) -> Path:
     from fsmtool.body.locate import model_file
 
@@ -66,7 +54,8 @@ def _machine(tmp_path: Path, feet: str, **targets) -> Path:
         last = "      stance_ankle: 0.02\n"
         body = body.replace(last, f"{last}      {role}: {value}\n")
     path = tmp_path / "feet.yaml"
-    path.write_text(HEAD + "units:" + body, encoding="utf-8")
+    head = machine_head("feet", bound_mapping("biped3d", "feet.xml"))  # biped3d's names in feet.xml
+    path.write_text(head + "units:" + body, encoding="utf-8")
     return path
 
 

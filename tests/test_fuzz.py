@@ -12,6 +12,7 @@ import re
 import shutil
 import signal
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -53,6 +54,32 @@ class Hang(Exception):
 
 def _alarm(signum, frame):
     raise Hang
+
+
+@contextmanager
+def _time_limit(seconds: float = CHECK_SECONDS):
+    """Raise Hang in the block once ``seconds`` of wall-clock time have passed."""
+    previous = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _clock() -> tuple[float, float]:
+    """(wall, CPU) time now: a fuzz's start, for _finish."""
+    return time.perf_counter(), time.process_time()
+
+
+def _finish(label: str, failures: list[str], figures: dict, start: tuple[float, float]) -> dict:
+    """``figures`` with the wall and CPU seconds since ``start``, printed; fails naming the first 30."""
+    figures["seconds"] = round(time.perf_counter() - start[0], 1)
+    figures["cpu_seconds"] = round(time.process_time() - start[1], 1)
+    print(f"{label}: {figures}")
+    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
+    return figures
 
 
 def _kind(data) -> str:
@@ -210,15 +237,27 @@ def _place(folder: Path, origin: Path, text: str) -> Path:
 
 def _check(path: Path):
     """check_file under a time limit: (spec, findings); a Hang or any non-fsmtool exception propagates."""
-    previous = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, CHECK_SECONDS)
     try:
-        return check_file(path)
+        with _time_limit():
+            return check_file(path)
     except FsmtoolError as exc:  # a clear error is a valid answer
         return None, [exc]
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
+
+
+def _validated(path: Path, who: str) -> tuple[object, list, str | None]:
+    """(spec, findings, None) of validating ``path`` in-process, or (None, [], the failure of ``who``) when
+    the validation hung or raised anything but fsmtool's own errors."""
+    try:
+        return (*_check(path), None)
+    except Hang:
+        return None, [], f"{who}: validation hung over {CHECK_SECONDS} s"
+    except Exception as exc:  # noqa: BLE001 - a traceback is exactly what these tests look for
+        return None, [], f"{who}: {type(exc).__name__}: {exc}"
+
+
+def _valid(spec, findings) -> bool:
+    """A spec came out and no finding is an error."""
+    return spec is not None and not any(getattr(f, "severity", None) is Severity.ERROR for f in findings)
 
 
 def _problems(findings) -> list[str]:
@@ -239,25 +278,19 @@ def _problems(findings) -> list[str]:
 def run_fuzz(tmp: Path, count: int, simulate_at_most: int, on_valid=None) -> dict:
     """Validate ``count`` mutants (and hand up to ``simulate_at_most`` valid ones to ``on_valid``)."""
     failures, figures = [], {"mutants": 0, "validated": 0, "simulated": 0}
-    start = time.perf_counter()
+    start = _clock()
     for index in range(count):
         origin, text = mutant(index)
         folder = tmp / f"m{index}"
         folder.mkdir()
         path = _place(folder, origin, text)
         figures["mutants"] += 1
-        try:
-            spec, findings = _check(path)
-        except Hang:
-            failures.append(f"mutant {index} ({origin.name}): validation hung over {CHECK_SECONDS} s")
-            continue
-        except Exception as exc:  # noqa: BLE001 - a traceback is exactly what this test looks for
-            failures.append(f"mutant {index} ({origin.name}): {type(exc).__name__}: {exc}")
+        spec, findings, failure = _validated(path, f"mutant {index} ({origin.name})")
+        if failure:
+            failures.append(failure)
             continue
         failures += [f"mutant {index} ({origin.name}): {p}" for p in _problems(findings)]
-        valid = spec is not None and not any(getattr(f, "severity", None) is Severity.ERROR
-                                             for f in findings)
-        if valid:
+        if _valid(spec, findings):
             figures["validated"] += 1
             kind = f"valid {type(spec).__name__.lower()}s"
             figures[kind] = figures.get(kind, 0) + 1
@@ -269,10 +302,7 @@ def run_fuzz(tmp: Path, count: int, simulate_at_most: int, on_valid=None) -> dic
                 if problem:
                     failures.append(f"mutant {index} ({origin.name}): {problem}")
         shutil.rmtree(folder)
-    figures["seconds"] = round(time.perf_counter() - start, 1)
-    print(f"fuzz: {figures}")
-    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; figures {figures})"
-    return figures
+    return _finish("fuzz", failures, figures, start)
 
 
 def test_mutants_are_different_and_repeatable():
@@ -305,29 +335,25 @@ def _simulate_spec(spec) -> str | None:
     from fsmtool.spec.machine import Machine
     from fsmtool.spec.scenario import Scenario
 
-    previous = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, SIM_SECONDS)
     try:
-        _feasibility(spec)
-        if isinstance(spec, Scenario):
-            from fsmtool.load import load_file
+        with _time_limit(SIM_SECONDS):
+            _feasibility(spec)
+            if isinstance(spec, Scenario):
+                from fsmtool.load import load_file
 
-            machine = load_file(ROOT / "machines" / "stand.yaml")
-            run = simulate(machine, duration=SIM_DURATION, scenario=spec)
-        else:
-            kind = "machine" if isinstance(spec, Machine) else "composite"
-            run = simulate(spec, duration=SIM_DURATION)
-            assert run.metrics["kind"] == kind
-        json.dumps(run.metrics, allow_nan=False)  # finite figures: a blow-up is a fall, not a nan
+                machine = load_file(ROOT / "machines" / "stand.yaml")
+                run = simulate(machine, duration=SIM_DURATION, scenario=spec)
+            else:
+                kind = "machine" if isinstance(spec, Machine) else "composite"
+                run = simulate(spec, duration=SIM_DURATION)
+                assert run.metrics["kind"] == kind
+            json.dumps(run.metrics, allow_nan=False)  # finite figures: a blow-up is a fall, not a nan
     except Hang:
         return f"feasibility or simulation hung over {SIM_SECONDS} s"
     except FsmtoolError:
         return None
     except Exception as exc:  # noqa: BLE001
         return f"feasibility or simulation raised {type(exc).__name__}: {exc}"
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
     return None
 
 
@@ -498,7 +524,7 @@ def run_folder_fuzz(tmp: Path, count: int, write_every: int = 10) -> dict:
     """``count`` run-folder mutants read as compare reads them; every ``write_every``-th page written."""
     base = _run_base(tmp)
     failures, figures = [], {"mutants": count, "refused": 0, "compared": 0}
-    start, cpu = time.perf_counter(), time.process_time()
+    start = _clock()
     for index in range(count):
         folder = tmp / f"r{index}"
         folder.mkdir()
@@ -516,11 +542,7 @@ def run_folder_fuzz(tmp: Path, count: int, write_every: int = 10) -> dict:
         shutil.rmtree(folder)
         if out is not None and out.exists():
             shutil.rmtree(out)
-    figures["seconds"] = round(time.perf_counter() - start, 1)
-    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
-    print(f"run-folder fuzz: {figures}")
-    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
-    return figures
+    return _finish("run-folder fuzz", failures, figures, start)
 
 
 def test_run_folder_mutants_are_different_and_repeatable(tmp_path):
@@ -609,14 +631,13 @@ def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
 
     search, runner = setup["search"], setup["runner"]
     keys = runner.space.keys
-    previous = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, CHECK_SECONDS)
     try:
-        run = _resume(path, search, setup["files"], keys, runner, setup["flags"])
-        history_csv(keys, run.terms, run.records)
-        json.dumps(checkpoint_data(search, setup["files"], keys, run, setup["flags"]), allow_nan=False)
-        json.dumps(_result(runner, run, setup["flags"]), allow_nan=False)
-        f"{run.search.generation:d} {run.search.best_cost:.4g}"  # noqa: B018 - best.yaml's header
+        with _time_limit():
+            run = _resume(path, search, setup["files"], keys, runner, setup["flags"])
+            history_csv(keys, run.terms, run.records)
+            json.dumps(checkpoint_data(search, setup["files"], keys, run, setup["flags"]), allow_nan=False)
+            json.dumps(_result(runner, run, setup["flags"]), allow_nan=False)
+            f"{run.search.generation:d} {run.search.best_cost:.4g}"  # noqa: B018 - best.yaml's header
         return "resumed", None
     except MachineError as exc:
         lines = [f.render() for f in exc.findings]
@@ -630,15 +651,12 @@ def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
         return "hung", f"the resume's checks took over {CHECK_SECONDS} s"
     except Exception as exc:  # noqa: BLE001 - a traceback is exactly what this test looks for
         return "crashed", f"{type(exc).__name__}: {str(exc)[:300]}"
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
 
 
 def run_checkpoint_fuzz(tmp: Path, count: int) -> dict:
     setups = _checkpoint_setups(tmp)
     failures, figures = [], {"mutants": 0, "refused": 0, "resumed": 0}
-    start, cpu = time.perf_counter(), time.process_time()
+    start = _clock()
     path = tmp / "checkpoint.json"
     for index in range(count):
         which, text = checkpoint_mutant(setups, index)
@@ -648,11 +666,7 @@ def run_checkpoint_fuzz(tmp: Path, count: int) -> dict:
         figures[outcome] = figures.get(outcome, 0) + 1
         if problem:
             failures.append(f"checkpoint mutant {index}: {problem}")
-    figures["seconds"] = round(time.perf_counter() - start, 1)
-    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
-    print(f"checkpoint fuzz: {figures}")
-    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
-    return figures
+    return _finish("checkpoint fuzz", failures, figures, start)
 
 
 def test_fuzz_checkpoints(tmp_path):
@@ -712,25 +726,20 @@ def run_search_fuzz(tmp: Path, count: int) -> dict:
 
     folder = _search_tree(tmp)
     failures, figures = [], {"mutants": 0, "valid searches": 0, "spaces built": 0}
-    start, cpu = time.perf_counter(), time.process_time()
+    start = _clock()
     for index in range(count):
         origin, text = search_mutant(index)
         path = folder / f"mutant-{origin.name}"
         path.write_text(text, encoding="utf-8", errors="surrogatepass")
         figures["mutants"] += 1
-        try:
-            spec, findings = _check(path)
-        except Hang:
-            failures.append(f"search mutant {index} ({origin.name}): validation hung over {CHECK_SECONDS} s")
-            continue
-        except Exception as exc:  # noqa: BLE001
-            failures.append(f"search mutant {index} ({origin.name}): {type(exc).__name__}: {exc}")
+        spec, findings, failure = _validated(path, f"search mutant {index} ({origin.name})")
+        if failure:
+            failures.append(failure)
             continue
         problems = _problems(findings) + [f"a control character: {f.render()!r}" for f in findings
                                           if not isinstance(f, FsmtoolError) and CONTROL.search(f.render())]
         failures += [f"search mutant {index} ({origin.name}): {p}" for p in problems]
-        if isinstance(spec, Search) and not any(getattr(f, "severity", None) is Severity.ERROR
-                                                for f in findings):
+        if isinstance(spec, Search) and _valid(spec, findings):
             figures["valid searches"] += 1
             try:
                 space = SearchRun(spec, None).space
@@ -743,11 +752,7 @@ def run_search_fuzz(tmp: Path, count: int) -> dict:
             except Exception as exc:  # noqa: BLE001
                 failures.append(f"search mutant {index} ({origin.name}): its space: {type(exc).__name__}: "
                                 f"{exc}")
-    figures["seconds"] = round(time.perf_counter() - start, 1)
-    figures["cpu_seconds"] = round(time.process_time() - cpu, 1)
-    print(f"search-file fuzz: {figures}")
-    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; {figures})"
-    return figures
+    return _finish("search-file fuzz", failures, figures, start)
 
 
 def test_fuzz_search_files(tmp_path):
@@ -793,15 +798,13 @@ BINDING_VALUES = ("", "nope", "root_x", "hip_l", "knee_r", "torso", "world", "\n
 
 def _mjcf_base(name: str) -> tuple[str, str]:
     """(the machine text bound explicitly to model.xml, the MJCF text) of a bundled model."""
-    from fsmtool.body.bind import bundled_binding
+    from tests_binding import bound_mapping
+
     from fsmtool.body.locate import bundled_path
-    from fsmtool.load.model import model_data
 
     machine = ROOT / "machines" / ("stand3d.yaml" if name == "biped3d" else "stand.yaml")
     data, _, _ = parse_yaml(machine.read_text(encoding="utf-8"), str(machine))
-    binding = model_data(bundled_binding(name))
-    binding.pop("name", None)
-    data["model"] = {**binding, "mjcf": "model.xml"}
+    data["model"] = bound_mapping(name, "model.xml")
     return json.dumps(data), bundled_path(name).read_text(encoding="utf-8")
 
 
@@ -877,7 +880,7 @@ def _mjcf_problems(index: int, spec, findings) -> list[str]:
 def run_mjcf_fuzz(tmp: Path, count: int, simulate_at_most: int, capfd) -> dict:
     """Validate ``count`` MJCF mutants in-process; simulate up to ``simulate_at_most`` valid ones."""
     failures, figures = [], {"mutants": 0, "valid": 0, "simulated": 0}
-    start = time.perf_counter()
+    start = _clock()
     for index in range(count):
         name, machine, xml = mjcf_mutant(index)
         folder = tmp / f"x{index}"
@@ -886,17 +889,12 @@ def run_mjcf_fuzz(tmp: Path, count: int, simulate_at_most: int, capfd) -> dict:
         path = folder / "machine.yaml"
         path.write_text(machine, encoding="utf-8")
         figures["mutants"] += 1
-        try:
-            spec, findings = _check(path)
-        except Hang:
-            failures.append(f"mjcf mutant {index} ({name}): validation hung over {CHECK_SECONDS} s")
-            continue
-        except Exception as exc:  # noqa: BLE001 - a traceback is what this test looks for
-            failures.append(f"mjcf mutant {index} ({name}): {type(exc).__name__}: {exc}")
+        spec, findings, failure = _validated(path, f"mjcf mutant {index} ({name})")
+        if failure:
+            failures.append(failure)
             continue
         failures += _mjcf_problems(index, spec, findings)
-        valid = spec is not None and not any(getattr(f, "severity", None) is Severity.ERROR for f in findings)
-        if valid:
+        if _valid(spec, findings):
             figures["valid"] += 1
             if figures["simulated"] < simulate_at_most:
                 figures["simulated"] += 1
@@ -907,10 +905,7 @@ def run_mjcf_fuzz(tmp: Path, count: int, simulate_at_most: int, capfd) -> dict:
     printed = capfd.readouterr()
     if _raw_control(printed.out + printed.err):  # MuJoCo's own printing included (fd level)
         failures.append(f"raw control characters printed: {(printed.out + printed.err)[:300]!r}")
-    figures["seconds"] = round(time.perf_counter() - start, 1)
-    print(f"mjcf fuzz: {figures}")
-    assert not failures, "\n".join(failures[:30]) + f"\n({len(failures)} failures; figures {figures})"
-    return figures
+    return _finish("mjcf fuzz", failures, figures, start)
 
 
 def test_mjcf_mutants_are_different_and_repeatable():

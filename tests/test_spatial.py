@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from tests_binding import bound_mapping, machine_head
 
 from fsmtool.body import load_body
 from fsmtool.body.channels import PLANAR, SPATIAL
@@ -205,26 +206,12 @@ def test_a_side_push_moves_the_3d_body_sideways_and_is_reported_with_its_angle(t
                                                 duration=0.2).metrics
 
 
-BOUND3D = """\
-version: 1
-name: bound3d
-model:
-  mjcf: models/biped3d.xml
-  package: fsmtool
-  torso: torso
-  root: {forward: root_x, up: root_z, pitch: root_pitch, lateral: root_y, yaw: root_yaw, roll: root_roll}
-  legs:
-    left: {hip: hip_l, knee: knee_l, ankle: ankle_l, hip_roll: hip_roll_l, ankle_roll: ankle_roll_l,
-           hip_yaw: hip_yaw_l}
-    right: {hip: hip_r, knee: knee_r, ankle: ankle_r, hip_roll: hip_roll_r, ankle_roll: ankle_roll_r,
-            hip_yaw: hip_yaw_r}
-"""
-
-
-def _bound(tmp_path, head: str = BOUND3D) -> Path:
+def _bound(tmp_path, model: dict | None = None) -> Path:
+    """walk3d bound by path to the bundled biped3d.xml (or by the `model:` mapping ``model``)."""
+    model = model or bound_mapping("biped3d", "models/biped3d.xml", package="fsmtool")
     body = WALK3D.read_text().split("units:", 1)[1]
     path = tmp_path / "bound3d.yaml"
-    path.write_text(head + "units:" + body)
+    path.write_text(machine_head("bound3d", model) + "units:" + body)
     return path
 
 
@@ -241,12 +228,13 @@ def test_any_3d_mjcf_binds_through_the_model_key_and_runs_as_the_bundled_one(tmp
 
 
 def test_a_3d_binding_gives_its_3d_joints_all_together(tmp_path):
-    partial = BOUND3D.replace(", yaw: root_yaw, roll: root_roll", "")
+    model = bound_mapping("biped3d", "models/biped3d.xml", package="fsmtool")
+    partial = {**model, "root": {k: v for k, v in model["root"].items() if k not in ("yaw", "roll")}}
     _, findings = check_machine_file(_bound(tmp_path, partial))
     assert [(f.rule, f.location.json_path) for f in findings] == [("schema.required", "/model/root")]
     assert "lateral, yaw, roll are given together" in findings[0].message
-    lateral_left = ", hip_roll: hip_roll_l, ankle_roll: ankle_roll_l,\n           hip_yaw: hip_yaw_l"
-    planar_legs = BOUND3D.replace(lateral_left, "")
+    left = {k: v for k, v in model["legs"]["left"].items() if k not in ("hip_roll", "ankle_roll", "hip_yaw")}
+    planar_legs = {**model, "legs": {**model["legs"], "left": left}}
     _, findings = check_machine_file(_bound(tmp_path, planar_legs))
     found = [(f.rule, f.location.json_path) for f in findings if f.rule == "semantics.model"]
     assert found == [("semantics.model", "/model/legs/left")]
