@@ -81,8 +81,12 @@ def check_spatial_transitions(machine: Machine) -> list[Finding]:
 def _gain_findings(machine: Machine) -> list[Finding]:
     """The gains the model's timestep and motors cannot carry (gains.py), on any body."""
     from fsmtool.check.feasibility.gains import check_gains
+    from fsmtool.errors import ModelError
 
-    return check_gains(machine)
+    try:
+        return check_gains(machine)
+    except ModelError:
+        return []  # a model that cannot be bound is reported by the checks that need it first
 
 
 def check_switch(before: Machine, after: Machine, from_state: str | None = None,
