@@ -622,7 +622,7 @@ def checkpoint_mutant(setups: list[dict], index: int) -> tuple[int, str]:
     return which, json.dumps(data, allow_nan=True)
 
 
-def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
+def _resume_problem(setup: dict, path: Path, seconds: float = CHECK_SECONDS) -> tuple[str, str | None]:
     """('refused' or 'resumed', what is wrong or None): the resume's checks, then, for a checkpoint they
     take, everything a resume writes from it (history.csv, result.json, best.yaml's header) in memory."""
     from fsmtool.cli.search import _result, _resume
@@ -632,7 +632,7 @@ def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
     search, runner = setup["search"], setup["runner"]
     keys = runner.space.keys
     try:
-        with _time_limit():
+        with _time_limit(seconds):
             run = _resume(path, search, setup["files"], keys, runner, setup["flags"])
             history_csv(keys, run.terms, run.records)
             json.dumps(checkpoint_data(search, setup["files"], keys, run, setup["flags"]), allow_nan=False)
@@ -648,7 +648,7 @@ def _resume_problem(setup: dict, path: Path) -> tuple[str, str | None]:
         clean = not CONTROL.search(text) and "\n" not in text
         return "refused", None if clean else f"not one clean line: {text[:300]!r}"
     except Hang:
-        return "hung", f"the resume's checks took over {CHECK_SECONDS} s"
+        return "hung", f"the resume's checks took over {seconds} s"
     except Exception as exc:  # noqa: BLE001 - a traceback is exactly what this test looks for
         return "crashed", f"{type(exc).__name__}: {str(exc)[:300]}"
 
@@ -658,6 +658,12 @@ def run_checkpoint_fuzz(tmp: Path, count: int) -> dict:
     failures, figures = [], {"mutants": 0, "refused": 0, "resumed": 0}
     start = _clock()
     path = tmp / "checkpoint.json"
+    # Each base resumed once with time to spare: the first CMA-ES resume imports cma (scipy.stats; 5 s of
+    # wall time cold at load 7), which is no hang of the checks, and a Hang inside an import leaves
+    # matplotlib half-imported ("KeyError: 'Rectangle:kwdoc'" in every later mutant).
+    for setup in setups:
+        path.write_text(json.dumps(setup["data"]), encoding="utf-8")
+        assert _resume_problem(setup, path, SIM_SECONDS) == ("resumed", None)
     for index in range(count):
         which, text = checkpoint_mutant(setups, index)
         path.write_text(text, encoding="utf-8", errors="surrogatepass")
