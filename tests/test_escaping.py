@@ -30,7 +30,7 @@ def _metrics(name: str = FORGED) -> dict:
 
 
 def test_simulate_summary_prints_every_name_escaped():
-    from fsmtool.cli.simulate import summary
+    from fsmtool.cli.summary import summary
 
     text = summary(_metrics(), Path("runs") / "out\x1b[31m", report=True)
     assert not CONTROL.search(text) and "\r" not in text

@@ -44,16 +44,17 @@ def run(args) -> int:
 
 def summary(items, out: Path) -> str:
     """One line per run and where the page is."""
+    from fsmtool.cli.summary import figure
     from fsmtool.findings import printable
 
     lines = []
     for e in items:
         f = e.figures
-        speed = "-" if f["mean_speed_mps"] is None else f"{f['mean_speed_mps']:.2f} m/s"
-        stride = "-" if f["stride_length_m"] is None else f"{f['stride_length_m']:.2f} m"
-        effort = "-" if f["effort_per_m"] is None else f"{f['effort_per_m']:.0f} rad/m"
-        natural = "-" if f["naturalness"] is None else f"{f['naturalness']:.2f}"
-        gps = "-" if f.get("gps_sagittal_deg") is None else f"{f['gps_sagittal_deg']:.1f} deg"
+        speed = figure(f["mean_speed_mps"], ".2f", " m/s")
+        stride = figure(f["stride_length_m"], ".2f", " m")
+        effort = figure(f["effort_per_m"], ".0f", " rad/m")
+        natural = figure(f["naturalness"], ".2f")
+        gps = figure(f.get("gps_sagittal_deg"), ".1f", " deg")
         fell = ", FELL" if f["fell"] else ""
         lines.append(f"  {e.label:<24} speed {speed:>9}  stride {stride:>7}  effort {effort:>9}  "
                      f"naturalness {natural}  GPS {gps}{fell}")

@@ -77,6 +77,8 @@ def run(args) -> int:
     if args.json:
         print(json.dumps(result.metrics, indent=2))
     else:
+        from fsmtool.cli.summary import summary
+
         print(summary(result.metrics, out, not args.no_report))
     return 0
 
@@ -94,17 +96,6 @@ def _simulate(args, spec, scenario, duration, control_dt):
     finally:
         bar.close()
     return result
-
-
-def _human_line(gait) -> list[str]:
-    """The gait against its human reference in one line (none without a report or a reference)."""
-    if not isinstance(gait, dict) or not gait.get("reference") or not gait.get("human"):
-        return []
-    human = gait["human"]
-    shapes = ", ".join(f"{v} r {human[v]['r']:.2f}" for v in ("thigh", "knee", "ankle") if v in human)
-    return [f"  gait against {gait['reference']['key']}: Gait Profile Score "
-            f"{gait['gait_profile_score_sagittal_deg']:.1f} deg (sagittal; {shapes}), naturalness "
-            f"{gait['naturalness']:.2f}"]
 
 
 def _reference(name: str | None) -> str | None:
@@ -189,54 +180,3 @@ def video_size(text: str) -> tuple[int, int]:
     except RenderError as exc:
         raise UsageError(f"--video-size {text!r}: {exc}") from None
     return width, height
-
-
-def summary(metrics: dict, out: Path, report: bool = False) -> str:
-    """A few human lines: did it stand (and for how long), how far and fast, how it moved."""
-    from fsmtool.findings import printable
-    from fsmtool.sim.explain import LIMIT_SHARE_WARN
-
-    if metrics["fell"]:
-        fall = metrics.get("fall") or {}
-        where = f", in {fall['state']} (stance {fall['stance']})" if fall.get("state") else ""
-        head = (f"{metrics['machine']}: FELL at {metrics['fall_time_s']:.2f} s of "
-                f"{metrics['duration_s']:.1f} s asked ({metrics['fall_reason']}){where}; "
-                f"{metrics['simulated_s']:.2f} s simulated")
-    else:
-        head = f"{metrics['machine']}: {metrics['simulated_s']:.1f} s simulated, no fall"
-    lines = [
-        head,
-        f"  distance {metrics['distance_m']:.2f} m, mean speed {metrics['mean_speed_mps']:.2f} m/s, "
-        f"{metrics['steps']} steps, flight {100 * metrics['flight_fraction']:.0f}% of the time",
-        f"  sum |joint velocity| {metrics['sum_abs_joint_velocity']:.1f} rad, "
-        f"{metrics['physics_steps']} physics steps in {metrics['wall_s']:.1f} s wall",
-    ]
-    if "lateral_distance_m" in metrics:  # a 3D body
-        side, speed = metrics["lateral_distance_m"], metrics["lateral_speed_mps"]
-        lines.insert(2, f"  sideways {side:+.2f} m ({speed:+.2f} m/s, left +), heading drift "
-                        f"{metrics['heading_drift_deg']:+.1f} deg (left +)")
-    for seg in metrics.get("segments", []):
-        lines.append(f"  {seg['t_start']:6.2f}-{seg['t_end']:6.2f} s  {seg['machine']:<12} "
-                     f"{seg['distance_m']:6.2f} m  {seg['mean_speed_mps']:5.2f} m/s  "
-                     f"flight {100 * seg['flight_fraction']:.0f}%")
-    for event in metrics.get("perturbations") or []:
-        up = {True: "up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[
-            event["up_2s_later"]]
-        what = f"push {event['force_n']:+.0f} N" if event["kind"] == "push" else f"ball {event['mass_kg']} kg"
-        if "angle_deg" in event:  # a push not forward
-            from fsmtool.spec.scenario import direction_words
-
-            what += f" {direction_words(event['angle_deg'])}"
-        lines.append(f"  {event['t']:6.2f} s  {what:<14} {up}")
-    lines += _human_line(metrics.get("gait"))
-    high = {j: s for j, s in (metrics.get("torque_at_limit") or {}).items() if s > LIMIT_SHARE_WARN}
-    if high:
-        listed = ", ".join(f"{joint} {100 * share:.0f}%" for joint, share in high.items())
-        lines.append(f"  warning: at the torque limit more than {100 * LIMIT_SHARE_WARN:.0f}% of the "
-                     f"time: {listed}")
-    lines.append(f"  metrics: {out / 'metrics.json'}")
-    if report:
-        lines.append(f"  report: {out / 'report.html'}")
-    # names (machine, state, a model's bodies) and the folder are the user's: each line printed escaped,
-    # so none can end a line, forge an `error:` line or send a terminal an escape sequence
-    return "\n".join(printable(line) for line in lines)
