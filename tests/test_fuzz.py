@@ -29,7 +29,10 @@ MUTANTS = int(os.environ.get("FSMTOOL_FUZZ", "300"))  # mutants validated
 SIMULATIONS = 100 if "FSMTOOL_FUZZ" in os.environ else 4  # validated mutants simulated at most
 FEASIBILITY = 20 if "FSMTOOL_FUZZ" in os.environ else 2  # of those machines, feasibility-checked at most
 SEED = 20261216
-CHECK_SECONDS = 5  # a mutant's validation may take at most this (a hang fails the mutant)
+# [s] hang detection: a mutant still validating after this fails. The answer bound (5 s on 2 quiet
+# cores) is a speed figure, measured by benchmarks/bench_hostile.py, not asserted here: on a loaded shared
+# machine a legitimate 2 s validation (a model replicating 1000 geoms) has taken over 5 s of wall time.
+CHECK_SECONDS = 30
 SIM_DURATION = 2.0  # [s] simulated time of each simulated mutant
 SIM_SECONDS = 60  # wall-clock limit of one such simulation
 
