@@ -5,6 +5,10 @@
 # terms kept: every candidate walks on flat ground, under +-300 N x 0.1 s pushes every 4 s, over a 5 cm
 # step up and a 5 cm step down; held out, the pushes at other phases (backwards first) and the steps at
 # another point of the stride.
+# Run (2 shared cores, about 40 min): 481 evaluations; training cost 947.6 -> 79.6, the best (evaluation
+# 308) holding every held-out run too. Over 30 s on flat ground the best walks 1.46 m/s with toe-off and
+# double support just outside their bands, so machines/natural_walk.yaml is evaluation 371 (cost 83.6),
+# the top candidate that held the most must-hold figures (docs/authoring.md, "A natural walk").
 version: 1
 kind: search
 name: natural_walk
