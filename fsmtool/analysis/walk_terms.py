@@ -17,16 +17,18 @@ import math
 import numpy as np
 
 from fsmtool.analysis.cycles import N_POINTS, cut_cycles, normalised
+from fsmtool.analysis.scores import correlation, gait_profile_score, gait_variable_score
 from fsmtool.analysis.series import gait_series, phase_tables
+from fsmtool.analysis.terms import AFTER_S, NO_CYCLE
 
-WARMUP_S = 2.0  # [s] the start-up left out of every figure (the mean cycle after 2 s)
+WARMUP_S = AFTER_S  # [s] the start-up left out of every figure (the mean cycle after 2 s)
 # Adult walking at natural speed (the issue's must-hold bands; Pinzone et al. 2016's spatio-temporal
 # figures lie inside them): cadence [steps/min], toe-off and double support [% of the cycle].
 HUMAN_BANDS = {"cadence": (100.0, 125.0), "toe_off": (57.0, 64.0), "double_support": (14.0, 26.0)}
 PUSH_OFF_WINDOW = (55.0, 70.0)  # [%] of the cycle where adults plantarflex most (about -20 deg near 62 %)
 PUSH_OFF_DEG = -10.0  # [deg] the plantarflexion a push-off reaches at least (dorsiflexion +)
 STRIKE_KNEE_DEG = 10.0  # [deg] the knee flexion a heel strike stays under (adults about 5)
-NO_CYCLE_DEG = 90.0  # [deg] the RMS of a run without a steady cycle: worse than any curve that walks
+NO_CYCLE_DEG = NO_CYCLE  # [deg] the RMS of a run without a steady cycle: worse than any curve that walks
 MIN_DISTANCE = 0.1  # [m] work is divided by at least this travel (a stand's work per metre is no figure)
 ANGMOM_EVERY = 0.01  # [s] angular momentum sampled this often (a replay of the kinematics per sample)
 CURVES = ("thigh", "knee", "ankle")  # sagittal: thigh to vertical, knee flexion, ankle dorsiflexion
@@ -93,16 +95,15 @@ def cycle_figures(series, torso: np.ndarray, reference: str | None = None) -> di
         per_cycle = np.degrees(SIGN[curve] * normalised(curves[curve], cycles))
         mean[curve] = per_cycle.mean(axis=0)
         biped = np.interp(percent, grid, mean[curve])
-        spread = float(np.std(biped))
-        out[f"{curve}_r"] = float(np.corrcoef(biped, human[curve])[0, 1]) if spread > 1e-9 else 0.0
-        out[f"{curve}_rms"] = float(np.sqrt(np.mean((biped - human[curve]) ** 2)))
+        out[f"{curve}_r"] = correlation(biped, human[curve])
+        out[f"{curve}_rms"] = gait_variable_score(biped, human[curve])
         for side in (0, 1):  # Baker's Gait Variable Score: each leg's mean curve against the reference
             mine = np.array([c.side == side for c in cycles])
             if mine.any():
                 leg = np.interp(percent, grid, per_cycle[mine].mean(axis=0))
-                variable_scores.append(float(np.sqrt(np.mean((leg - human[curve]) ** 2))))
+                variable_scores.append(gait_variable_score(leg, human[curve]))
     # the Gait Profile Score (Baker et al. 2009): the RMS of every variable's score, both legs
-    out["gps"] = float(np.sqrt(np.mean(np.square(variable_scores))))
+    out["gps"] = gait_profile_score(variable_scores)
     window = (grid >= PUSH_OFF_WINDOW[0]) & (grid <= PUSH_OFF_WINDOW[1])
     out["push_off"] = float(mean["ankle"][window].min())
     out["push_off_at"] = float(grid[int(np.argmin(mean["ankle"]))])
