@@ -6,15 +6,21 @@
 version: 1
 name: natural_walk3d
 description: >-
-  A four-state SIMBICON walk on the 3D biped with human timing and sagittal joint curves (issue 20), found by CMA-ES from walk3d against the adult reference: over 30 s 1.22 m/s, 133 steps/min, 1.16 m strides, toe-off at 57 %, double support 14 %, the knee 9 deg at heel strike, Gait Profile Score 7.8 deg (thigh r 0.94, knee 0.94, ankle 0.76). Not yet every figure issue 20 asks: the cadence is high, the ankle's shape short of r 0.8, and it falls under issue 14's 150 N side pushes (docs/authoring.md, 'A 3D walk that looks human').
+  A four-state SIMBICON walk on the 3D biped with human timing and sagittal joint curves (issue 20), found
+  by CMA-ES from walk3d against the adult reference: over 30 s 1.21 m/s, 133 steps/min, 1.16 m strides,
+  toe-off at 57 %, double support 14 %, the knee 9 deg at heel strike, Gait Profile Score 7.8 deg (thigh
+  r 0.94, knee 0.94, ankle 0.76). Not yet every figure issue 20 asks: the cadence is high, the ankle's
+  shape short of r 0.8, and it falls under issue 14's 150 N side pushes (docs/authoring.md, "A 3D walk
+  that looks human").
 model: biped3d
 units: radians
 symmetric: true
 interpolation: hold
 feasibility:
   # [m] the static check puts each key pose on a flat stance foot without the balance feedback: 'loading'
-  # has the trailing leg still on the ground, and 'reach' aims the thigh behind the vertical, where SIMBICON's
-  # cd d (about +0.3 rad at touch-down) brings it forward; both sit up to 0.08 m "below" the ground there
+  # has the trailing leg still on the ground, and 'reach' aims the thigh behind the vertical, where
+  # SIMBICON's cd d + cv v (about +0.5 rad at touch-down) brings it forward; both sit up to 0.08 m "below"
+  # the ground there
   ground_tolerance: 0.08
 gains:
   torso: {kp: 845.17, kd: 40.2}
