@@ -1,13 +1,14 @@
 # yaml-language-server: $schema=../schemas/machine.schema.json
 #
 # A 3D walk with human timing and human sagittal joint curves on biped3d (issue 20). Four states per step,
-# SIMBICON's balance in both planes, found by CMA-ES against the adult reference curves and gait events
+# SIMBICON's balance in both planes, found by CMA-ES against the reference curves (pinzone2014: children
+# and adolescents) and the issue's adult gait-event bands
 # (machines/searches/natural_walk3d.yaml; docs/authoring.md, "A 3D walk that looks human").
 version: 1
 name: natural_walk3d
 description: >-
   A four-state SIMBICON walk on the 3D biped with human timing and sagittal joint curves (issue 20), found
-  by CMA-ES from walk3d against the adult reference: over 30 s 1.21 m/s, 133 steps/min, 1.16 m strides,
+  by CMA-ES from walk3d against the reference (pinzone2014): over 30 s 1.21 m/s, 133 steps/min, 1.16 m strides,
   toe-off at 57 %, double support 14 %, the knee 9 deg at heel strike, Gait Profile Score 7.8 deg (thigh
   r 0.94, knee 0.94, ankle 0.76). Not yet every figure issue 20 asks: the cadence is high, the ankle's
   shape short of r 0.8, and it falls under issue 14's 150 N side pushes (docs/authoring.md, "A 3D walk

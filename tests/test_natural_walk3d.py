@@ -1,11 +1,11 @@
 """The shipped 3D natural walk against issue 20's must-hold figures (30 s runs: slow).
 
 Each figure is measured as the issue says: over 30 s from rest, on the mean cycle after 2 s
-(fsmtool.analysis.walk_terms, the search's own figures), against the adult reference; the step width from
-metrics.json's gait lab (foot placement at every heel strike). A figure the shipped machine does not reach
-yet is marked ``xfail(strict=True)`` with its measured value in the reason: the file says what is promised
-and what is not met, and a figure that starts to pass is reported (XPASS, strict: a failure) until its mark
-is lifted.
+(fsmtool.analysis.walk_terms, the search's own figures), against the default reference (pinzone2014); the
+step width from metrics.json's gait lab (foot placement at every heel strike). A figure the shipped machine
+does not reach yet is marked ``xfail(strict=True)`` with its measured value in the reason: the file says
+what is promised and what is not met, and a figure that starts to pass is reported (XPASS, strict: a
+failure) until its mark is lifted.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ STEP_WIDTH = (0.05, 0.20)  # [m]
 LATERAL = 1.0  # [m] largest sideways drift over 30 s
 HEADING = 10.0  # [deg] largest heading drift over 30 s
 R_MIN = {"thigh": 0.9, "knee": 0.9, "ankle": 0.8}
-RMS_MAX = 8.0  # [deg] each curve's RMS against the adult mean
+RMS_MAX = 8.0  # [deg] each curve's RMS against the reference's mean
 GPS_MAX = 7.0  # [deg] Gait Profile Score, sagittal
 BANDS = {
     "cadence": walk_terms.HUMAN_BANDS["cadence"],  # [steps/min]

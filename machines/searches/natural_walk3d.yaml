@@ -3,14 +3,14 @@
 # The last stage of the search that found machines/natural_walk3d.yaml (docs/authoring.md, "A 3D walk that
 # looks human"): CMA-ES over the four states' sagittal targets, the swing thigh's and the trunk's roll, the
 # timed durations, both planes' balance feedback and the gains (53 numbers), on 20 s runs on flat ground,
-# scored on the adult reference curves (tracking: the Gait Profile Score of thigh, knee and ankle) and the
+# scored on the reference curves, pinzone2014 (tracking: the Gait Profile Score of thigh, knee and ankle) and the
 # gait events' human bands, with issue 14's side pushes held out. Run from the shipped machine it goes on
 # from where the search stopped.
 version: 1
 kind: search
 name: natural_walk3d
 description: >-
-  A 3D walk that looks human: the mean cycle after 2 s against the adult curves and gait events (cadence,
+  A 3D walk that looks human: the mean cycle after 2 s against the pinzone2014 curves and gait events (cadence,
   toe-off, double support, push-off, the knee at heel strike), at 1.2-1.4 m/s, on its line and heading;
   held out: issue 14's +-150 N x 0.2 s side pushes every 3 s.
 machine: ../natural_walk3d.yaml
@@ -78,7 +78,7 @@ parameters:
 objective:
   fall: 1000
   speed: {weight: 100, target: 1.3}  # [m/s]
-  tracking: 4  # per degree of Gait Profile Score (thigh, knee, ankle against the adult mean)
+  tracking: 4  # per degree of Gait Profile Score (thigh, knee, ankle against the reference's mean)
   cadence: 2  # per step/min outside 100-125
   toe_off: 4  # per % outside 57-64
   double_support: 4  # per % outside 14-26
