@@ -84,7 +84,7 @@ def _stages(machine: str, duration: float, out: Path) -> dict[str, float]:
     from fsmtool.report.compare import entries, write_compare
     from fsmtool.report.cycles import gait_figures
     from fsmtool.report.timeseries import write_csv
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     out.mkdir(parents=True)
     stages = {}

@@ -26,7 +26,6 @@ MACHINE = ROOT / "machines" / "walk.yaml"
 def generation(population: int, duration: float) -> dict:
     import numpy as np
 
-    from fsmtool.body import body_of
     from fsmtool.load import load_file
     from fsmtool.optimize.engine import SearchRun
     from fsmtool.optimize.search import SearchConfig, simulate_points
@@ -36,10 +35,9 @@ def generation(population: int, duration: float) -> dict:
     space = SearchRun(Search("bench", str(MACHINE), walk, (), (), ()), None).space
     config = SearchConfig(population=population, duration=duration)
     points = np.random.default_rng(0).normal(0.0, config.sigma, (population, space.dimension))
-    biped = body_of(walk).biped
-    simulate_points(space, points[:1], SearchConfig(population=1, duration=0.1), biped)  # warm up
+    simulate_points(space, points[:1], SearchConfig(population=1, duration=0.1))  # warm up
     wall, cpu = time.perf_counter(), time.process_time()
-    sims = simulate_points(space, points, config, biped)
+    sims = simulate_points(space, points, config)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
     return {"wall_s": wall, "cpu_s": cpu, "physics_steps": sum(s.physics_steps for s in sims),
             "fell": sum(s.fell for s in sims), "distance": [s.distance_m for s in sims]}

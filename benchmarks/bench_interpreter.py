@@ -51,7 +51,7 @@ STEPS = ("native", "numpy")
 def fsmtool_recorded(record: bool):
     """One simulate() of the walk at 0.5 ms control, with or without the report's time series."""
     from fsmtool.load.machine import load_machine
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     machine = load_machine(MACHINE)
     simulate(machine, duration=0.5, record=record)  # warm caches (model, imports)
@@ -67,22 +67,18 @@ def fsmtool_recorded(record: bool):
 def _fsmtool_run(n: int, nthread: int, control_dt, duration: float):
     """(go, holder): fsmtool's interpreter, n simulations of the walk, each with its own FSM, on nthread
     threads, after one short warm-up run (imports, the extension's load)."""
-    from fsmtool.body import load_body
     from fsmtool.load.machine import load_machine
     from fsmtool.sim.params import BatchParams
-    from fsmtool.sim.program import compile_program
-    from fsmtool.sim.run import RunOptions, run_batch
+    from fsmtool.sim.trial import Trial
 
     machine = load_machine(MACHINE)
-    biped = load_body(machine.model).biped
-    program = compile_program(machine)
-    params = BatchParams.repeat(program, n)
-    options = RunOptions(duration=duration, control_dt=control_dt, nthread=nthread)
-    run_batch(program, params, biped, RunOptions(duration=0.01, control_dt=control_dt, nthread=nthread))
+    trial = Trial(machine, duration=duration, control_dt=control_dt, nthread=nthread)
+    params = BatchParams.repeat(trial.program, n)
+    Trial(machine, duration=0.01, control_dt=control_dt, nthread=nthread).run(params)  # warm caches
     holder = {}
 
     def go():
-        holder["batch"] = run_batch(program, params, biped, options)
+        holder["batch"] = trial.run(params)
         return sum(s.physics_steps for s in holder["batch"].sims)
 
     return go, holder

@@ -34,7 +34,7 @@ def main() -> None:
     from fsmtool.report.plots import state_labels, write_plots
     from fsmtool.report.timeseries import write_timeseries
     from fsmtool.report.video import frame_labels, write_video
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

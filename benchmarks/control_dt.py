@@ -17,7 +17,7 @@ PERIODS = (None, 0.001, 0.002, 0.003, 0.004, 0.005)  # [s]; None: every physics 
 
 def main() -> None:
     from fsmtool.load import load_file
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     walk = load_file(ROOT / "machines" / "simbicon_walk.yaml")
     stand = load_file(ROOT / "machines" / "stand.yaml")

@@ -20,7 +20,7 @@ CHUNK = 200  # physics steps per rollout call: bounds the (n, steps, nu) control
 def _walk_torques(duration: float, control_dt: float | None):
     """The walk's model and the torques fsmtool applied, (control steps, 6), with steps per update."""
     from fsmtool.load.machine import load_machine
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_machine(MACHINE), duration=duration, control_dt=control_dt, record=True)
     k = round(run.metrics["control_dt_s"] / run.metrics["timestep_s"])

@@ -12,7 +12,10 @@ from fsmtool.errors import FsmtoolError
 from fsmtool.load.machine import load_machine
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
-from fsmtool.sim.run import RunOptions, run_batch
+from fsmtool.sim.setup import RunOptions
+from fsmtool.sim.trial import run_batch
+from fsmtool.sim.world import World
+from fsmtool.spec.scenario import Scenario
 
 pytestmark = pytest.mark.physics
 
@@ -26,8 +29,13 @@ def walk():
     return program, load_body("biped2d").biped
 
 
+def still(biped) -> World:
+    """The world of an empty scenario on ``biped``'s body: level ground, nothing happens."""
+    return World(Scenario(), load_body("biped2d"), DURATION)
+
+
 def run(program, biped, params, nthread=1, **options):
-    return run_batch(program, params, biped,
+    return run_batch(program, params, still(biped),
                      RunOptions(duration=DURATION, nthread=nthread, record=True, **options))
 
 
@@ -105,7 +113,7 @@ def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
     spec = Composite("c", (Segment(walk, "walk.yaml", until=1.0, switch=SwitchRule.IMMEDIATE),
                            Segment(walk, "walk.yaml", until=3.0, gain_scale=Ramp(0.0, 1.0))))
     program, biped = compile_program(spec), load_body("biped2d").biped
-    result = run_batch(program, BatchParams.repeat(program, 1), biped,
+    result = run_batch(program, BatchParams.repeat(program, 1), still(biped),
                        RunOptions(duration=1.2, nthread=1, record=True))
     series = result.timeseries
     switch = int(np.flatnonzero(np.isclose(series["time"], 1.0))[0])
@@ -118,8 +126,8 @@ def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
 class _BlowUp:
     """A world that gives simulation 1 an absurd velocity: MuJoCo warns and resets it."""
 
-    def __init__(self, model):
-        self.model = model
+    def __init__(self, biped):
+        self.model, self.biped = biped.model, biped
 
     def start(self, sims, seed):
         sims.bind("qvel")[1, 3] = 1e12
@@ -127,11 +135,13 @@ class _BlowUp:
     def apply(self, sims, now, active):
         pass
 
+    def next_due(self):
+        return None
+
 
 def test_a_simulation_mujoco_resets_is_a_divergence_fall_and_the_others_go_on(walk):
     program, biped = walk
-    result = run_batch(program, BatchParams.repeat(program, 2), biped, RunOptions(duration=0.5),
-                       world=_BlowUp(biped.model))
+    result = run_batch(program, BatchParams.repeat(program, 2), _BlowUp(biped), RunOptions(duration=0.5))
     calm, blown = result.sims
     assert not calm.fell
     assert blown.fell and blown.fall_reason.startswith("diverged: ")

@@ -28,7 +28,7 @@ COURSE_END = 15.0  # [m] step-down-course.yaml: the descent ends at x = 15 m, le
 @cache
 def run(machine: str, scenario: str | None) -> dict:
     """metrics.json of machines/``machine``.yaml in machines/searches/scenarios/``scenario``, or flat."""
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     world = load_file(SEARCH_SCENARIOS / f"{scenario}.yaml") if scenario else None
     return simulate(load_file(MACHINES / f"{machine}.yaml"), scenario=world, duration=DURATION).metrics

@@ -19,7 +19,7 @@ from fsmtool.body.locate import bundled_path
 from fsmtool.body.problems import model_problems
 from fsmtool.errors import ModelError
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 from fsmtool.spec.model import JointRef, Physics
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -249,7 +249,7 @@ def test_scenarios_push_body_parts_whatever_the_model_calls_them():
     assert tuple(enum) == BODY_PARTS
     body = body_of(load_file(ROOT / "machines" / "dm_walker" / "stand.yaml"))
     world = World(Scenario(pushes=(Push(at=1.0, force=50.0, body="thigh_l"),)), body, 2.0)
-    (_, _, body_id, force, _), = world._pushes
+    (_, _, body_id, force, _), = world.effects[0].table  # the push effect's (start, end, body, force, i)
     assert world.model.body(body_id).name == "left_thigh" and force == 50.0
     assert load_body("biped2d").biped.part_bodies == {
         name: load_body("biped2d").model.body(name).id for name in BODY_PARTS}

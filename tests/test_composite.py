@@ -94,7 +94,7 @@ def test_pose_jump_at_a_switch_is_a_warning_and_validate_still_passes(tmp_path, 
 
 @pytest.mark.physics
 def test_composite_switches_at_cycle_end_and_ramps_durations():
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     spec = load_file(CORPUS / "stand_walk.yaml")
     metrics = simulate(spec).metrics

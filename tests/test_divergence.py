@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 from fsmtool.spec.scenario import Push, Scenario
 
 STAND = Path(__file__).resolve().parent.parent / "machines" / "stand.yaml"

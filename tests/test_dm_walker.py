@@ -43,7 +43,7 @@ def _pushes(force: float, name: str = "shoves") -> str:
 def _run(path: Path, force: float | None = None) -> dict:
     """metrics.json of a 20 s run from rest, on flat ground or under +-force shoves (cached)."""
     from fsmtool.load.yamlsafe import parse_yaml
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     scenario = None
     if force is not None:

@@ -334,7 +334,7 @@ def _feasibility(spec) -> None:
 
 def _simulate_spec(spec) -> str | None:
     """Why the feasibility check or the simulation of a validated spec is not fine, or None."""
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
     from fsmtool.spec.machine import Machine
     from fsmtool.spec.scenario import Scenario
 

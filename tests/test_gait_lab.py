@@ -77,7 +77,7 @@ def standing():
     """A 3 s stand and its inverse dynamics over its last second."""
     from fsmtool.analysis.inverse import inverse_dynamics
     from fsmtool.load import load_file
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(ROOT / "machines" / "stand.yaml"), duration=3.0, record=True)
     ts = run.timeseries
@@ -135,7 +135,7 @@ def test_a_coarser_control_step_is_measured_by_forward_dynamics():
     states are evaluated by mj_forward with the recorded torques, which it applies exactly."""
     from fsmtool.analysis.inverse import _discrete, inverse_dynamics
     from fsmtool.load import load_file
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(ROOT / "machines" / "stand.yaml"), duration=2.0, record=True, control_dt=0.002)
     ts, dt = run.timeseries, run.metrics["control_dt_s"]
@@ -167,7 +167,7 @@ def test_the_movement_analysis_profile_draws_a_bar_per_score(tmp_path):
 def test_a_report_holds_the_gait_labs_figures_and_files(tmp_path):
     from fsmtool.load import load_file
     from fsmtool.report.bundle import write_report
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(ROOT / "machines" / "walk.yaml"), duration=5.0, record=True)
     write_report(run, tmp_path)
@@ -198,7 +198,7 @@ def test_a_walks_vertical_force_humps_and_its_mean_weight():
     from fsmtool.analysis.lab import lab_gait
     from fsmtool.analysis.series import run_series
     from fsmtool.load import load_file
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(ROOT / "machines" / "simbicon_walk.yaml"), duration=12.0, record=True)
     lab = lab_gait(run.timeseries, run.biped, analyse(run_series(run)), reference("schwartz2008-free"))

@@ -82,7 +82,7 @@ def test_the_recording_read_back_gives_the_same_gait(walk30):
 def test_a_composite_is_cut_per_segment(tmp_path):
     from fsmtool.analysis.gait import analyse
     from fsmtool.analysis.series import run_series
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(ROOT / "machines" / "walk_run.yaml"), record=True)
     gait = analyse(run_series(run), composite=True).to_metrics()

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 MACHINES, SCENARIOS = ROOT / "machines", ROOT / "machines" / "scenarios"

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from fsmtool.sim.program import compile_program
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 from fsmtool.spec import Exit, Gains, Interpolation, Machine, Stance, State
 
 pytestmark = pytest.mark.physics

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from fsmtool.perturb import treadmill
 from fsmtool.spec import limits as L
 
 SCHEMAS = Path(__file__).resolve().parent.parent / "schemas"
@@ -58,6 +59,11 @@ NUMBERS = {
         "/definitions/terrain/properties/x": (L.MIN_TERRAIN_X, L.MAX_TERRAIN_X),
         "/definitions/terrain/properties/height": (-L.MAX_STEP_HEIGHT, L.MAX_STEP_HEIGHT),
         "/definitions/terrain/properties/degrees": (-L.MAX_SLOPE_DEG, L.MAX_SLOPE_DEG),
+        # a perturbation kind's own bounds live in its module (fsmtool/perturb)
+        "/definitions/treadmill/properties/speed": (0, treadmill.MAX_BELT_SPEED),
+        "/definitions/treadmill/properties/left": (0, treadmill.MAX_BELT_SPEED),
+        "/definitions/treadmill/properties/right": (0, treadmill.MAX_BELT_SPEED),
+        "/definitions/treadmill/properties/ramp": (0, treadmill.MAX_RAMP),
     },
 }
 # Lists with a length bound of their own (the reader's node limit bounds every other list).

@@ -15,10 +15,13 @@ from fsmtool import native
 from fsmtool.body import body_of
 from fsmtool.errors import FsmtoolError
 from fsmtool.load import load_file
+from fsmtool.sim.observers import Film
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
-from fsmtool.sim.run import RunOptions, run_batch
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.setup import RunOptions
+from fsmtool.sim.trial import run_batch, simulate
+from fsmtool.sim.world import World
+from fsmtool.spec.scenario import Scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 MACHINES = sorted(p for p in (ROOT / "machines").rglob("*.yaml")
@@ -114,7 +117,7 @@ def test_every_shipped_scenario_runs_alike_on_both_steps(monkeypatch, path):
 
     def run():
         result = simulate(spec, scenario=scenario, record=True, frame_rate=30.0)
-        return result, np.array(result.world.frames)
+        return result, np.array(result.film.frames)
 
     (numpy_run, numpy_frames), (native_run, native_frames) = _both(monkeypatch, run)
     assert not _close(numpy_run.metrics, native_run.metrics)
@@ -129,13 +132,13 @@ def test_every_shipped_scenario_runs_alike_on_both_steps(monkeypatch, path):
 def test_a_batch_with_falls_at_different_steps_runs_alike_on_both_steps(monkeypatch):
     """Candidates of a search: most fall, each at its own step, with its own reason."""
     spec = load_file(ROOT / "machines" / "walk.yaml")
-    program, biped = compile_program(spec), body_of(spec).biped
+    program, world = compile_program(spec), World(Scenario(), body_of(spec), 3.0)
     params = BatchParams.repeat(program, 6)
     rng = np.random.default_rng(1)
     params.kp *= rng.uniform(0.3, 1.6, params.kp.shape)
     params.kd *= rng.uniform(0.3, 1.6, params.kd.shape)
     options = RunOptions(duration=3.0, nthread=2, record=True)
-    numpy_batch, native_batch = _both(monkeypatch, lambda: run_batch(program, params, biped, options))
+    numpy_batch, native_batch = _both(monkeypatch, lambda: run_batch(program, params, world, options))
     falls = [s.fall_time_s for s in numpy_batch.sims]
     assert sum(t is not None for t in falls) >= 3 and len(set(falls)) >= 3
     for a, b in zip(numpy_batch.sims, native_batch.sims, strict=True):
@@ -151,7 +154,6 @@ def test_a_batch_with_falls_at_different_steps_runs_alike_on_both_steps(monkeypa
 @pytest.mark.parametrize("side", [90.0, -90.0])
 def test_a_3d_body_falling_sideways_falls_alike_on_both_steps(monkeypatch, side):
     """The C step's exact fall rules include a 3D body's roll: a walk3d pushed hard from the side."""
-    from fsmtool.sim.world import World
     from fsmtool.spec.scenario import Push, Scenario
 
     spec = load_file(ROOT / "machines" / "walk3d.yaml")
@@ -162,7 +164,7 @@ def test_a_3d_body_falling_sideways_falls_alike_on_both_steps(monkeypatch, side)
 
     def run():
         world = World(scenario, body, 4.0)
-        return run_batch(program, params, world.biped, RunOptions(duration=4.0, nthread=2), world=world)
+        return run_batch(program, params, world, RunOptions(duration=4.0, nthread=2))
 
     numpy_batch, native_batch = _both(monkeypatch, run)
     assert all(s.fell for s in numpy_batch.sims)
@@ -176,8 +178,6 @@ def test_a_3d_body_falling_sideways_falls_alike_on_both_steps(monkeypatch, side)
 def test_a_fallen_simulation_is_left_where_it_fell_on_both_steps(monkeypatch):
     """The C step keeps a fallen simulation's state at its fall (the batch steps it on to the chunk's end):
     the video's second after the fall starts from there on both steps."""
-    from fsmtool.sim.world import World
-    from fsmtool.spec.scenario import Scenario
 
     spec = load_file(ROOT / "machines" / "walk.yaml")
     program, body = compile_program(spec), body_of(spec)
@@ -185,10 +185,11 @@ def test_a_fallen_simulation_is_left_where_it_fell_on_both_steps(monkeypatch):
     params.kp *= 0.3  # falls at 1.15 s, within the first chunk of control steps
 
     def run():
-        world = World(Scenario(), body, 3.0, frame_rate=30.0)
-        batch = run_batch(program, params, world.biped, RunOptions(duration=3.0, nthread=2), world=world)
-        assert world.play_after_fall() > 0
-        return batch, np.array(world.frames)
+        film = Film(30.0)
+        world = World(Scenario(), body, 3.0, [film])
+        batch = run_batch(program, params, world, RunOptions(duration=3.0, nthread=2))
+        assert film.play_after_fall() > 0
+        return batch, np.array(film.frames)
 
     (numpy_batch, numpy_frames), (native_batch, native_frames) = _both(monkeypatch, run)
     assert numpy_batch.sims[0].fell
@@ -218,14 +219,14 @@ def test_coarser_control_and_another_model_run_alike_on_both_steps(monkeypatch):
 
 def _walk():
     spec = load_file(ROOT / "machines" / "walk.yaml")
-    return compile_program(spec), body_of(spec).biped
+    return compile_program(spec), World(Scenario(), body_of(spec), 0.1)
 
 
 @needs_native
 @pytest.mark.parametrize("damage", ["nan gain", "successor out of range", "segment out of range"])
 def test_a_bad_table_is_refused_before_stepping_and_the_callback_given_back(monkeypatch, damage):
     monkeypatch.setenv(native.ENV, "1")
-    program, biped = _walk()
+    program, world = _walk()
     params = BatchParams.repeat(program, 2)
     if damage == "nan gain":
         params.kp[1, 0, 3] = np.nan
@@ -234,18 +235,18 @@ def test_a_bad_table_is_refused_before_stepping_and_the_callback_given_back(monk
     else:
         program = replace(program, segment=np.full_like(program.segment, -1), seg_first=program.seg_first)
     with pytest.raises(FsmtoolError, match="native step refuses"):
-        run_batch(program, params, biped, RunOptions(duration=0.1))
+        run_batch(program, params, world, RunOptions(duration=0.1))
     assert mujoco.get_mjcb_control() is None
-    ok = run_batch(*_walk()[:1], BatchParams.repeat(_walk()[0], 1), biped, RunOptions(duration=0.05))
+    ok = run_batch(_walk()[0], BatchParams.repeat(_walk()[0], 1), world, RunOptions(duration=0.05))
     assert ok.sims[0].physics_steps == 100  # the next run owns the callback again
 
 
 @needs_native
 def test_the_callback_is_removed_after_a_run_and_someone_elses_is_left_alone(monkeypatch):
     monkeypatch.setenv(native.ENV, "1")
-    program, biped = _walk()
+    program, world = _walk()
     params = BatchParams.repeat(program, 1)
-    run_batch(program, params, biped, RunOptions(duration=0.05))
+    run_batch(program, params, world, RunOptions(duration=0.05))
     assert mujoco.get_mjcb_control() is None
     import ctypes
 
@@ -254,7 +255,7 @@ def test_the_callback_is_removed_after_a_run_and_someone_elses_is_left_alone(mon
     # another C controller (a batch refuses Python ones): here the extension's own function, unarmed
     mujoco.set_mjcb_control(ctypes.CDLL(_step.__file__).fsmtool_control)
     try:
-        result = run_batch(program, params, biped, RunOptions(duration=0.05))  # the numpy step runs
+        result = run_batch(program, params, world, RunOptions(duration=0.05))  # the numpy step runs
         assert result.sims[0].physics_steps == 100
         assert mujoco.get_mjcb_control() is not None
     finally:
@@ -267,14 +268,14 @@ def test_without_the_extension_the_numpy_step_runs_with_one_warning(monkeypatch)
     monkeypatch.setattr(native, "_error", "the C extension is not available (test)")
     monkeypatch.setattr(native, "_warned", False)
     assert native.status() == (False, "numpy step: the C extension is not available (test)")
-    program, biped = _walk()
+    program, world = _walk()
     with pytest.warns(RuntimeWarning, match="numpy step"):
-        first = run_batch(program, BatchParams.repeat(program, 1), biped, RunOptions(duration=0.05))
+        first = run_batch(program, BatchParams.repeat(program, 1), world, RunOptions(duration=0.05))
     import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        run_batch(program, BatchParams.repeat(program, 1), biped, RunOptions(duration=0.05))
+        run_batch(program, BatchParams.repeat(program, 1), world, RunOptions(duration=0.05))
     assert first.sims[0].physics_steps == 100
 
 

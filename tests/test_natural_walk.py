@@ -9,7 +9,7 @@ import pytest
 
 from fsmtool.analysis.walk_terms import run_figures
 from fsmtool.load import load_file, load_machine
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 MACHINE = ROOT / "machines" / "natural_walk.yaml"

@@ -17,7 +17,7 @@ import pytest
 
 from fsmtool.analysis import walk_terms
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
 MACHINE = ROOT / "machines" / "natural_walk3d.yaml"

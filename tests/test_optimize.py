@@ -47,19 +47,19 @@ def test_zero_gain_cannot_be_searched():
 OPTIMUM = np.array([0.5, -0.3, 0.2, 0.8])
 
 
-def bowl(space, points, objective, config, biped):
+def bowl(points):
     """A stand-in for the simulation: quadratic cost with a known minimum."""
     return [Evaluation(float(((p - OPTIMUM) ** 2).sum()), {}, {}) for p in points]
 
 
 def start(space, config) -> SearchState:
-    first = bowl(space, np.zeros((1, 4)), None, config, None)[0]
+    first = bowl(np.zeros((1, 4)))[0]
     return SearchState(best_x=[0.0] * 4, best_cost=first.cost, best_score=first.to_dict(), sigma=config.sigma,
                        evaluations=1)
 
 
 def run(space, config, state):
-    return search(space, None, config, None, state, evaluator=bowl, score_class=Evaluation)
+    return search(space, config, state, evaluator=bowl, score_class=Evaluation)
 
 
 @pytest.mark.parametrize("method", ["local", "cma"])
@@ -132,7 +132,6 @@ def test_bad_search_settings_are_usage_errors(tmp_path, capsys, flag, value, mes
 
 @pytest.mark.physics
 def test_candidates_are_scored_in_the_scenario_given(tmp_path):
-    from fsmtool.body import load_body
     from fsmtool.optimize.search import simulate_points
     from fsmtool.spec.scenario import Push, Scenario
 
@@ -142,9 +141,8 @@ def test_candidates_are_scored_in_the_scenario_given(tmp_path):
     flat = SearchConfig(duration=1.5, population=2)
     shoved = SearchConfig(duration=1.5, population=2,
                           scenario=Scenario(pushes=(Push(at=0.5, force=3000.0, duration=0.2),)))
-    biped = load_body(stand.model).biped
-    assert not any(r.fell for r in simulate_points(space, start, flat, biped))
-    assert all(r.fell for r in simulate_points(space, start, shoved, biped))
+    assert not any(r.fell for r in simulate_points(space, start, flat))
+    assert all(r.fell for r in simulate_points(space, start, shoved))
 
 
 @pytest.mark.physics

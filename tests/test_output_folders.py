@@ -137,12 +137,12 @@ def test_a_killed_run_leaves_the_folder_as_it_was(tmp_path):
 
 
 def _no_simulation(monkeypatch):
-    import fsmtool.sim.simulate
+    import fsmtool.sim.trial
 
     def refuse(*args, **kwargs):
         raise AssertionError("simulated although the folder cannot be written")
 
-    monkeypatch.setattr(fsmtool.sim.simulate, "simulate", refuse)
+    monkeypatch.setattr(fsmtool.sim.trial, "simulate", refuse)
 
 
 def _read_only_below(tmp_path, monkeypatch) -> None:

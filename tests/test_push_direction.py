@@ -128,8 +128,9 @@ def _applied(world: World, now: float) -> np.ndarray:
     world.start(sims, seed=0)
     world.apply(sims, now, np.ones(2, bool))
     torso = world.biped.part_bodies["torso"]
-    assert np.array_equal(world.xfrc[0], world.xfrc[1])
-    return world.xfrc[0, torso].copy(), world.events[0]
+    xfrc = sims.bind("xfrc_applied")
+    assert np.array_equal(xfrc[0], xfrc[1])
+    return xfrc[0, torso].copy(), world.events[0]
 
 
 def test_a_forward_push_applies_and_records_exactly_what_it_did_before():

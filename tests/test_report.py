@@ -112,7 +112,7 @@ def test_the_time_series_file_holds_what_docs_promise(report):
 
 def test_a_report_without_video_has_no_video_tag(tmp_path):
     from fsmtool.report.bundle import write_report
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     run = simulate(load_file(STAND), duration=0.3, record=True)
     names = {p.name for p in write_report(run, tmp_path)}

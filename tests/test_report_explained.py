@@ -261,7 +261,7 @@ def test_the_page_takes_a_further_section_after_the_plots(tmp_path):
 
 # -- the summary --------------------------------------------------------------------------------------------
 def test_the_summary_of_a_fall_gives_time_of_duration_direction_and_state():
-    from fsmtool.cli.simulate import summary
+    from fsmtool.cli.summary import summary
 
     text = summary(_metrics(), Path("o"))
     first = text.splitlines()[0]
@@ -273,7 +273,7 @@ def test_the_summary_of_a_fall_gives_time_of_duration_direction_and_state():
 
 
 def test_the_summary_warns_of_no_joint_below_the_limit_share():
-    from fsmtool.cli.simulate import summary
+    from fsmtool.cli.summary import summary
 
     metrics = _metrics(fell=False, simulated_s=10.0, torque_at_limit={"a_l": LIMIT_SHARE_WARN})
     text = summary(metrics, Path("o"))

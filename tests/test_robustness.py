@@ -21,7 +21,7 @@ DURATION = 20.0  # [s]
 @cache
 def run(machine: str, scenario: str | None) -> dict:
     """metrics.json of ``machine`` (a file name under machines/) in a shipped scenario, or on flat ground."""
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     path = MACHINES / f"{machine}.yaml"
     world = load_file(SCENARIOS / f"{scenario}.yaml") if scenario else None

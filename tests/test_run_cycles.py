@@ -27,7 +27,7 @@ import pytest
 from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.series import run_series
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 MACHINES = Path(__file__).resolve().parents[1] / "machines"
 pytestmark = [pytest.mark.slow, pytest.mark.physics]

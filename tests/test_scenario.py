@@ -13,7 +13,7 @@ from fsmtool.errors import MachineError
 from fsmtool.load import check_file, load_file
 from fsmtool.load.kinds import check_data
 from fsmtool.load.yamlsafe import parse_yaml
-from fsmtool.sim.scenery import ground_height, ground_profile
+from fsmtool.perturb.terrain import ground_height, ground_profile
 from fsmtool.sim.world import survived
 from fsmtool.spec.scenario import Ball, BallSide, Push, Scenario, Terrain, TerrainKind
 
@@ -116,7 +116,7 @@ def test_survival_is_judged_two_seconds_later():
 
 # -- the world in the simulation (short runs of the shipped stand) ---------------------------------------
 def _stand(scenario: Scenario, duration: float, **kw):
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import simulate
 
     return simulate(load_file(STAND), scenario=scenario, duration=duration, record=True, **kw)
 
@@ -147,7 +147,7 @@ def test_a_ball_hits_the_torso(side):
     run = _stand(Scenario(balls=(Ball(at=0.3, mass=3.0, speed=8.0, side=side),)), 0.6, frame_rate=100)
     world = run.world
     qa = int(world.model.joint("ball_0").qposadr[0])
-    frames, times = np.asarray(world.frames), np.asarray(world.frame_times)
+    frames, times = np.asarray(run.film.frames), np.asarray(run.film.frame_times)
     before = frames[np.searchsorted(times, 0.29)]
     after = frames[-1]
     direction = -1.0 if side is BallSide.FRONT else 1.0
@@ -169,19 +169,19 @@ def test_an_unknown_push_body_is_a_model_error():
 
 def test_friction_is_set_on_every_geom():
     from fsmtool.body import load_body
-    from fsmtool.sim.scenery import build_model
+    from fsmtool.sim.world import World
 
-    model = build_model(Scenario(friction=0.4), load_body("biped2d"))
+    model = World(Scenario(friction=0.4), load_body("biped2d"), 1.0).model
     assert np.all(model.geom_friction[:, 0] == 0.4)
 
 
 def test_balls_wait_apart_and_behind_all_terrain():
     from fsmtool.body import load_body
-    from fsmtool.sim.scenery import build_model
+    from fsmtool.sim.world import World
 
     scenario = Scenario(balls=tuple(Ball(at=float(i)) for i in range(20)),
                         terrain=(Terrain(TerrainKind.SLOPE, -40.0, degrees=-30),))
-    model = build_model(scenario, load_body("biped2d"))
+    model = World(scenario, load_body("biped2d"), 1.0).model
     xs = [model.body(f"ball_{i}").pos[0] for i in range(20)]
     assert max(xs) < -40.0 and min(np.diff(sorted(xs))) >= 2 * 0.1
     assert min(xs) > ground_profile(scenario)[0].x0  # on the ground, not beyond its start

@@ -19,7 +19,7 @@ from fsmtool.analysis.cycles import MIXED, RUN, WALK
 from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.series import run_series
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 MACHINES = Path(__file__).resolve().parents[1] / "machines"
 NOT_MACHINES = {"scenarios", "searches"}  # folders of machines/ that hold other files

@@ -35,7 +35,7 @@ MACHINE_FILES = _machine_files()
 @cache
 def simulate(name: str, duration: float) -> dict:
     """metrics.json of one shipped machine simulated from rest on flat ground (cached across tests)."""
-    from fsmtool.sim.simulate import simulate as run
+    from fsmtool.sim.trial import simulate as run
 
     return run(load_machine(MACHINES / f"{name}.yaml"), duration=duration).metrics
 
@@ -115,7 +115,7 @@ def test_published_simbicon_walk_walks_forward_30_s():
 
 @pytest.mark.physics
 def test_same_machine_twice_gives_the_identical_run():
-    from fsmtool.sim.simulate import simulate as run
+    from fsmtool.sim.trial import simulate as run
 
     machine = load_machine(MACHINES / "walk.yaml")
     runs = [run(machine, duration=3.0, record=True) for _ in range(2)]

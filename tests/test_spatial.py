@@ -19,7 +19,7 @@ from fsmtool.sim import control
 from fsmtool.sim.feedback import Layout, compile_gains
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 from fsmtool.spec.machine import Stance
 
 ROOT = Path(__file__).resolve().parents[1]

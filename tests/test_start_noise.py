@@ -11,8 +11,8 @@ from fsmtool.body import load_body
 from fsmtool.load import check_file, load_file
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
-from fsmtool.sim.run import RunOptions, run_batch
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.setup import RunOptions
+from fsmtool.sim.trial import run_batch, simulate
 from fsmtool.sim.world import World
 from fsmtool.spec.scenario import Scenario
 
@@ -55,8 +55,8 @@ def test_without_noise_the_seed_changes_nothing():
 def test_each_simulation_of_a_batch_draws_its_own_start_seated_on_the_ground():
     program = compile_program(load_file(STAND))
     world = World(Scenario(start_noise=0.03), load_body("biped2d"), 0.01)
-    result = run_batch(program, BatchParams.repeat(program, 4), world.biped,
-                       RunOptions(duration=0.01, seed=5, record=True), world=world)
+    result = run_batch(program, BatchParams.repeat(program, 4), world,
+                       RunOptions(duration=0.01, seed=5, record=True))
     start = result.timeseries["angle"][0]  # (sims, channels)
     assert len({tuple(row) for row in start}) == 4
     # seated: the lower ankle is back at its rest height (5 cm), so a foot touches the ground

@@ -8,7 +8,7 @@ import pytest
 
 from fsmtool.cli.view import BACKSPACE, SPACE, Closed, LivePlayer, Restart
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 
 WALK = Path(__file__).resolve().parents[1] / "machines" / "walk.yaml"
 pytestmark = pytest.mark.physics

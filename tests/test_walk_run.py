@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fsmtool.load import load_file
-from fsmtool.sim.simulate import simulate
+from fsmtool.sim.trial import simulate
 from fsmtool.spec import Composite
 
 MACHINES = Path(__file__).resolve().parents[1] / "machines"

@@ -13,7 +13,7 @@ pytest.importorskip("mujoco")
 from fsmtool.body import body_of  # noqa: E402
 from fsmtool.cli.main import main  # noqa: E402
 from fsmtool.load import dump_machine, load_machine  # noqa: E402
-from fsmtool.sim.simulate import simulate  # noqa: E402
+from fsmtool.sim.trial import simulate  # noqa: E402
 
 MACHINES = Path(__file__).resolve().parent.parent / "machines" / "walker2d"
 STAND, WALK = MACHINES / "stand.yaml", MACHINES / "walk.yaml"

@@ -77,7 +77,7 @@ def gait_series(ts: dict, tables: dict) -> GaitSeries:
 
 
 def run_series(run) -> GaitSeries:
-    """GaitSeries of a recorded fsmtool.sim.simulate.SimulationRun."""
+    """GaitSeries of a recorded fsmtool.sim.trial.SimulationRun."""
     return gait_series(run.timeseries, phase_tables(run.program))
 
 

@@ -90,6 +90,12 @@ class Body:
         spec.nuserdata = max(int(spec.nuserdata), USERDATA_SLOTS)
         return assemble.compile_spec(spec, str(self.path))
 
+    @staticmethod
+    def contact_sensor_name(body: str) -> str:
+        """The name under which ``bind`` finds a sensor of ``body``'s ground contacts that does not touch
+        the world body (a treadmill's belt)."""
+        return f"{assemble.PREFIX}contact_{body}"
+
     def bind(self, model) -> Biped:
         """The Biped of ``model``, compiled from ``spec()`` (plus, possibly, a world's additions)."""
         return bind_biped(model, self.binding, self.needs, self.label)
@@ -123,7 +129,10 @@ def _descends(model, body: int, ancestor: int) -> bool:
 def _sensor_adr(model, name: str) -> int:
     import mujoco
 
-    return int(model.sensor_adr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)])
+    sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)
+    if sensor < 0:  # -1 would index the last sensor's data: a wrong reading, silently
+        raise ModelError(f"the compiled model has no sensor {name!r} that fsmtool reads")
+    return int(model.sensor_adr[sensor])
 
 
 def _sensor(model, key: str, found: dict) -> int:

@@ -49,6 +49,9 @@ class Biped:
     part_bodies: dict  # body part (channels.BODY_PARTS) -> body id
     root_body: int  # body id the root joints move
     channel_set: ChannelSet = PLANAR
+    # (2,) qvel index of the forward velocity of each foot's ground (a treadmill's belts), left, right;
+    # None: the ground is still. The balance feedback's velocity is taken against the stance foot's ground.
+    ground_dof: np.ndarray | None = None
 
     # Named accessors on batched arrays (n_sim, ...): the rest of the interpreter uses only these.
     def angles(self, qpos: np.ndarray) -> np.ndarray:

@@ -85,13 +85,13 @@ def run(args) -> int:
 
 def _simulate(args, spec, scenario, duration, control_dt):
     from fsmtool.cli.progress import ProgressBar
-    from fsmtool.sim.simulate import simulate
+    from fsmtool.sim.trial import Trial
 
     bar = ProgressBar("simulating", always=args.progress)
     try:
-        result = simulate(spec, duration=duration, control_dt=control_dt, seed=args.seed, scenario=scenario,
-                          record=not args.no_report, frame_rate=VIDEO_FPS if args.video else None,
-                          progress=bar)
+        result = Trial(spec, scenario, duration=duration, control_dt=control_dt, seed=args.seed,
+                       record=not args.no_report, frame_rate=VIDEO_FPS if args.video else None,
+                       progress=bar).simulate()
         bar(result.metrics["simulated_s"], result.metrics["duration_s"])  # a fall ends the bar early
     finally:
         bar.close()

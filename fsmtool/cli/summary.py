@@ -81,16 +81,12 @@ def _segment_line(seg: dict) -> str:
 
 
 def _event_line(event: dict) -> str:
-    """A push or a ball, and whether the biped was up 2 s later."""
-    up = {True: "up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[event["up_2s_later"]]
-    if event["kind"] == "push":
-        what = f"push {figure(event.get('force_n'), '+.0f', ' N')}"
-    else:
-        what = f"ball {figure(event.get('mass_kg'), '', ' kg')}"
-    if "angle_deg" in event:  # a push not forward
-        from fsmtool.spec.scenario import direction_words
+    """A perturbation event (in its kind's short words, fsmtool/perturb) and whether the biped was up 2 s
+    later."""
+    from fsmtool.perturb import event_words
 
-        what += f" {direction_words(event['angle_deg'])}"
+    up = {True: "up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[event["up_2s_later"]]
+    what = event_words(event, short=True)
     return f"  {figure(event.get('t'), '6.2f')} s  {what:<14} {up}"
 
 

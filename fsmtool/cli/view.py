@@ -148,37 +148,31 @@ def run(args) -> int:
     if problem is not None:  # before "live in the viewer": else GLFW's raw error would follow it
         raise FsmtoolError(f"fsmtool view cannot open a window: {problem}; on a machine without a usable "
                            "display use `fsmtool simulate MACHINE --video` to get report.mp4")
-    from fsmtool.body import body_of
     from fsmtool.report.plots import state_labels
-    from fsmtool.sim.program import compile_program
-    from fsmtool.sim.simulate import natural_duration
-    from fsmtool.sim.world import World
-    from fsmtool.spec.scenario import Scenario
+    from fsmtool.sim.trial import Trial
 
     spec = _runnable(args.file)
-    scenario = _scenario(args.scenario) if args.scenario is not None else Scenario()
-    duration = duration or (scenario.duration if args.scenario else None) or natural_duration(spec)
-    program = compile_program(spec)
+    scenario = _scenario(args.scenario) if args.scenario is not None else None
+    program = Trial(spec, scenario, duration=duration).program
     labels = [f"{label}  (stance {p.stance})"
               for label, p in zip(state_labels(program), program.phases, strict=True)]
     print(f"{spec.name}: live in the viewer (space: pause, backspace: restart, close the window to quit)",
           file=sys.stderr)
     while True:
-        world = World(scenario, body_of(spec), duration)
         try:
-            _live(spec, world, labels, speed, duration)
+            _live(Trial(spec, scenario, duration=duration), labels, speed)
         except Restart:
             continue
         except Closed:
             return 0
 
 
-def _live(spec, world, labels, speed: float, duration: float) -> None:
+def _live(trial, labels, speed: float) -> None:
+    """One run of ``trial`` followed live in MuJoCo's viewer (Restart, Closed: the user's keys)."""
     import mujoco
     import mujoco.viewer
 
-    from fsmtool.sim.simulate import simulate
-
+    world = trial.world
     data = mujoco.MjData(world.model)
     player = None
 
@@ -194,8 +188,8 @@ def _live(spec, world, labels, speed: float, duration: float) -> None:
         camera = mujoco.mj_name2id(world.model, mujoco.mjtObj.mjOBJ_CAMERA, world.camera)
         if camera >= 0:
             viewer.cam.type, viewer.cam.fixedcamid = mujoco.mjtCamera.mjCAMERA_FIXED, camera
-        player = LivePlayer(viewer, world.model, data, labels, speed)
-        metrics = simulate(spec, duration=duration, world=world, observe=player).metrics
+        player = trial.observe = LivePlayer(viewer, world.model, data, labels, speed)
+        metrics = trial.simulate().metrics
         status = (f"FELL at {metrics['fall_time_s']:.2f} s: {metrics['fall_reason']}" if metrics["fell"]
                   else f"done: {metrics['distance_m']:.2f} m in {metrics['duration_s']:.1f} s, no fall")
         player.hold(status + "  (backspace: run again)")

@@ -1,6 +1,7 @@
-"""run_batch on the native step: the C callback runs the control steps, Python runs what it must see.
+"""The native step: the C callback runs the control steps, Python runs what it must see.
 
-Python prepares the run exactly as the numpy loop does (fsmtool.sim.run.Setup), hands the C step the
+The front door (fsmtool/sim/trial.py) picks it for every run it can take. Python prepares the run
+exactly as the numpy step does (fsmtool.sim.setup.Setup), hands the C step the
 compiled tables, and advances the batch in chunks of many control steps with one ``Batch.step`` each.
 Chunks end where the world has something to do (a push, a throw, a video frame, progress). After a chunk
 Python replays the C step's log (transitions, contact changes) into the metrics in the numpy loop's order,
@@ -13,7 +14,7 @@ with the metrics' own methods, and settles what it must decide:
   step at a time, checked after each as the numpy loop checks them.
 
 A run the native step cannot take (an observer, an unsupported model, the callback held elsewhere)
-returns None, and run_batch takes the numpy loop.
+returns None, and the front door takes the numpy step.
 """
 
 from __future__ import annotations
@@ -28,8 +29,8 @@ from fsmtool.body.bind import USERDATA_SLOTS
 from fsmtool.errors import FsmtoolError
 from fsmtool.native import tables as native_tables
 from fsmtool.sim import fsm
-from fsmtool.sim.run import BatchResult, RunOptions, Setup, unstable_message
 from fsmtool.sim.series import timeseries
+from fsmtool.sim.setup import BatchResult, RunOptions, Setup, unstable_message
 
 # Control steps per Batch.step call at most: bounds the event log (two rows per simulation and step at
 # most; pages never written are never mapped) and what a MuJoCo error makes run again step by step. The
@@ -51,10 +52,10 @@ def unsupported(model) -> str | None:
     return None
 
 
-def run(program, params, biped, options: RunOptions, world=None) -> BatchResult | None:
-    """The batch on the native step, or None when the numpy loop must run it."""
+def run(program, params, world, options: RunOptions) -> BatchResult | None:
+    """The batch on the native step, or None when the numpy step must run it."""
     step = native.module()
-    model = biped.model if world is None else world.model
+    model = world.model
     if step is None or unsupported(model) is not None:
         return None
     import mujoco
@@ -65,7 +66,7 @@ def run(program, params, biped, options: RunOptions, world=None) -> BatchResult 
         if mujoco.get_mjcb_control() is not None:  # someone else's controller: leave it be
             return None
         try:
-            return _Run(step, program, params, biped, options, world).go()
+            return _Run(step, program, params, world, options).go()
         except Fallback:
             return None
         finally:  # removed on the way out, however the run ended
@@ -76,12 +77,12 @@ def run(program, params, biped, options: RunOptions, world=None) -> BatchResult 
 
 
 class _Run:
-    def __init__(self, step, program, params, biped, options, world) -> None:
+    def __init__(self, step, program, params, world, options) -> None:
         import mujoco
 
         self.step_module = step
         token = float(np.random.default_rng().integers(1, 2**52))
-        self.run = run = Setup(program, params, biped, options, world, userdata=_marker(token))
+        self.run = run = Setup(program, params, world, options, userdata=_marker(token))
         self.state = native_tables.State(run)
         # the metrics keep their contact screens up to date as contacts are replayed; the C step has its own
         screens = run.metrics.n_screens
@@ -122,13 +123,11 @@ class _Run:
         """The control step the next chunk ends before: where the world next has something to do."""
         run = self.run
         end = min(run.n_control, s + CHUNK)
-        if run.world is not None:
-            self.step_module.set_armed(False)  # the world may call forward(); that is not a physics step
-            run.world.apply(run.sims, s * run.dt, run.active)
-            # a world that cannot say when it acts next is applied at every control step
-            due = run.world.next_due() if hasattr(run.world, "next_due") else s * run.dt
-            if due is not None:
-                end = min(end, max(s + 1, _first_step_at(due, run.dt)))
+        self.step_module.set_armed(False)  # the world may call forward(); that is not a physics step
+        run.world.apply(run.sims, s * run.dt, run.active)
+        due = run.world.next_due()
+        if due is not None:
+            end = min(end, max(s + 1, _first_step_at(due, run.dt)))
         return end
 
     def _ids(self):

@@ -37,24 +37,13 @@ class BatchTask:
 
 def run_batch_task(task: BatchTask) -> list[dict]:
     """Simulate every point of ``task`` as one batch; the figures (objective.figures) of each."""
-    from fsmtool.body import body_of
     from fsmtool.optimize.objective import figures
-    from fsmtool.sim.params import BatchParams
-    from fsmtool.sim.program import compile_program
-    from fsmtool.sim.run import RunOptions, run_batch
-    from fsmtool.spec.scenario import Scenario
+    from fsmtool.sim.trial import Trial
 
-    programs = [compile_program(task.space.machine_at(x)) for x in task.points]
-    options = RunOptions(duration=task.duration, control_dt=task.control_dt, seed=task.seed,
-                         record=task.naturalness)
-    body = body_of(task.space.spec)
-    world, biped = None, body.biped
-    if task.scenario != Scenario():
-        from fsmtool.sim.world import World
-
-        world = World(task.scenario, body, task.duration)
-        biped = world.biped
-    result = run_batch(programs[0], BatchParams.stack(programs), biped, options, world=world)
+    trial = Trial(task.space.spec, task.scenario, seed=task.seed, control_dt=task.control_dt,
+                  duration=task.duration, record=task.naturalness)
+    result = trial.run_specs([task.space.machine_at(x) for x in task.points])
+    programs, biped = [trial.program], trial.biped
     out = [figures(sim) for sim in result.sims]
     if task.naturalness:
         from fsmtool.analysis.gait import batch_naturalness

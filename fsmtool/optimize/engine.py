@@ -110,10 +110,10 @@ class SearchRun:
         """Each generation to come, with the RunState after it (records and held-out checks added)."""
         terms = tuple(Term(**t) for t in run.terms)
 
-        def evaluator(space, points, objective, config, biped):
+        def evaluator(points):
             return self.score_set(points, self.search.training, terms)
 
-        for generation in search(self.space, None, self.config, None, run.search, evaluator=evaluator,
+        for generation in search(self.space, self.config, run.search, evaluator=evaluator,
                                  score_class=_evaluation):
             first = generation.state.evaluations - len(generation.points) + 1
             for i, (x, score) in enumerate(zip(generation.points, generation.scores, strict=True)):

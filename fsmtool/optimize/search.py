@@ -89,30 +89,22 @@ class Generation:
     scores: list | None = None  # the score of each candidate
 
 
-def simulate_points(space, points: np.ndarray, config: SearchConfig, biped) -> list:
-    """Simulate every point of (n, dim) of ``space`` as one batch; the SimResult of each (benchmarks)."""
-    from fsmtool.sim.params import BatchParams
-    from fsmtool.sim.program import compile_program
-    from fsmtool.sim.run import RunOptions, run_batch
+def simulate_points(space, points: np.ndarray, config: SearchConfig) -> list:
+    """Simulate every point of (n, dim) of ``space`` as one batch; the SimResult of each (benchmarks).
 
-    programs = [compile_program(space.machine_at(x)) for x in points]
-    options = RunOptions(duration=config.duration, control_dt=config.control_dt, seed=config.seed)
-    world = None
-    if config.scenario is not None:
-        from fsmtool.body import body_of
-        from fsmtool.sim.world import World
+    Every candidate meets the same pushes, balls and terrain: robustness is part of the score."""
+    from fsmtool.sim.trial import Trial
 
-        # every candidate meets the same pushes, balls and terrain: robustness is part of the score
-        world = World(config.scenario, body_of(space.machine), config.duration)
-        biped = world.biped
-    return run_batch(programs[0], BatchParams.stack(programs), biped, options, world=world).sims
+    trial = Trial(space.machine, config.scenario, seed=config.seed, control_dt=config.control_dt,
+                  duration=config.duration)
+    return trial.run_specs([space.machine_at(x) for x in points]).sims
 
 
-def search(space, objective, config: SearchConfig, biped, state: SearchState | None = None, *, evaluator,
+def search(space, config: SearchConfig, state: SearchState | None = None, *, evaluator,
            score_class) -> Iterator[Generation]:
     """Run generations until config.generations are done, yielding each (resuming from ``state``).
 
-    ``evaluator(space, points, objective, config, biped) -> list of scores`` scores a generation (the
+    ``evaluator(points) -> list of scores`` scores a generation (the
     engine's runs every candidate on every training scenario); a score has a ``cost`` and is kept as its
     ``to_dict()`` (or ``__dict__``), rebuilt by ``score_class``.
     """
@@ -125,7 +117,7 @@ def search(space, objective, config: SearchConfig, biped, state: SearchState | N
         else:
             steps = rng.standard_normal((config.population, space.dimension))
             points = space.clip(best + state.sigma * steps)
-        scores = evaluator(space, points, objective, config, biped)
+        scores = evaluator(points)
         costs = np.array([s.cost for s in scores])
         winner = int(np.argmin(costs))
         improved = bool(costs[winner] < state.best_cost)

@@ -28,7 +28,7 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
                  reference: str | None = None) -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
-    ``run`` is a recorded fsmtool.sim.simulate.SimulationRun (and, for a video, one run with a
+    ``run`` is a recorded fsmtool.sim.trial.SimulationRun (and, for a video, one run with a
     frame_rate); ``progress(done, total)`` follows the video's frames; ``video_size`` is (width, height)
     [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
     written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.

@@ -8,9 +8,9 @@ from __future__ import annotations
 import html
 
 from fsmtool.findings import printable
+from fsmtool.perturb import event_words
 from fsmtool.report.colours import STANCE_MARK, state_colours, state_key
 from fsmtool.sim.explain import LIMIT_SHARE_WARN
-from fsmtool.spec.scenario import direction_words
 
 TIMELINE_ROWS = 40  # state changes listed on the page; metrics.json has them all
 
@@ -77,24 +77,18 @@ def torque_section(metrics: dict) -> str:
 
 
 def perturbations_section(events: list[dict] | None) -> str:
-    """Each push and ball, and whether the biped was still up 2 s later."""
+    """Each perturbation event (in the words of its kind, fsmtool/perturb) and whether the biped was still
+    up 2 s later."""
     if not events:
         return ""
     rows = []
     for e in events:
-        what = (f"push {e['force_n']:+.0f} N{_towards(e)} for {e['duration_s']} s on {esc(e['body'])}"
-                if e["kind"] == "push" else
-                f"ball {e['mass_kg']} kg at {e['speed_mps']} m/s from the {e['from']}, "
-                f"{e['height_m']} m high")
+        what = esc(event_words(e))
         up = {True: '<span class="ok">yes</span>', False: '<span class="fell">no</span>',
               None: "run ended first"}[e["up_2s_later"]]
         rows.append([f"{e['t']:.2f}", what, up])
     return "<h2>Perturbations</h2>" + table(["time [s]", "what", "up 2 s later"], rows)
 
-
-def _towards(event: dict) -> str:
-    """' left', ' 30 deg': a push's direction when it is not forward (recorded only then)."""
-    return f" {direction_words(event['angle_deg'])}" if "angle_deg" in event else ""
 
 
 def timeline_colours(metrics: dict, program=None) -> dict[str, str]:

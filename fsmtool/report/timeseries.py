@@ -20,7 +20,7 @@ com, com_vel (T, 3) [m], [m/s]; contact (T, 2) bool, left and right foot on the 
 
 
 def write_timeseries(path: Path, ts: dict, state_names: list[str], channels: tuple[str, ...]) -> Path:
-    """Write ``ts`` (fsmtool.sim.simulate's record) to ``path`` whole or not at all."""
+    """Write ``ts`` (fsmtool.sim.trial's record) to ``path`` whole or not at all."""
     arrays = {key: np.asarray(value) for key, value in ts.items()}
     arrays["state_names"] = np.array(state_names)
     arrays["channels"] = np.array(channels)

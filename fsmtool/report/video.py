@@ -212,18 +212,18 @@ def check_size(width: int, height: int) -> None:
 def write_run_video(run, labels: list[str], mp4: Path, gif: Path | None, *, size=(WIDTH, HEIGHT),
                     progress=None) -> int:
     """The video of a recorded ``run`` kept with a frame rate: legs coloured, pushes as arrows, the fall
-    labelled, the second after a fall included (fsmtool.sim.world.World.play_after_fall)."""
+    labelled, the second after a fall included (fsmtool.sim.observers.Film.play_after_fall)."""
     from fsmtool.report.scene import add_push_arrows, render_model
 
     check_size(*size)
-    world, metrics = run.world, run.metrics
+    world, film, metrics = run.world, run.film, run.metrics
     names = [f"{label}, stance {p.stance}" for label, p in zip(labels, run.program.phases, strict=True)]
-    text = frame_labels(world.frame_times, run.timeseries, names, metrics.get("fall"), world.after_fall)
-    times = list(world.frame_times)
+    text = frame_labels(film.frame_times, run.timeseries, names, metrics.get("fall"), film.after_fall)
+    times = list(film.frame_times)
 
     def decorate(i, scene, data):
         add_push_arrows(scene, data, world.pushes_at(times[i]))
 
     model = render_model(world.model, run.biped, *size)
-    return write_video(model, np.asarray(world.frames), text, mp4, gif, camera=world.camera,
+    return write_video(model, np.asarray(film.frames), text, mp4, gif, camera=world.camera,
                        progress=progress, size=size, decorate=decorate)

@@ -133,6 +133,10 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
     # The balance offset cd (com - stance ankle) + cv com_v moves the world-frame hip targets, along x in
     # the sagittal plane and along y in the coronal plane.
     stance_ankle = biped.ankle_pos[per_phase(program.stance_side)]
+    # on a moving ground (a treadmill) the velocity fed back is the centre of mass's against the belt
+    # under the stance foot: in the belt's frame the law is the one on still ground
+    stance = per_phase(program.stance_side)
+    ground = None if biped.ground_dof is None else layout.qvel + biped.ground_dof[stance]
     sims = np.arange(m)
     feedback = {0: (params.cd, params.cv), 1: (params.cd_lateral, params.cv_lateral)}
     if channels.spatial:  # d and v along the heading target's forward and left (control.placement_axes)
@@ -147,12 +151,16 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
             gains[:, :, layout.sensor + biped.com] += cd * hip_gain
             gains[sims, :, layout.sensor + stance_ankle] -= cd * hip_gain
             gains[:, :, layout.sensor + biped.com_vel] += cv * hip_gain
+            if ground is not None:
+                gains[sims, :, ground] -= cv * hip_gain
             continue
         for k, u in enumerate(axes[axis]):  # the x and y components of the plane's direction
             u = u[:, None]
             gains[:, :, layout.sensor + biped.com + k] += cd * u * hip_gain
             gains[sims, :, layout.sensor + stance_ankle + k] -= cd * u * hip_gain
             gains[:, :, layout.sensor + biped.com_vel + k] += cv * u * hip_gain
+            if ground is not None and k == 0:  # the belts move along x
+                gains[sims, :, ground] -= cv * u * hip_gain
     start = flat(params.target)
     gains[:, :, layout.one] = np.einsum("mjc,mc->mj", targets, start)
     gains[:, :, layout.blend] = np.einsum("mjc,mc->mj", targets, flat(params.target_next) - start)

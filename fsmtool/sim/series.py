@@ -11,7 +11,7 @@ import numpy as np
 from fsmtool.sim import control, fsm
 
 if TYPE_CHECKING:
-    from fsmtool.sim.run import Setup
+    from fsmtool.sim.setup import Setup
 
 
 class Recording:

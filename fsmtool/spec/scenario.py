@@ -124,6 +124,9 @@ class Scenario:
     pushes: tuple[Push, ...] = ()
     balls: tuple[Ball, ...] = ()
     terrain: tuple[Terrain, ...] = ()
+    # the perturbations of kinds declared in fsmtool/perturb beyond the fields above (a treadmill):
+    # (the kind's scenario key, its frozen spec), in the registry's order
+    more: tuple[tuple[str, object], ...] = ()
     version: int = 1
     source: SourceMap = SourceMap()
 
@@ -131,3 +134,8 @@ class Scenario:
         object.__setattr__(self, "pushes", tuple(self.pushes))
         object.__setattr__(self, "balls", tuple(self.balls))
         object.__setattr__(self, "terrain", tuple(sorted(self.terrain, key=lambda t: t.x)))
+        object.__setattr__(self, "more", tuple(self.more))
+
+    def get(self, key: str):
+        """The spec of the registered perturbation kind ``key`` in ``more`` (a Treadmill), or None."""
+        return next((spec for name, spec in self.more if name == key), None)

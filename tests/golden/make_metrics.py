@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from fsmtool.load import load_file  # noqa: E402
-from fsmtool.sim.simulate import simulate  # noqa: E402
+from fsmtool.sim.trial import simulate  # noqa: E402
 
 MACHINES = ("stand", "walk", "run", "simbicon_walk", "walk_run")
 # scenario -> the machine it is run with (a stand scenario with the stand, every other one with the walk)
