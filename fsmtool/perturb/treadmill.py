@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from fsmtool.findings import Finding, error, locate
-from fsmtool.perturb.base import Effect
+from fsmtool.perturb.base import EPS, Effect
 from fsmtool.spec.scenario import Scenario
 
 if TYPE_CHECKING:  # numpy only inside the effects: loading a scenario imports none
@@ -152,6 +152,8 @@ class Belts(Effect):
         sims.forward()  # the sensors read the start velocity before the first control step
 
     def apply(self, sims, now: float, active: np.ndarray) -> None:
+        if now < self._next - EPS:  # only when due: the numpy and the native step act at the same times
+            return
         self._set(now, active)
         ramping = now < self.treadmill.ramp
         self._next = now + (RAMP_STEP if ramping else RESET_EVERY)

@@ -60,6 +60,9 @@ class _NumpyStep:
         copyto, matmul, less_equal, count_nonzero = np.copyto, np.matmul, np.less_equal, np.count_nonzero
         for step in range(run.n_control):
             now = step * run.dt
+            # the world acts before the step reads the state, as on the native step (a belt's new speed
+            # is fed back at once)
+            run.world.apply(run.sims, now, run.active)
             if step:  # ufuncs take out positionally: keyword parsing is a measurable part of a step here
                 copyto(state_to, state_from)
                 if copy_more is not None:
@@ -67,6 +70,8 @@ class _NumpyStep:
                 else:
                     for dst, src in rest:
                         copyto(dst, src)
+            else:
+                run.refresh()
             if self.ramps:
                 self.progress = fsm.refresh_ramps(run.program, run.clocks, run.params.duration, now)
                 self.wake = float(run.clocks.wake.min())
@@ -110,7 +115,7 @@ class _NumpyStep:
         return metrics.falls(now, run.obs, np.flatnonzero(falling)) if falling.any() else None
 
     def _control(self, step: int, now: float) -> None:
-        """The torques written, effort counted, the world and the observer called, the step recorded."""
+        """The torques written, effort counted, the observer called, the step recorded."""
         run, tau = self.run, self.tau
         if self.ramps:
             tau *= fsm.gain_scale(run.program, run.clocks, self.progress)[:, None]
@@ -118,7 +123,6 @@ class _NumpyStep:
             np.clip(tau, run.biped.ctrl_low, run.biped.ctrl_high, out=tau)
         self.write_ctrl(tau)
         run.metrics.effort()
-        run.world.apply(run.sims, now, run.active)
         if self.observe is not None:
             self.observe(now, run.clocks.phase, run.sims)
         if self.recorder is not None:
