@@ -179,58 +179,135 @@ static void log_event(const Context* c, int64_t step, int64_t i, int64_t kind, i
   F64(A_LOG_COM)[at] = com;
 }
 
-/* One control step of simulation i at control step `step`: run.py's loop body for one row. */
-static void control(const Context* c, int64_t i, int64_t step, const mjModel* m, mjData* d) {
-  const int64_t w = c->s[S_WIDTH], nq = c->s[S_NQ], nv = c->s[S_NV], nsens = c->s[S_NSENS];
-  const int64_t sensor = nq + nv, one = sensor + nsens, blend_col = one + 1;
-  int64_t* is = I64(A_ISTATE) + i * I_COLS;
-  double* ds = F64(A_DSTATE) + i * D_COLS;
-  double* obs = F64(A_OBS) + i * w;
-  const double now = (double)step * c->r[R_DT];
+/* The observation row of simulation i: qpos, qvel, then the sensors of the state before the last substep
+ * (run.py's obs; the blend column is the law's to set). */
+static void observe(const Context* c, int64_t i, const mjData* d, double* obs) {
+  const int64_t nq = c->s[S_NQ], nv = c->s[S_NV];
   memcpy(obs, d->qpos, nq * sizeof(double));
   memcpy(obs + nq, d->qvel, nv * sizeof(double));
-  memcpy(obs + sensor, F64(A_PREVSENS) + i * c->s[S_SENS_STRIDE], nsens * sizeof(double));
-  double progress = 0.0;
-  if (c->s[S_RAMPS]) {
-    progress = segment_progress(c, is, ds, now);
-    set_duration(c, is, ds, current_duration(c, i, is, progress));
-  }
-  double blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
-  if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend;
-  const int64_t ntau = c->s[S_NTAU];
-  double tau[MAX_TAU];
+  memcpy(obs + nq + nv, F64(A_PREVSENS) + i * c->s[S_SENS_STRIDE], c->s[S_NSENS] * sizeof(double));
+}
+
+/* The progress through the current segment, with a ramped phase's duration brought up to it; 0 when the
+ * program ramps nothing. */
+static double follow_ramps(const Context* c, int64_t i, const int64_t* is, double* ds, double now) {
+  if (!c->s[S_RAMPS]) return 0.0;
+  double progress = segment_progress(c, is, ds, now);
+  set_duration(c, is, ds, current_duration(c, i, is, progress));
+  return progress;
+}
+
+/* The phase's law on the row: its blend (into the blend column when the program blends), then the gain
+ * product into tau. Returns whether the row is finite; *blend gets the blend, which the recording keeps. */
+static int apply_law(const Context* c, int64_t i, const int64_t* is, const double* ds, double* obs,
+                     double now, double* tau, double* blend) {
+  const int64_t w = c->s[S_WIDTH], blend_col = c->s[S_NQ] + c->s[S_NV] + c->s[S_NSENS] + 1;
+  *blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
+  if (c->s[S_HAS_BLENDS]) obs[blend_col] = *blend;
   int finite = all_finite(obs, w);
   product(c, i, is[I_PHASE], obs, tau, finite);
-  int quiet = finite; /* a non-finite row makes every screen NaN, and NaN <= bound is false */
+  return finite;
+}
+
+/* The fall screens: is the row within every rule's bound? A non-finite row makes every screen NaN, and
+ * NaN <= bound is false, so it is never quiet. */
+static int screens_quiet(const Context* c, const double* obs, int finite) {
+  const int64_t w = c->s[S_WIDTH];
+  int quiet = finite;
   const double* rule = F64(A_RULES);
   for (int64_t q = 0; q < c->s[S_NRULE] && quiet; q++, rule += w)
     if (!(dot(rule, obs, w, I64(A_RULE_COLS) + q * w, I64(A_RULE_NCOLS)[q], 1) <= F64(A_RULE_BOUNDS)[q]))
       quiet = 0;
+  return quiet;
+}
+
+/* Did the foot the phase waits for (NO_FOOT: none) land at this step, two or more steps into the phase? */
+static int touched_down(const int64_t* is, const int* feet, int64_t step) {
+  int landed[3] = {feet[0] && !is[I_FEET0], feet[1] && !is[I_FEET1], 0};
+  return landed[is[I_TOUCH]] && step >= is[I_ENTRY_STEP] + 2;
+}
+
+/* fsm.advance for one row: the phase is left for its successor when its deadline passed or its foot
+ * touched, and for the next segment's first phase when that segment is due. Returns whether it was left
+ * (the new phase entered and the transition logged, with the centre of mass x `com`). */
+static int advance(const Context* c, int64_t i, int64_t step, int64_t* is, double* ds, double now,
+                   int touched, double com) {
+  if (!(now >= ds[D_WAKE] || touched)) return 0;
+  int64_t phase = is[I_PHASE], seg = I64(A_SEGMENT)[phase];
+  int fired = now >= ds[D_DEADLINE] || touched;
+  int sw = now >= ds[D_DUE] && (I64(A_SEG_IMMEDIATE)[seg] || I64(A_NEVER)[phase]
+                                || (fired && I64(A_CYCLE_END)[phase]));
+  if (!(fired || sw)) return 0;
+  int64_t next = seg + 1 < c->s[S_S] ? seg + 1 : c->s[S_S] - 1;
+  is[I_PHASE] = sw ? I64(A_SEG_FIRST)[next] : I64(A_SUCCESSOR)[phase];
+  ds[D_ENTRY_TIME] = now;
+  is[I_ENTRY_STEP] = step;
+  if (sw) ds[D_SEG_START] = now;
+  enter(c, i, is, ds, now);
+  log_event(c, step, i, LOG_TRANSITION, is[I_PHASE], com);
+  return 1;
+}
+
+/* The torques to the leg actuators: scaled by the segment's gain ramp, clipped as np.clip does (max then
+ * min) when the run clips. */
+static void actuate(const Context* c, const int64_t* is, double progress, double* tau, mjData* d) {
+  const int64_t ntau = c->s[S_NTAU];
+  if (c->s[S_RAMPS]) {
+    const double* ramp = F64(A_SEG_GRAMP) + 2 * I64(A_SEGMENT)[is[I_PHASE]];
+    double scale = ramp[0] + (ramp[1] - ramp[0]) * progress;
+    for (int j = 0; j < ntau; j++) tau[j] *= scale;
+  }
+  for (int j = 0; j < ntau; j++) {
+    if (c->s[S_CLIP]) {
+      double lo = F64(A_CTRL_LOW)[j], hi = F64(A_CTRL_HIGH)[j];
+      tau[j] = tau[j] < lo ? lo : tau[j];
+      tau[j] = tau[j] > hi ? hi : tau[j];
+    }
+    d->ctrl[I64(A_LEG_CTRL)[j]] = tau[j];
+  }
+}
+
+/* The effort integral: each leg joint's |velocity| added to the block, the block to the total every
+ * EFFORT_RING control steps, when metrics' ring of them is summed. */
+static void add_effort(const Context* c, double* ds, const double* obs, int64_t step) {
+  const int64_t ntau = c->s[S_NTAU];
+  double* total = ds + D_EFF_TOTAL;
+  double* block = ds + D_EFF_BLOCK;
+  for (int j = 0; j < ntau; j++) block[j] += fabs(obs[I64(A_EFFORT_COL)[j]]);
+  if ((step + 1) % c->s[S_EFFORT_RING] == 0)
+    for (int j = 0; j < ntau; j++) total[j] += block[j], block[j] = 0.0;
+}
+
+/* The recorded row of this control step: observation, torques, phase and blend. */
+static void record_step(const Context* c, int64_t i, int64_t step, const double* obs, const double* tau,
+                        int64_t phase, double blend) {
+  const int64_t w = c->s[S_WIDTH], ntau = c->s[S_NTAU];
+  int64_t at = step * c->s[S_N] + i;
+  memcpy(F64(A_REC_OBS) + at * w, obs, w * sizeof(double));
+  memcpy(F64(A_REC_TAU) + at * ntau, tau, ntau * sizeof(double));
+  I64(A_REC_PHASE)[at] = phase;
+  F64(A_REC_BLEND)[at] = blend;
+}
+
+/* One control step of simulation i at control step `step`: run.py's loop body for one row. */
+static void control(const Context* c, int64_t i, int64_t step, const mjModel* m, mjData* d) {
+  int64_t* is = I64(A_ISTATE) + i * I_COLS;
+  double* ds = F64(A_DSTATE) + i * D_COLS;
+  double* obs = F64(A_OBS) + i * c->s[S_WIDTH];
+  const double now = (double)step * c->r[R_DT];
+  const int64_t sensor = c->s[S_NQ] + c->s[S_NV];
+  observe(c, i, d, obs);
+  double progress = follow_ramps(c, i, is, ds, now);
+  double blend, tau[MAX_TAU];
+  int quiet = screens_quiet(c, obs, apply_law(c, i, is, ds, obs, now, tau, &blend));
   int feet[2];
   for (int f = 0; f < 2; f++) feet[f] = obs[sensor + I64(A_FOOT_COL)[f]] > 0;
   int moved = feet[0] != is[I_FEET0] || feet[1] != is[I_FEET1];
   int stop = 0;
   if (now >= ds[D_WAKE] || !quiet || moved) {
-    int landed[3] = {feet[0] && !is[I_FEET0], feet[1] && !is[I_FEET1], 0};
-    int touched = landed[is[I_TOUCH]] && step >= is[I_ENTRY_STEP] + 2;
-    if (now >= ds[D_WAKE] || touched) { /* fsm.advance for one row */
-      int64_t phase = is[I_PHASE], seg = I64(A_SEGMENT)[phase];
-      int fired = now >= ds[D_DEADLINE] || touched;
-      int sw = now >= ds[D_DUE] && (I64(A_SEG_IMMEDIATE)[seg] || I64(A_NEVER)[phase]
-                                    || (fired && I64(A_CYCLE_END)[phase]));
-      if (fired || sw) {
-        int64_t next = seg + 1 < c->s[S_S] ? seg + 1 : c->s[S_S] - 1;
-        is[I_PHASE] = sw ? I64(A_SEG_FIRST)[next] : I64(A_SUCCESSOR)[phase];
-        ds[D_ENTRY_TIME] = now;
-        is[I_ENTRY_STEP] = step;
-        if (sw) ds[D_SEG_START] = now;
-        enter(c, i, is, ds, now);
-        log_event(c, step, i, LOG_TRANSITION, is[I_PHASE], obs[c->s[S_COM_COL]]);
-        if (c->s[S_RAMPS]) progress = segment_progress(c, is, ds, now);
-        blend = upto1((now - ds[D_ENTRY_TIME]) / ds[D_DURATION]);
-        if (c->s[S_HAS_BLENDS]) obs[blend_col] = blend, finite = all_finite(obs, w);
-        product(c, i, is[I_PHASE], obs, tau, finite);
-      }
+    if (advance(c, i, step, is, ds, now, touched_down(is, feet, step), obs[c->s[S_COM_COL]])) {
+      if (c->s[S_RAMPS]) progress = segment_progress(c, is, ds, now);
+      apply_law(c, i, is, ds, obs, now, tau, &blend); /* the new phase's law on the same row */
     }
     if (moved) {
       is[I_FEET0] = feet[0], is[I_FEET1] = feet[1];
@@ -238,31 +315,9 @@ static void control(const Context* c, int64_t i, int64_t step, const mjModel* m,
     }
     if (!quiet) stop = fell(c, obs);
   }
-  if (c->s[S_RAMPS]) {
-    const double* ramp = F64(A_SEG_GRAMP) + 2 * I64(A_SEGMENT)[is[I_PHASE]];
-    double scale = ramp[0] + (ramp[1] - ramp[0]) * progress;
-    for (int j = 0; j < ntau; j++) tau[j] *= scale;
-  }
-  for (int j = 0; j < ntau; j++) {
-    if (c->s[S_CLIP]) { /* np.clip: max then min */
-      double lo = F64(A_CTRL_LOW)[j], hi = F64(A_CTRL_HIGH)[j];
-      tau[j] = tau[j] < lo ? lo : tau[j];
-      tau[j] = tau[j] > hi ? hi : tau[j];
-    }
-    d->ctrl[I64(A_LEG_CTRL)[j]] = tau[j];
-  }
-  double* total = ds + D_EFF_TOTAL;
-  double* block = ds + D_EFF_BLOCK;
-  for (int j = 0; j < ntau; j++) block[j] += fabs(obs[I64(A_EFFORT_COL)[j]]);
-  if ((step + 1) % c->s[S_EFFORT_RING] == 0)
-    for (int j = 0; j < ntau; j++) total[j] += block[j], block[j] = 0.0;
-  if (c->s[S_RECORD]) {
-    int64_t at = step * c->s[S_N] + i;
-    memcpy(F64(A_REC_OBS) + at * w, obs, w * sizeof(double));
-    memcpy(F64(A_REC_TAU) + at * ntau, tau, ntau * sizeof(double));
-    I64(A_REC_PHASE)[at] = is[I_PHASE];
-    F64(A_REC_BLEND)[at] = blend;
-  }
+  actuate(c, is, progress, tau, d);
+  add_effort(c, ds, obs, step);
+  if (c->s[S_RECORD]) record_step(c, i, step, obs, tau, is[I_PHASE], blend);
   if (stop) { /* kept as the numpy loop leaves it: not stepped after the control step it fell at */
     is[I_STATUS] = FELL, is[I_STOP_STEP] = step;
     ((GetState)c->a[A_GET_STATE])(m, d, F64(A_FALL_STATE) + i * c->s[S_NSTATE], (int)c->s[S_STATE_SIG]);
