@@ -158,23 +158,40 @@ def _f64(values) -> np.ndarray:
 
 def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
     """The tables of ``run`` (a fsmtool.sim.run.Setup) for the C step."""
+    signature = _state_signature(run.model, state)
+    state.allocate_log(2 * run.n * chunk + 16)  # at most one transition and one contact change per step
+    roll = _roll_channel(run.biped)
+    return Tables(_scalars(run, state, signature, nforward, roll), _reals(run, token, roll),
+                  _pointers(run, state))
+
+
+def _state_signature(model, state: State) -> int:
+    """The mjtState signature of a mujoco.batch state row, checked against the rows ``state`` keeps."""
     import mujoco
 
-    program, params, biped, layout, acc = run.program, run.params, run.biped, run.layout, run.metrics
-    model, n = run.model, run.n
-    rules = fsm.tables(program)
-    sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)  # what a mujoco.batch state row holds
-    if mujoco.mj_stateSize(model, sig) != state.fall_state.shape[1]:
+    signature = int(mujoco.mjtState.mjSTATE_INTEGRATION)  # what a mujoco.batch state row holds
+    if mujoco.mj_stateSize(model, signature) != state.fall_state.shape[1]:
         raise FsmtoolError(f"the batch's state rows hold {state.fall_state.shape[1]} numbers, "
-                           f"mjSTATE_INTEGRATION {mujoco.mj_stateSize(model, sig)}")
-    state.allocate_log(2 * n * chunk + 16)  # at most one transition and one contact change per step
-    n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D
+                           f"mjSTATE_INTEGRATION {mujoco.mj_stateSize(model, signature)}")
+    return signature
+
+
+def _roll_channel(biped) -> int | None:
+    """The torso roll's channel of a 3D body (its roll is a fall too); None on a planar one."""
     channels = biped.channel_set
-    roll = channels.index("torso_roll") if channels.spatial else None  # a 3D body's roll is a fall too
+    return channels.index("torso_roll") if channels.spatial else None
+
+
+def _pointers(run, state: State) -> dict:
+    """The extension's POINTERS by name: the compiled tables, the state rows, the log and the recording
+    (None for a table the run does not use)."""
+    program, params, biped, layout, acc = run.program, run.params, run.biped, run.layout, run.metrics
+    rules = fsm.tables(program)
     record = bool(run.options.record)
     gain_cols, gain_ncols = nonzero_columns(run.every_gain)
     rule_cols, rule_ncols = nonzero_columns(acc.rules.T[:, None, :])
-    shape = (run.n_control, n) if record else (0, n)
+    shape = (run.n_control, run.n) if record else (0, run.n)
+    n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D
     arrays = {
         "gains": _f64(run.every_gain), "durations": _f64(params.duration),
         **{k: _i64(rules[k]) for k in ("successor", "segment", "touch_foot", "timed", "never", "cycle_end",
@@ -199,24 +216,35 @@ def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
             arrays[key] = None
     if not len(biped.nonfoot_contact):
         arrays["nonfoot_col"] = None
-    scalars = {
-        "n": n, "P": program.n_phase, "S": len(program.seg_end), "width": layout.width, "nq": model.nq,
+    return arrays
+
+
+def _scalars(run, state: State, signature: int, nforward: int, roll: int | None) -> dict:
+    """The extension's SCALARS by name: sizes, switches, qpos and observation indices."""
+    program, biped, layout, acc, model = run.program, run.biped, run.layout, run.metrics, run.model
+    return {
+        "n": run.n, "P": program.n_phase, "S": len(program.seg_end), "width": layout.width, "nq": model.nq,
         "nv": model.nv, "nsens": model.nsensordata, "nu": model.nu, "k": run.k, "nforward": nforward,
         "n_control": run.n_control, "n_rule": acc.rules.shape[1], "n_nonfoot": len(biped.nonfoot_contact),
-        "has_blends": has_blends(params), "ramps": fsm.has_ramps(program), "clip": run.clip,
-        "record": record, "log_capacity": state.log_capacity, "pitch_qpos": biped.channel_qpos[0],
-        "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING, "com_col": layout.sensor + biped.com,
-        "nstate": state.fall_state.shape[1], "state_sig": sig,
+        "has_blends": has_blends(run.params), "ramps": fsm.has_ramps(program), "clip": run.clip,
+        "record": bool(run.options.record), "log_capacity": state.log_capacity,
+        "pitch_qpos": biped.channel_qpos[0], "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING,
+        "com_col": layout.sensor + biped.com, "nstate": state.fall_state.shape[1], "state_sig": signature,
         "prevsens_stride": state.prevsens.strides[0] // state.prevsens.itemsize,
-        "n_tau": n_tau, "roll_qpos": biped.channel_qpos[roll] if roll is not None else -1,
+        "n_tau": run.every_gain.shape[2], "roll_qpos": biped.channel_qpos[roll] if roll is not None else -1,
     }
-    forward, up = biped.hip_lever
-    reals = {
+
+
+def _reals(run, token: float, roll: int | None) -> dict:
+    """The extension's REALS by name: the control step and time tolerance [s], the run's token, and what
+    the fall rules read: the torso's pitch and roll, the hips' height [m] and the bounds [m, rad]."""
+    biped = run.biped
+    forward, up = biped.hip_lever  # [m] from the pitch axis to the hips, torso upright
+    return {
         "dt": run.dt, "time_tolerance": fsm.TIME_TOLERANCE, "token": token,
         "pitch_sign": biped.channel_sign[0], "pitch_offset": biped.channel_offset[0],
         "height_qpos0": biped.root_z0, "hip_height": biped.hip_height, "lever_forward": forward,
-        "lever_up": up, "fall_hip": acc.fall_hip, "fall_pitch": falls.FALL_TORSO_PITCH,
+        "lever_up": up, "fall_hip": run.metrics.fall_hip, "fall_pitch": falls.FALL_TORSO_PITCH,
         "roll_sign": biped.channel_sign[roll] if roll is not None else 1.0,
         "roll_offset": biped.channel_offset[roll] if roll is not None else 0.0,
     }
-    return Tables(scalars, reals, arrays)
