@@ -1,12 +1,9 @@
 """The rigid-body dynamics of any MJCF as casadi functions of MuJoCo's own qpos and qvel (adam-robotics).
 
-adam's algorithms (CRBA, RNEA, forward kinematics, centre of mass) run on a tree built here from the
-compiled ``mujoco.MjModel``: adam 0.5.0's own MuJoCo reader gives each joint of a body an edge of its
-own and puts the child's frame at the joint's anchor, which is wrong for bodies with several joints
-(biped3d's hips) or with anchored joints (gymnasium's Walker2d). Here each MuJoCo body is a chain of
-one link per joint, the links at the joints' anchors, the body's inertia and its children offset back
-from the last anchor, so the tree is MuJoCo's exactly. Hinge and slide joints; a free root joint is
-adam's floating base (its qvel mapped to adam's mixed base velocity).
+adam's algorithms (CRBA, RNEA, forward kinematics, centre of mass) run on a tree built from the compiled
+``mujoco.MjModel`` in rigid_tree.py, one link per joint at its anchor, so the tree is MuJoCo's exactly
+(adam 0.5.0's own MuJoCo reader gets bodies with several joints or anchored joints wrong). Hinge and
+slide joints; a free root joint is adam's floating base (its qvel mapped to adam's mixed base velocity).
 """
 
 from __future__ import annotations
@@ -15,10 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.check.feasibility.rigid_tree import BALL, FREE, tree_factory
 from fsmtool.errors import ModelError
-
-_FREE, _BALL, _SLIDE, _HINGE = 0, 1, 2, 3  # mjtJoint values
-_WORLD = "world"
 
 
 @dataclass(frozen=True)
@@ -34,57 +29,6 @@ class Rigid:
     rotations: object  # Function q -> (3, 3 len(bodies)): their frame rotations, side by side
     com: object  # Function q -> (3,) centre of mass of the whole model [m]
     total_mass: float  # [kg]
-
-
-def _rpy(quat: np.ndarray) -> np.ndarray:
-    """URDF's fixed-axis roll, pitch, yaw of a MuJoCo quaternion: R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    r = _matrix(quat)
-    pitch = np.arctan2(-r[2, 0], np.hypot(r[0, 0], r[1, 0]))
-    if np.hypot(r[0, 0], r[1, 0]) > 1e-12:
-        return np.array([np.arctan2(r[2, 1], r[2, 2]), pitch, np.arctan2(r[1, 0], r[0, 0])])
-    return np.array([0.0, pitch, np.arctan2(-r[0, 1], r[1, 1])])  # pitch +-90 deg: the roll taken 0
-
-
-@dataclass
-class _Origin:  # the descriptions adam's StdLink and StdJoint read (URDF's fields)
-    xyz: np.ndarray
-    rpy: np.ndarray
-
-
-@dataclass
-class _Inertia:
-    ixx: float
-    ixy: float
-    ixz: float
-    iyy: float
-    iyz: float
-    izz: float
-
-
-@dataclass
-class _Inertial:
-    mass: float
-    inertia: _Inertia
-    origin: _Origin
-
-
-@dataclass
-class _Link:
-    name: str
-    inertial: _Inertial
-    visuals: list
-    collisions: list
-
-
-@dataclass
-class _Joint:
-    name: str
-    parent: str
-    child: str
-    joint_type: str
-    axis: np.ndarray | None
-    origin: _Origin
-    limit: None
 
 
 _READER = "adam.model.mj_factory.mujoco_model"
@@ -122,102 +66,13 @@ def _import_adam() -> None:
     adam.model.__getattr__ = late
 
 
-def _factory(model, math):
-    """An adam ModelFactory of MuJoCo's tree: one link per joint, each at its joint's anchor."""
-    from adam.model.abc_factories import ModelFactory
-    from adam.model.std_factories.std_joint import StdJoint
-    from adam.model.std_factories.std_link import StdLink
-
-    MujocoOrigin, MujocoInertia, MujocoInertial, MujocoLink, MujocoJoint = (  # noqa: N806
-        _Origin, _Inertia, _Inertial, _Link, _Joint)
-
-    zero = np.zeros(3)
-
-    class Joint(StdJoint):
-        def motion_subspace(self):
-            if self.type != "prismatic":
-                return super().motion_subspace()
-            # adam 0.5.0 stacks zeros(3) three times here (a 12-row subspace); a slide's is (axis, 0)
-            z = self.math.zeros(1)
-            return self.math.vertcat(self.axis[0], self.axis[1], self.axis[2], z, z, z)
-
-    def link(name: str, body: int | None, anchor: np.ndarray):
-        if body is None:  # a virtual link between two joints of one body, or the world
-            inertial = MujocoInertial(0.0, MujocoInertia(0, 0, 0, 0, 0, 0), MujocoOrigin(zero, zero))
-        else:
-            ixx, iyy, izz = (float(v) for v in model.body_inertia[body])
-            centre = np.array(model.body_ipos[body], float) - anchor  # from the link's frame at the anchor
-            origin = MujocoOrigin(centre, _rpy(model.body_iquat[body]))
-            inertia = MujocoInertia(ixx, 0, 0, iyy, 0, izz)  # principal axes: the origin's rotation
-            inertial = MujocoInertial(float(model.body_mass[body]), inertia, origin)
-        return StdLink(MujocoLink(name, inertial, [], []), math)
-
-    def joint(name, parent, child, kind, axis, xyz, rpy):
-        return Joint(MujocoJoint(name, parent, child, kind, axis, MujocoOrigin(xyz, rpy), None), math)
-
-    links, joints, anchors, names = [], [], {0: zero}, {0: _WORLD}
-    free_root = any(int(model.jnt_type[j]) == _FREE for j in range(model.njnt))
-    if not free_root:
-        links.append(link(_WORLD, None, zero))
-    for b in range(1, model.nbody):
-        parent = int(model.body_parentid[b])
-        own = [j for j in np.flatnonzero(model.jnt_bodyid == b) if int(model.jnt_type[j]) != _FREE]
-        anchor = np.array(model.jnt_pos[own[-1]], float) if own else zero
-        names[b], anchors[b] = f"body{b}", anchor
-        links.append(link(names[b], b, anchor))
-        if free_root and parent == 0:
-            continue  # the floating base
-        xyz = np.array(model.body_pos[b], float) - anchors[parent]
-        rpy = _rpy(np.array(model.body_quat[b], float))
-        if not own:
-            joints.append(joint(f"fixed{b}", names[parent], names[b], "fixed", None, xyz, rpy))
-            continue
-        rot = _matrix(model.body_quat[b])
-        previous_name, previous_anchor = names[parent], None
-        for k, j in enumerate(own):
-            here = np.array(model.jnt_pos[j], float)
-            child = names[b] if k == len(own) - 1 else f"body{b}joint{k}"
-            if child != names[b]:
-                links.append(link(child, None, zero))
-            origin = (xyz + rot @ here, rpy) if previous_anchor is None else (here - previous_anchor, zero)
-            kind = "revolute" if int(model.jnt_type[j]) == _HINGE else "prismatic"
-            joints.append(joint(f"joint{j}", previous_name, child, kind, np.array(model.jnt_axis[j], float),
-                                *origin))
-            previous_name, previous_anchor = child, here
-
-    class Factory(ModelFactory):
-        def build_link(self):  # pragma: no cover - the links are built above
-            raise NotImplementedError
-
-        def build_joint(self):  # pragma: no cover
-            raise NotImplementedError
-
-        def get_links(self):
-            return links
-
-        def get_joints(self):
-            return joints
-
-        def get_frames(self):
-            return []
-
-    return Factory(math, "mjcf"), names, anchors, free_root
-
-
-def _matrix(quat) -> np.ndarray:
-    w, x, y, z = np.asarray(quat, float) / np.linalg.norm(quat)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
 def _check_joints(mujoco, model) -> None:
     for j in range(model.njnt):
         kind = int(model.jnt_type[j])
         root = int(model.body_parentid[model.jnt_bodyid[j]]) == 0
-        if kind == _BALL or (kind == _FREE and not root):
+        if kind == BALL or (kind == FREE and not root):
             name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) or f"#{j}"
-            what = "a ball joint" if kind == _BALL else "a free joint below the root"
+            what = "a ball joint" if kind == BALL else "a free joint below the root"
             raise ModelError(f"joint {name!r} is {what}; the feasibility model takes hinges, slides and "
                              "one free root joint")
 
@@ -235,8 +90,8 @@ def build_rigid(model, bodies: tuple[int, ...] | None = None) -> Rigid:
 
     _check_joints(mujoco, model)
     math = SpatialMath()
-    factory, names, anchors, free_root = _factory(model, math)
-    order = [j for j in range(model.njnt) if int(model.jnt_type[j]) != _FREE]
+    factory, names, anchors, free_root = tree_factory(model, math)
+    order = [j for j in range(model.njnt) if int(model.jnt_type[j]) != FREE]
     rbd = RBDAlgorithms(model=Model.build(factory=factory, joints_name_list=[f"joint{j}" for j in order]),
                         math=math)
     q, v = ca.SX.sym("q", model.nq), ca.SX.sym("v", model.nv)
@@ -247,7 +102,7 @@ def build_rigid(model, bodies: tuple[int, ...] | None = None) -> Rigid:
     for k, j in enumerate(order):
         t[6 + k, model.jnt_dofadr[j]] = 1
     if free_root:
-        free = next(j for j in range(model.njnt) if int(model.jnt_type[j]) == _FREE)
+        free = next(j for j in range(model.njnt) if int(model.jnt_type[j]) == FREE)
         a, d = int(model.jnt_qposadr[free]), int(model.jnt_dofadr[free])
         quat = q[a + 3:a + 7] / ca.norm_2(q[a + 3:a + 7])  # MuJoCo normalises it too
         rot = _symbolic_matrix(ca, quat)
