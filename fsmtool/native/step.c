@@ -228,8 +228,9 @@ static int touched_down(const int64_t* is, const int* feet, int64_t step) {
 }
 
 /* fsm.advance for one row: the phase is left for its successor when its deadline passed or its foot
- * touched, and for the next segment's first phase when that segment is due. Returns whether it was left
- * (the new phase entered and the transition logged, with the centre of mass x `com`). */
+ * touched; a due segment is left for the next one's first phase at once where it switches immediately or
+ * the phase never exits (a held pose), else when an exit of a cycle-end phase fires. Returns whether the
+ * phase was left (the new one entered and the transition logged, with the centre of mass x `com`). */
 static int advance(const Context* c, int64_t i, int64_t step, int64_t* is, double* ds, double now,
                    int touched, double com) {
   if (!(now >= ds[D_WAKE] || touched)) return 0;
