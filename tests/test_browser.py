@@ -168,21 +168,7 @@ def test_report_loads_every_image_and_stays_in_its_folder(runs):
     assert [v[0] for v in result["videos"]] == ["report.mp4"]
 
 
-def _compare_verb() -> str | None:
-    """Why `fsmtool compare` cannot be tested yet, or None when it exists."""
-    from importlib.util import find_spec
-
-    from fsmtool.cli.main import VERBS
-
-    if "compare" not in VERBS or find_spec(VERBS["compare"][0]) is None:
-        return "`fsmtool compare` (issue 11B) is not in this checkout yet"
-    return None
-
-
 def test_compare_page_loads_every_image_and_stays_in_its_folder(runs):
-    reason = _compare_verb()
-    if reason:
-        pytest.skip(reason)
     _cli(runs, "simulate", str(SIMBICON), "--duration", DURATION, "--out", "simbicon")
     _cli(runs, "compare", "walk", "simbicon", "--out", "compare")
     check_page(runs / "compare" / "compare.html")

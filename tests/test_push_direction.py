@@ -117,7 +117,13 @@ def test_a_sideways_push_on_a_planar_model_is_a_located_error_naming_the_model(t
 
 
 def test_forward_and_backward_pushes_on_a_planar_model_are_fine():
-    World(Scenario(pushes=(Push(at=1.0, force=100.0, angle=180.0),)), load_body("biped2d"), 2.0)
+    from fsmtool.perturb import fits
+
+    pushes = (Push(at=1.0, force=100.0), Push(at=1.5, force=100.0, angle=180.0), Push(at=2.0, force=-80.0))
+    scenario = Scenario(pushes=pushes)
+    assert fits(scenario, "biped2d", planar=True) == []
+    world = World(scenario, load_body("biped2d"), 3.0)
+    assert [start for start, *_ in world.effects[0].table] == [1.0, 1.5, 2.0]
 
 
 def _applied(world: World, now: float) -> np.ndarray:

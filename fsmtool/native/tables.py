@@ -157,7 +157,7 @@ def _f64(values) -> np.ndarray:
 
 
 def build(run, state: State, token: float, nforward: int, chunk: int) -> Tables:
-    """The tables of ``run`` (a fsmtool.sim.run.Setup) for the C step."""
+    """The tables of ``run`` (a fsmtool.sim.setup.Setup) for the C step."""
     signature = _state_signature(run.model, state)
     state.allocate_log(2 * run.n * chunk + 16)  # at most one transition and one contact change per step
     roll = _roll_channel(run.biped)

@@ -172,12 +172,10 @@ def build_symbolic(m, biped) -> SymbolicModel:
 
 def _names_and_ranges(mujoco, m, biped, sign: np.ndarray, offset: np.ndarray):
     """Each qpos entry's name (a channel's name for the channels) and its range in the convention."""
-    from fsmtool.body.channels import channel_labels
-
     names = [""] * m.nq
     for j in range(m.njnt):
         names[m.jnt_qposadr[j]] = _name(mujoco, m, mujoco.mjtObj.mjOBJ_JOINT, j)
-    for label, adr in zip(channel_labels(), biped.channel_qpos, strict=True):
+    for label, adr in zip(biped.channel_set.names, biped.channel_qpos, strict=True):
         names[adr] = label
     lower, upper = np.full(m.nq, -np.inf), np.full(m.nq, np.inf)
     for j in range(m.njnt):

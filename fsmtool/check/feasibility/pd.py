@@ -6,7 +6,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fsmtool.body.channels import channel_labels
+from fsmtool.body.channels import PLANAR
 from fsmtool.body.played import Phase, available_time, joint_pose, role_channels
 from fsmtool.check.feasibility.dynamics import BOTH
 from fsmtool.check.feasibility.limits import figure
@@ -77,7 +77,7 @@ def check_pd(engine, machine: Machine, src: Phase, dst: Phase) -> list[Finding]:
 def _servo_joints(mode: str, stance: str) -> dict[str, str]:
     """role -> joint of the servos checked: the torso's is realised by the stance hip (the left one stands
     for both in double support), the swing leg's by its own joints."""
-    labels = channel_labels()
+    labels = PLANAR.names  # the planar check: a planar machine's roles on the sagittal channels
     swing_roles = () if mode == BOTH else ("swing_hip", "swing_knee", "swing_ankle")
     return {"torso": labels[role_channels("stance_hip", stance)[0]],
             **{role: labels[role_channels(role, stance)[0]] for role in swing_roles}}
