@@ -10,10 +10,10 @@ reports and the CLI all read the kinds from ``KINDS``. A new kind is a module an
 from __future__ import annotations
 
 from fsmtool.findings import printable
-from fsmtool.perturb import ball, noise, push, terrain, treadmill
+from fsmtool.perturb import ball, noise, probe, push, terrain, treadmill
 
 # The order effects edit the model, start, and act at each control step.
-KINDS = (noise, terrain, treadmill, push, ball)
+KINDS = (noise, terrain, treadmill, push, ball, probe)
 
 
 def semantics(data: dict, source) -> list:
