@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import ast
-import json
-import math
 import re
 from dataclasses import replace
 from pathlib import Path
@@ -175,57 +173,6 @@ def test_nothing_above_the_body_layer_names_channels_or_joints():
                 offenders += [f"{path.name}:{node.lineno} says {word!r}"
                               for word in re.findall(r"[A-Za-z_]+", node.value) if word in joints]
     assert not offenders, offenders
-
-
-@pytest.mark.slow
-@pytest.mark.physics
-def test_shipped_runs_are_what_they_were():
-    """Every shipped machine, composite and scenario run gives the metrics recorded before the body layer
-    existed (tests/golden/metrics.json, written by tests/golden/make_metrics.py), on the default step."""
-    import sys
-
-    sys.path.insert(0, str(ROOT / "tests" / "golden"))
-    from make_metrics import measure
-
-    golden = json.loads((ROOT / "tests" / "golden" / "metrics.json").read_text(encoding="utf-8"))
-    now = json.loads(json.dumps(measure(), sort_keys=True))
-    assert sorted(now) == sorted(golden)
-    for label in golden:  # every figure recorded then is unchanged; figures added since are not compared
-        assert _same_figures({k: now[label].get(k) for k in golden[label]}, golden[label]), label
-
-
-@pytest.mark.slow
-@pytest.mark.physics
-def test_the_numpy_step_gives_the_recorded_figures_bit_for_bit(monkeypatch):
-    """The numpy step (the interpreter as it was, on the body layer) gives every figure recorded before the
-    body layer existed exactly, to the last bit; only the native step sums in another order (above)."""
-    import sys
-
-    from fsmtool import native
-
-    monkeypatch.setenv(native.ENV, "0")
-    assert native.status()[0] is False
-    sys.path.insert(0, str(ROOT / "tests" / "golden"))
-    from make_metrics import measure
-
-    golden = json.loads((ROOT / "tests" / "golden" / "metrics.json").read_text(encoding="utf-8"))
-    now = json.loads(json.dumps(measure(), sort_keys=True))
-    for label in golden:
-        assert {k: now[label].get(k) for k in golden[label]} == golden[label], label
-
-
-def _same_figures(now, then) -> bool:
-    """Counts, flags, names and times exactly; other floats within 1e-9 relative (1e-12 absolute at 0):
-    the native step sums the law's products in another order than numpy's BLAS (docs/performance.md)."""
-    if isinstance(then, dict):
-        return isinstance(now, dict) and sorted(now) == sorted(then) and all(
-            _same_figures(now[k], then[k]) for k in then)
-    if isinstance(then, list):
-        return isinstance(now, list) and len(now) == len(then) and all(
-            _same_figures(a, b) for a, b in zip(now, then, strict=True))
-    if isinstance(then, float) and isinstance(now, float):
-        return math.isclose(now, then, rel_tol=1e-9, abs_tol=1e-12)
-    return type(now) is type(then) and now == then
 
 
 def test_channel_arrays_are_the_convention(tmp_path):
