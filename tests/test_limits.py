@@ -11,9 +11,11 @@ from pathlib import Path
 import pytest
 
 from fsmtool.spec import limits as L
+from fsmtool.spec import settings
 
 SCHEMAS = Path(__file__).resolve().parent.parent / "schemas"
-FILE_SCHEMAS = ("machine", "composite", "scenario")
+FILE_SCHEMAS = ("machine", "composite", "scenario", "search")
+TERMS = "/properties/objective/properties"
 TIME = (L.MIN_TIME, L.MAX_DURATION)
 KP, KD = (0, L.MAX_KP), (0, L.MAX_KD)
 # JSON pointer (fnmatch pattern) of every number in the schemas -> (lowest, highest) allowed.
@@ -59,6 +61,23 @@ NUMBERS = {
         "/definitions/terrain/properties/height": (-L.MAX_STEP_HEIGHT, L.MAX_STEP_HEIGHT),
         "/definitions/terrain/properties/degrees": (-L.MAX_SLOPE_DEG, L.MAX_SLOPE_DEG),
     },
+    "search": {
+        "/properties/generations": (1, L.MAX_GENERATIONS),
+        "/properties/population": (1, L.MAX_POPULATION),
+        "/properties/sigma": (0, L.MAX_SIGMA),
+        "/properties/duration": TIME,
+        "/properties/seed": (0, L.MAX_SEED),
+        "/properties/holdout_every": (1, L.MAX_GENERATIONS),
+        # every declared term (fsmtool/spec/settings.py) has a weight, and no other term is in the schema
+        **{f"{TERMS}/{name}": (0, L.MAX_WEIGHT) for name in settings.TERMS},
+        **{f"{TERMS}/{name}/properties/weight": (0, L.MAX_WEIGHT) for name in settings.TERMS},
+        f"{TERMS}/speed/properties/target": (0, L.MAX_SPEED),
+        f"{TERMS}/distance/properties/allowance": (0, L.MAX_ALLOWANCE),
+        "/$defs/parameter/properties/low": (-L.MAX_PARAMETER_VALUE, L.MAX_PARAMETER_VALUE),
+        "/$defs/parameter/properties/high": (-L.MAX_PARAMETER_VALUE, L.MAX_PARAMETER_VALUE),
+        "/$defs/parameter/properties/range": (1, L.MAX_GAIN_RANGE),
+        "/$defs/parameter/properties/spread": (0, L.MAX_PARAMETER_VALUE),
+    },
 }
 # Lists with a length bound of their own (the reader's node limit bounds every other list).
 LISTS = {
@@ -66,6 +85,9 @@ LISTS = {
     ("scenario", "/properties/pushes"): L.MAX_PUSHES,
     ("scenario", "/properties/balls"): L.MAX_BALLS,
     ("scenario", "/properties/terrain"): L.MAX_TERRAIN,
+    ("search", "/properties/parameters"): L.MAX_PARAMETERS,
+    ("search", "/properties/scenarios/properties/training"): L.MAX_SCENARIOS,
+    ("search", "/properties/scenarios/properties/heldout"): L.MAX_SCENARIOS,
 }
 
 
@@ -118,6 +140,17 @@ def test_schema_bounds_are_the_limits_module(name):
         assert _bounds(node) == table[patterns[0]], f"{name}{pointer}"
     for pattern in table:
         assert any(fnmatch.fnmatchcase(p, pattern) for p in numbers), f"{name}{pattern} matches nothing"
+
+
+def test_the_search_schema_states_the_search_defaults():
+    """The defaults the search schema's descriptions repeat are fsmtool/spec/settings.py's."""
+    props = _schema("search")["properties"]
+    assert props["method"]["enum"] == list(settings.METHODS)
+    assert f"{settings.METHODS[0]}: the course project's random local search (default)" in \
+        props["method"]["description"]
+    assert f"within a factor of {settings.DEFAULT_RANGE:g}" in props["parameters"]["description"]
+    allowance = props["objective"]["properties"]["distance"]["properties"]["allowance"]["description"]
+    assert f"(default {settings.DRIFT_ALLOWANCE:g})" in allowance
 
 
 def test_list_lengths_are_the_limits_module():

@@ -10,8 +10,9 @@ from test_optimize_search import findings_of, write_search
 
 from fsmtool.analysis import walk_terms as W
 from fsmtool.analysis.series import gait_series
-from fsmtool.optimize.objective import TERM_UNITS, WALK_TERMS, evaluate_terms, walk_term
-from fsmtool.spec.search import TERMS, Term
+from fsmtool.optimize.objective import VALUES, evaluate_terms, term_value, walk_term
+from fsmtool.spec.search import Term
+from fsmtool.spec.settings import TERM_UNITS, TERMS, WALK_TERMS
 
 DURATION = 8.0  # [s] six steady cycles after the warm-up at a stride of 1 s
 
@@ -35,6 +36,30 @@ def test_every_walking_term_has_a_unit_and_a_name_in_the_schema():
     objective = load_schema("search")["properties"]["objective"]["properties"]
     for name in WALK_TERMS:
         assert name in TERMS and TERM_UNITS[name] and name in objective
+
+
+def test_every_declared_term_is_computed_and_documented_with_its_unit():
+    """fsmtool/spec/settings.py declares each term once: objective.py computes exactly those, and
+    docs/optimize.md's table lists exactly those, each once with the declared unit."""
+    import re
+    from pathlib import Path
+
+    assert list(VALUES) == list(TERMS)
+    text = (Path(__file__).resolve().parents[1] / "docs" / "optimize.md").read_text(encoding="utf-8")
+    table = text.split("### Objective terms", 1)[1].split("\n\n")[2]
+    rows = re.findall(r"^\| `(\w+)` \|.*\| ([^|]+) \|$", table, re.M)
+    assert len(rows) == len(TERMS) and dict(rows) == TERM_UNITS
+
+
+def test_a_term_without_its_recording_is_refused_by_name():
+    from fsmtool.errors import FsmtoolError
+
+    run = {"fell": False, "survived_s": 8.0, "distance_m": 1.0, "mean_speed_mps": 0.1,
+           "sum_abs_joint_velocity": 4.0}
+    assert term_value(Term("effort", 1.0), run, 8.0) == 0.5
+    for name in ("naturalness", "tracking", "no_such_term"):
+        with pytest.raises(FsmtoolError, match=f"term '{name}' cannot be computed"):
+            term_value(Term(name, 1.0), run, 8.0)
 
 
 def test_tracking_rises_as_the_curves_leave_the_reference():

@@ -9,31 +9,35 @@ from __future__ import annotations
 
 from fsmtool.errors import UsageError
 from fsmtool.optimize.checkpoint import CHECKPOINT
+from fsmtool.spec.settings import DEFAULT_RANGE, METHODS
+from fsmtool.spec.settings import DEFAULTS as SEARCH
 
-# The command line's own defaults (a search file states its own; a flag given overrides it).
-DEFAULTS = {"method": "local", "generations": 20, "population": 16, "duration": "10", "sigma": 0.3,
-            "seed": 0}
+# The settings a flag may give, at the search's defaults (a search file states its own; a flag given
+# overrides it); a search file's holdout_every has no flag.
+DEFAULTS = {key: SEARCH[key] for key in ("method", "generations", "population", "duration", "sigma", "seed")}
 
 
 def add_parser(parser) -> None:
     parser.add_argument("file", help="machine file whose default gains are searched, or a search file "
                         "(kind: search) naming the machine, parameters, objective and scenarios")
-    parser.add_argument("--method", choices=("local", "cma"),
+    parser.add_argument("--method", choices=METHODS,
                         help="local: the course project's random local search (default); cma: CMA-ES")
-    parser.add_argument("--generations", type=int, metavar="N", help="default 20")
-    parser.add_argument("--population", type=int, metavar="N",
-                        help="candidates per generation, simulated as one batch (default 16)")
-    parser.add_argument("--duration", metavar="S", help="simulated time of each evaluation [s] (default 10)")
-    parser.add_argument("--sigma", type=float, help="initial step in log-gain units (default 0.3)")
-    parser.add_argument("--gain-range", type=float, metavar="F",
-                        help="each gain stays within [k0/F, k0*F] (default 4; machine files only)")
+    parser.add_argument("--generations", type=int, metavar="N", help=f"default {DEFAULTS['generations']}")
+    parser.add_argument("--population", type=int, metavar="N", help="candidates per generation, simulated "
+                        f"as one batch (default {DEFAULTS['population']})")
+    parser.add_argument("--duration", metavar="S",
+                        help=f"simulated time of each evaluation [s] (default {DEFAULTS['duration']:g})")
+    parser.add_argument("--sigma", type=float,
+                        help=f"initial step in log-gain units (default {DEFAULTS['sigma']:g})")
+    parser.add_argument("--gain-range", type=float, metavar="F", help="each gain stays within [k0/F, k0*F] "
+                        f"(default {DEFAULT_RANGE:g}; machine files only)")
     parser.add_argument("--min-speed", type=float, metavar="MPS",
                         help="required mean speed [m/s] (default: 90%% of the machine's own speed, if it "
                         "stays up; a machine that stays put must keep staying put; machine files only)")
     parser.add_argument("--scenario", metavar="FILE",
                         help="scenario every candidate runs in (pushes, balls, terrain), so that the "
                         "search keeps gains that stay up; default: flat ground (machine files only)")
-    parser.add_argument("--seed", type=int, metavar="N", help="default 0")
+    parser.add_argument("--seed", type=int, metavar="N", help=f"default {DEFAULTS['seed']}")
     parser.add_argument("--backend", choices=("local", "ray"), default="local",
                         help="local: batches here (default); ray: the same batches as Ray tasks "
                         "(pip install 'fsmtool[ray]')")
@@ -53,7 +57,7 @@ def run(args) -> int:
     from fsmtool.optimize.record import files_read
     from fsmtool.spec import Composite, Machine
     from fsmtool.spec.scenario import Scenario
-    from fsmtool.spec.search import DEFAULT_RANGE, Search
+    from fsmtool.spec.search import Search
 
     given = {k: getattr(args, k) for k in DEFAULTS if getattr(args, k) is not None}
     for key, value in DEFAULTS.items():

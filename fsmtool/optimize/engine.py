@@ -15,12 +15,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fsmtool.optimize.backend import BatchTask
-from fsmtool.optimize.objective import ASK_TARGET, RECORDED_TERMS, Evaluation, default_terms, evaluate_terms
+from fsmtool.optimize.objective import ASK_TARGET, Evaluation, default_terms, evaluate_terms
 from fsmtool.optimize.search import SearchConfig, SearchState, search
 from fsmtool.optimize.space import ParamSpace
 from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Exit
 from fsmtool.spec.search import Parameter, Search, Term
+from fsmtool.spec.settings import RECORDED_TERMS
 
 
 @dataclass

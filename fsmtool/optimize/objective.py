@@ -8,27 +8,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsmtool.sim.metrics import SimResult
+from fsmtool.spec.settings import DRIFT_ALLOWANCE, RECORDING, TERM_KINDS, WALK, WALK_TERMS
 
 # Weights that make the guards dominate: any fall costs more than any effort saving, and so does
 # walking slower than asked. (Optimising effort alone makes winners fall or walk in place.)
 FALL_WEIGHT = 1000.0  # [-] per fraction of the run not survived
 SPEED_WEIGHT = 200.0  # [s/m] per m/s below the minimum speed
-DRIFT_WEIGHT = 200.0  # [1/m] per metre of drift beyond the allowance, for machines that stay put
-DRIFT_ALLOWANCE = 0.1  # [m]
+DRIFT_WEIGHT = 200.0  # [1/m] per metre of drift beyond the allowance (DRIFT_ALLOWANCE), for a stand
 
-
-# -- the objective: named terms with weights ----------------------------------------------------------
-# What each term measures, per evaluation run, and its unit (docs/optimize.md).
-TERM_UNITS = {"seed": "rad", "fall": "-", "speed": "m/s", "distance": "m", "effort": "rad/s",
-              "naturalness": "-", "lateral": "m", "heading": "deg",
-              # walking like a human (fsmtool/analysis/walk_terms.py, after its WARMUP_S)
-              "tracking": "deg", "cadence": "steps/min", "toe_off": "%", "double_support": "%",
-              "push_off": "deg", "strike_knee": "deg", "work": "J/(kg m)", "angular_momentum": "kg m^2/s",
-              "torso": "deg", "bounce": "m/s^2"}
-# The terms computed from a recording of the run: a search with one records its runs (docs/optimize.md).
-WALK_TERMS = ("tracking", "cadence", "toe_off", "double_support", "push_off", "strike_knee", "work",
-              "angular_momentum", "torso", "bounce")
-RECORDED_TERMS = ("naturalness", *WALK_TERMS)
+# -- the objective: named terms with weights (declared, with units, in fsmtool/spec/settings.py) --------
+KINDS = {kind.name: kind for kind in TERM_KINDS}
 SPATIAL_FIGURES = ("lateral_distance_m", "heading_drift_deg")  # metrics of a 3D body's runs
 # A term that came out nan, inf or larger (a blown-up run) counts this much, never nan: so a cost is
 # bounded (fsmtool/optimize/resume.py MAX_COST) and every figure of a search is finite.
@@ -49,31 +38,40 @@ def figures(result: SimResult) -> dict:
                if getattr(result, key) is not None}}
 
 
+def _survived(run: dict) -> float:
+    return max(run["survived_s"], 1e-6)  # [s] never 0: effort is per second survived
+
+
+# How each declared term (fsmtool/spec/settings.py TERM_KINDS) is computed from one run's figures (see
+# ``figures``; a recorded run's also hold "naturalness" and "gait"), ``term`` (its target, allowance) and
+# the run's duration [s], before its weight.
+VALUES = {
+    # the course project's measure, unchanged: sum |joint angular velocity|
+    "seed": lambda term, run, duration: run["sum_abs_joint_velocity"],
+    "fall": lambda term, run, duration: 1.0 - min(run["survived_s"] / duration, 1.0) if run["fell"] else 0.0,
+    "speed": lambda term, run, duration: max(0.0, term.target - run["mean_speed_mps"]),
+    "distance": lambda term, run, duration: max(0.0, abs(run["distance_m"]) - term.allowance),
+    # the same per second survived: a fall does not make it smaller
+    "effort": lambda term, run, duration: run["sum_abs_joint_velocity"] / _survived(run),
+    "naturalness": lambda term, run, duration: 1.0 - run["naturalness"],  # 0: like the normative curves
+    # a 3D body's sideways travel of the centre of mass, and its heading at the end, either way
+    "lateral": lambda term, run, duration: abs(run.get("lateral_distance_m", 0.0)),
+    "heading": lambda term, run, duration: abs(run.get("heading_drift_deg", 0.0)),
+    **{name: lambda term, run, duration: walk_term(term.name, run["gait"]) for name in WALK_TERMS},
+}
+# What a run's figures must hold for a term of each source (the recorded run's analyses)
+NEEDS = {RECORDING: "naturalness", WALK: "gait"}
+
+
 def term_value(term, run: dict, duration: float) -> float:
     """The value of ``term`` (fsmtool.spec.search.Term) for one run's figures, before its weight."""
-    survived = max(run["survived_s"], 1e-6)
-    if term.name == "seed":  # the course project's measure, unchanged: sum |joint angular velocity|
-        value = run["sum_abs_joint_velocity"]
-    elif term.name == "effort":  # the same per second survived: a fall does not make it smaller
-        value = run["sum_abs_joint_velocity"] / survived
-    elif term.name == "fall":
-        value = 1.0 - min(run["survived_s"] / duration, 1.0) if run["fell"] else 0.0
-    elif term.name == "speed":
-        value = max(0.0, term.target - run["mean_speed_mps"])
-    elif term.name == "distance":
-        value = max(0.0, abs(run["distance_m"]) - term.allowance)
-    elif term.name == "lateral":  # a 3D body's sideways travel of the centre of mass, either way
-        value = abs(run.get("lateral_distance_m", 0.0))
-    elif term.name == "heading":  # a 3D body's heading at the end against its start, either way
-        value = abs(run.get("heading_drift_deg", 0.0))
-    elif term.name == "naturalness" and "naturalness" in run:  # 0: like the normative human curves
-        value = 1.0 - run["naturalness"]
-    elif term.name in WALK_TERMS and "gait" in run:
-        value = walk_term(term.name, run["gait"])
-    else:
+    kind = KINDS.get(term.name)
+    needed = NEEDS.get(kind.source) if kind is not None else None
+    if kind is None or (needed is not None and needed not in run):
         from fsmtool.errors import FsmtoolError
 
         raise FsmtoolError(f"term {term.name!r} cannot be computed by this fsmtool (see docs/optimize.md)")
+    value = VALUES[term.name](term, run, duration)
     return float(min(value, NOT_FINITE)) if np.isfinite(value) else NOT_FINITE
 
 

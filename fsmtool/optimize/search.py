@@ -16,8 +16,8 @@ import numpy as np
 
 from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.spec.limits import MAX_DURATION, MAX_GENERATIONS, MAX_POPULATION, MAX_SEED, MAX_SIGMA
+from fsmtool.spec.settings import DEFAULTS, METHODS
 
-METHODS = ("local", "cma")
 SUCCESS_GROWTH, FAILURE_SHRINK, MIN_SIGMA = 1.25, 0.85, 0.02  # local search step-size rule
 
 
@@ -25,12 +25,12 @@ SUCCESS_GROWTH, FAILURE_SHRINK, MIN_SIGMA = 1.25, 0.85, 0.02  # local search ste
 class SearchConfig:
     """How to search."""
 
-    method: str = "local"
-    generations: int = 20
-    population: int = 16  # candidates per generation, simulated as one batch
-    sigma: float = 0.3  # initial step, in search units (log-gain: 0.3 is about +-35 %)
-    duration: float = 10.0  # [s] each evaluation run
-    seed: int = 0
+    method: str = DEFAULTS["method"]
+    generations: int = DEFAULTS["generations"]
+    population: int = DEFAULTS["population"]  # candidates per generation, simulated as one batch
+    sigma: float = DEFAULTS["sigma"]  # [search units] initial step
+    duration: float = DEFAULTS["duration"]  # [s] each evaluation run
+    seed: int = DEFAULTS["seed"]
     control_dt: float | None = None  # [s]
     scenario: object | None = None  # a Scenario every candidate runs in (pushes, terrain); None: flat
 

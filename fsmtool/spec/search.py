@@ -18,14 +18,8 @@ from fsmtool.spec.machine import ALL_GAIN_KEYS, BALANCE_KEYS, Balance, Gains, Ma
 from fsmtool.spec.model import is_spatial
 from fsmtool.spec.numbers import Scale, default_scale, is_angle, limits_of
 from fsmtool.spec.scenario import Scenario
+from fsmtool.spec.settings import DEFAULT_RANGE, DEFAULTS, DRIFT_ALLOWANCE, METHODS, TERMS
 from fsmtool.spec.source import SourceMap
-
-# The objective's terms (docs/optimize.md says what each measures and in which unit).
-DEFAULT_RANGE = 4.0  # [-] a log-scaled parameter without bounds (a gain): within [k0 / 4, 4 k0]
-TERMS = ("seed", "fall", "speed", "distance", "effort", "naturalness", "lateral", "heading",
-         "tracking", "cadence", "toe_off", "double_support", "push_off", "strike_knee", "work",
-         "angular_momentum", "torso", "bounce")
-METHODS = ("local", "cma")
 
 
 class PathError(ValueError):
@@ -50,7 +44,7 @@ class Term:
     name: str
     weight: float
     target: float | None = None
-    allowance: float = 0.1
+    allowance: float = DRIFT_ALLOWANCE
 
 
 @dataclass(frozen=True)
@@ -72,13 +66,13 @@ class Search:
     terms: tuple[Term, ...]  # empty: the command line's guarded effort objective
     training: tuple[ScenarioRef, ...]
     heldout: tuple[ScenarioRef, ...] = ()
-    method: str = "local"
-    generations: int = 20
-    population: int = 16
-    sigma: float = 0.3
-    duration: float = 10.0  # [s] each evaluation run
-    seed: int = 0
-    holdout_every: int = 5  # [generations] between held-out checks of the best so far
+    method: str = DEFAULTS["method"]
+    generations: int = DEFAULTS["generations"]
+    population: int = DEFAULTS["population"]
+    sigma: float = DEFAULTS["sigma"]
+    duration: float = DEFAULTS["duration"]  # [s] each evaluation run
+    seed: int = DEFAULTS["seed"]
+    holdout_every: int = DEFAULTS["holdout_every"]  # [generations]
     description: str = ""
     version: int = 1
     source: SourceMap = SourceMap()
@@ -293,5 +287,5 @@ def pointer(spec, path: str) -> str:
     return "/" + "/".join(t)
 
 
-__all__ = ["Balance", "METHODS", "TERMS", "Parameter", "PathError", "Scale", "ScenarioRef", "Search", "Term",
-           "default_scale", "is_angle", "limits_of"]
+__all__ = ["Balance", "DEFAULTS", "DEFAULT_RANGE", "DRIFT_ALLOWANCE", "METHODS", "TERMS", "Parameter",
+           "PathError", "Scale", "ScenarioRef", "Search", "Term", "default_scale", "is_angle", "limits_of"]
