@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from fsmtool.findings import Finding, error, locate
+from fsmtool.spec.limits import MAX_TORSO_TILT
 from fsmtool.spec.machine import (
     SPATIAL_ONLY_KINDS,
     SPATIAL_ONLY_ROLES,
@@ -19,9 +20,9 @@ from fsmtool.spec.machine import (
 )
 from fsmtool.spec.model import is_spatial, model_label
 
-# The torso's pitch and roll targets are world-frame angles with no joint of their own; beyond this the
-# biped is falling.
-TORSO_RANGE = (-1.0, 1.0)  # [rad]
+# The torso's pitch and roll targets are world-frame angles with no joint of their own; beyond the fall
+# rule's tilt the biped is falling.
+TORSO_RANGE = (-MAX_TORSO_TILT, MAX_TORSO_TILT)  # [rad]
 _SPATIAL_GAINS = SPATIAL_ONLY_KINDS + SPATIAL_ROLE_GAIN_KEYS
 _LATERAL = ("cd_lateral", "cv_lateral")
 

@@ -12,11 +12,12 @@ from fsmtool.body.bind import hip_lever_bound
 from fsmtool.body.biped import Biped
 from fsmtool.sim.explain import diverged_details, fall_details
 from fsmtool.sim.feedback import Layout
+from fsmtool.spec.limits import MAX_TORSO_TILT
 
 # A fall: the hips closer than this to the lower ankle, the torso pitched past this, or any body but a
 # foot on the ground. Standing, biped2d's hips are 0.90 m above the ankles; a deep crouch keeps them > 0.6 m.
 FALL_HIP_SHARE = 0.5  # [-] of the standing hip-to-ankle height (biped2d: 0.45 of 0.90 m)
-FALL_TORSO_PITCH = 1.0  # [rad] |torso pitch| (57 degrees)
+FALL_TORSO_PITCH = MAX_TORSO_TILT  # [rad] |torso pitch|, and |roll| on a 3D body
 
 
 def fall_hip_height(biped: Biped) -> float:

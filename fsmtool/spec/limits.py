@@ -34,6 +34,9 @@ MAX_ANGLE = math.radians(MAX_ANGLE_DEG)  # [rad]
 # (17.5 rad/m) is eight times that. Stated in degrees like the angles.
 MAX_BALANCE_DEG = 1000.0  # [deg/m], [deg s/m]
 MAX_BALANCE = math.radians(MAX_BALANCE_DEG)  # [rad/m], [rad s/m]
+# The torso's world angles (pitch, and roll on a 3D body): past this the biped is falling. The fall rule
+# (fsmtool/sim/falls.py, the native step with it) and the bound on a torso target (fsmtool/check/).
+MAX_TORSO_TILT = 1.0  # [rad] 57 degrees
 
 # -- feasibility overrides -------------------------------------------------------------------------------
 MIN_VELOCITY_LIMIT = 0.1  # [rad/s] slower than that no gait moves a joint at all
