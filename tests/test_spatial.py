@@ -11,7 +11,7 @@ import pytest
 from tests_binding import bound_mapping, machine_head
 
 from fsmtool.body import load_body
-from fsmtool.body.channels import PLANAR, SPATIAL
+from fsmtool.body.channels import PLANAR, SAGITTAL_PLANE, SPATIAL, TRANSVERSE_PLANE
 from fsmtool.body.played import joint_pose
 from fsmtool.check.feasibility import check_machine_feasibility
 from fsmtool.load import check_file, check_machine_file, dump_machine, load_file, load_machine
@@ -33,6 +33,16 @@ def test_the_3d_channel_set_extends_the_planar_one_in_its_order():
     assert SPATIAL.leg_names == ("hip_l", "hip_r", "knee_l", "knee_r", "ankle_l", "ankle_r", "hip_roll_l",
                                  "hip_roll_r", "ankle_roll_l", "ankle_roll_r", "hip_yaw_l", "hip_yaw_r")
     assert PLANAR.leg_names == PLANAR.names[1:]
+
+
+def test_a_plane_is_found_by_name_with_its_trunk_and_hips():
+    """The heading is the transverse plane's trunk and the hip yaws its hips (what a turn shifts)."""
+    turn = SPATIAL.plane(TRANSVERSE_PLANE)
+    assert SPATIAL.names[turn.trunk] == "heading"
+    assert [SPATIAL.names[c] for c in turn.hips] == ["hip_yaw_l", "hip_yaw_r"]
+    assert PLANAR.plane(SAGITTAL_PLANE) is SPATIAL.plane(SAGITTAL_PLANE)
+    with pytest.raises(KeyError, match="the planar channels have no transverse plane"):
+        PLANAR.plane(TRANSVERSE_PLANE)
 
 
 def test_3d_roles_are_outward_for_the_leg_that_plays_them_and_the_heading_is_never_mirrored():

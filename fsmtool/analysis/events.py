@@ -14,8 +14,8 @@ import numpy as np
 
 from fsmtool.analysis.cycles import Cycle, clean_contact, touch_downs
 from fsmtool.analysis.series import N_SIDES
+from fsmtool.spec.model import SIDE_NAMES
 
-SIDE_NAMES = ("left", "right")
 # The figures, each with the reference scalar that is its human band (None: no published counterpart
 # under that name) and its unit. stance_percent is the toe-off's timing, swing_percent its complement.
 FIGURES = (

@@ -28,9 +28,9 @@ from fsmtool.analysis.reference import choose
 from fsmtool.analysis.scores import gait_profile_score, variable_scores
 from fsmtool.analysis.series import N_SIDES, GaitSeries, batch_series
 from fsmtool.body.channels import LEG_KINDS
+from fsmtool.spec.model import SIDE_NAMES
 
 PERCENT = np.linspace(0.0, 100.0, N_POINTS)  # [%] of the cycle
-SIDE_NAMES = ("left", "right")
 
 
 @dataclass(frozen=True)

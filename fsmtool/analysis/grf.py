@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from fsmtool.analysis.cycles import N_POINTS, Cycle
-from fsmtool.analysis.events import SIDE_NAMES
 from fsmtool.analysis.kinetics import resample
+from fsmtool.spec.model import SIDE_NAMES
 
 PERCENT = np.linspace(0.0, 100.0, N_POINTS)  # [%] of stance or of the cycle
 SPLIT = 50.0  # [%] of stance: the first hump is looked for before it, the second after

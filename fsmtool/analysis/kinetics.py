@@ -16,6 +16,7 @@ import numpy as np
 
 from fsmtool.analysis.cycles import N_POINTS, Cycle
 from fsmtool.analysis.normative import CLINICAL_SIGN, SIDE_SIGN
+from fsmtool.spec.model import SIDE_NAMES
 
 PERCENT = np.linspace(0.0, 100.0, N_POINTS)  # [%] of the cycle
 MAX_CYCLES = 10  # per leg, spread over the run: the kinetics' cost is bounded whatever the run's length
@@ -116,5 +117,5 @@ def kinetics_figures(kinetics: Kinetics, mass: float, reference) -> dict:
                                                       moment_name),
                         "power_w_per_kg": _compare(kinetics.power[:, :, j].mean(axis=0), reference,
                                                    power_name)}
-    return {"cycles": {"left": int(kinetics.side(0).sum()), "right": int(kinetics.side(1).sum())},
+    return {"cycles": {name: int(kinetics.side(s).sum()) for s, name in enumerate(SIDE_NAMES)},
             "mass_kg": round(mass, 4), "method": "mj_inverse", "joints": joints}

@@ -15,10 +15,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from fsmtool.spec.machine import TRUNK_ROLES
+from fsmtool.spec.model import SIDE_NAMES
 
 # The planar channels: the torso is a virtual channel; the six others are leg hinges.
 CHANNELS = ("torso", "hip_l", "hip_r", "knee_l", "knee_r", "ankle_l", "ankle_r")
-SIDES = ("l", "r")  # index 0 is the left leg
+SIDES = tuple(side[0] for side in SIDE_NAMES)  # the leg channels' suffixes, "l" then "r": index 0 is left
 LEG_KINDS = ("hip", "knee", "ankle")  # the sagittal leg hinges, which every body has
 # The body parts a scenario may push: the torso (the body the root pitch hinge moves), then per leg the
 # bodies its hip, knee and ankle hinges move (the foot: the bound foot body).
@@ -64,18 +65,26 @@ class ChannelSet:
     def index(self, name: str) -> int:
         return self.names.index(name)
 
+    def plane(self, name: str) -> Plane:
+        """The plane called ``name`` (SAGITTAL, CORONAL or TRANSVERSE); KeyError where the set has none."""
+        found = [p for p in self.planes if p.name == name]
+        if not found:
+            raise KeyError(f"the {self.name} channels have no {name} plane")
+        return found[0]
+
     def leg(self, kind: str, side: int) -> int:
         """Index of leg channel ``kind`` (hip, knee, ankle, hip_roll, ...) of leg ``side`` (0 left)."""
         return self.names.index(f"{kind}_{SIDES[side]}")
 
 
-SAGITTAL = Plane("sagittal", 0, (1, 2), (3, 4, 5, 6), 0)
+SAGITTAL_PLANE, CORONAL_PLANE, TRANSVERSE_PLANE = "sagittal", "coronal", "transverse"
+SAGITTAL = Plane(SAGITTAL_PLANE, 0, (1, 2), (3, 4, 5, 6), 0)
 PLANAR = ChannelSet("planar", CHANNELS, (SAGITTAL,))
 SPATIAL = ChannelSet(
     "3d",
     CHANNELS + ("torso_roll", "hip_roll_l", "hip_roll_r", "ankle_roll_l", "ankle_roll_r",
                 "heading", "hip_yaw_l", "hip_yaw_r"),
-    (SAGITTAL, Plane("coronal", 7, (8, 9), (10, 11), 1), Plane("transverse", 12, (13, 14), (), None)))
+    (SAGITTAL, Plane(CORONAL_PLANE, 7, (8, 9), (10, 11), 1), Plane(TRANSVERSE_PLANE, 12, (13, 14), (), None)))
 # The trunk channels are named as the format's trunk roles (torso, torso_roll, heading): role -> channel.
 TRUNK_CHANNELS = {role: SPATIAL.index(role) for role in TRUNK_ROLES}
 

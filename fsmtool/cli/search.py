@@ -12,17 +12,18 @@ from pathlib import Path
 from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.optimize.checkpoint import CHECKPOINT
 from fsmtool.optimize.objective import ASK_TARGET
+from fsmtool.optimize.quick import FLAG_NAMES
+from fsmtool.report.search import PROGRESS
 
-OUTPUTS = (CHECKPOINT, "best.yaml", "result.json", "history.csv", "progress.png", "report.html")
-KEPT = (CHECKPOINT, "best.yaml", "history.csv", "progress.png")  # what a resume keeps
-FILE_ONLY = {"gain_range": "--gain-range", "min_speed": "--min-speed", "scenario": "--scenario"}
+OUTPUTS = (CHECKPOINT, "best.yaml", "result.json", "history.csv", PROGRESS, "report.html")
+KEPT = (CHECKPOINT, "best.yaml", "history.csv", PROGRESS)  # what a resume keeps
 
 
 def run_search_file(args, search, given: dict) -> int:
     """The search of search file ``args.file`` with the flags in ``given`` overriding its settings."""
     from fsmtool.optimize.record import files_read
 
-    for key, flag in FILE_ONLY.items():
+    for key, flag in FLAG_NAMES.items():  # a quick run's flags: a search file states these itself
         if getattr(args, key) is not None:
             raise UsageError(f"{flag} is for a machine file; a search file states it (docs/optimize.md)")
     if "duration" in given:
@@ -119,7 +120,7 @@ def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
             write_json(out / CHECKPOINT, checkpoint_data(search, files, keys, run, flags))
             write_atomic(out / "history.csv", history_csv(keys, run.terms, run.records))
             _write_best(runner, run, out, machine_file, flags)
-            write_progress(out / "progress.png", run.records, run.heldout)
+            write_progress(out / PROGRESS, run.records, run.heldout)
 
         save(run)
         show = Progress(search.generations * search.population + 1, run.search.evaluations)

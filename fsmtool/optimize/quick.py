@@ -16,7 +16,7 @@ from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.search import DEFAULT_RANGE, Parameter, Scale, ScenarioRef, Search, limits_of, value_at
 
 FLAT = "flat"  # the training set of a run without --scenario: level ground, nothing happens
-# The flags a search file states otherwise, as a resume's message names them.
+# The flags a search file states otherwise: a resume's message names them, and a search file refuses them.
 FLAG_NAMES = {"gain_range": "--gain-range", "min_speed": "--min-speed", "scenario": "--scenario"}
 
 

@@ -11,13 +11,12 @@ from fsmtool.analysis.series import phase_tables, run_series
 from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
 from fsmtool.report.html import write_html
 from fsmtool.report.kinetics import LAB_FILES, lab_figures, lab_section
-from fsmtool.report.plots import state_labels, write_plots
+from fsmtool.report.plots import PLOTS, state_labels, write_plots
 from fsmtool.report.timeseries import write_csv, write_timeseries
 
 # Every file a run of `fsmtool simulate` may write (metrics.json is the caller's): the names by which an
 # output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py), an earlier
 # version's gait figures (PNG then) included.
-PLOTS = ("joints.png", "com.png", "torso.png", "contacts.png", "torques.png")
 REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
                 "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES)
 # recorded for the inverse dynamics (fsmtool/analysis/lab.py), not kept in timeseries.npz

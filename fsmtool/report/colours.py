@@ -10,15 +10,17 @@ from __future__ import annotations
 
 import zlib
 
+from fsmtool.spec.model import SIDE_NAMES
+
 # matplotlib's tab20 without its greys (which read as "no state"): 18 light and dark pairs, as hex
 PALETTE = ("#1f77b4", "#aec7e8", "#ff7f0e", "#ffbb78", "#2ca02c", "#98df8a", "#d62728", "#ff9896",
            "#9467bd", "#c5b0d5", "#8c564b", "#c49c94", "#e377c2", "#f7b6d2", "#bcbd22", "#dbdb8d",
            "#17becf", "#9edae5")
-LEG = {"left": "#2ca02c", "right": "#ff7f0e"}  # the left and right leg in plots and in the video
+LEG = dict(zip(SIDE_NAMES, ("#2ca02c", "#ff7f0e"), strict=True))  # each leg in plots and in the video
 FALL = "#c00000"  # the fall's mark, its label in the video and the page
 # Which leg carries, as the strip along the top of a state band (hatching costs seconds on long runs)
 STANCE_COLOUR = {**LEG, "both": "#7f7f7f"}
-STANCE_MARK = {"left": "L", "right": "R", "both": "L+R"}
+STANCE_MARK = {**{side: side[0].upper() for side in SIDE_NAMES}, "both": "L+R"}
 
 
 def state_key(machine: str, state: str) -> str:

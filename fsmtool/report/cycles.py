@@ -9,13 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
-from fsmtool.analysis.gait import PERCENT, SIDE_NAMES, GaitAnalysis, SegmentGait, analyse
+from fsmtool.analysis.gait import PERCENT, GaitAnalysis, SegmentGait, analyse
 from fsmtool.analysis.normative import CLINICAL_NAME, SAGITTAL, human_band, reference_used, toe_off_percent
 from fsmtool.analysis.series import run_series
 from fsmtool.body.channels import LEG_KINDS, channel
 from fsmtool.report.files import atomic
 from fsmtool.report.svg import Chart
 from fsmtool.spec.limits import MAX_SEGMENTS
+from fsmtool.spec.model import SIDE_NAMES
 
 SIDE_COLOURS = ("#1f77b4", "#d62728")  # left, right: matplotlib's tab:blue and tab:red
 HUMAN_BAND, HUMAN_MEAN, HUMAN_TOE_OFF = "#cccccc", "#737373", "#8c8c8c"
@@ -126,7 +127,7 @@ def _title(machine: str, figures: dict) -> str:
     if not figures.get("stride_time_s"):
         return f"{machine}: no steady gait cycle"
     n = figures["cycles"]
-    return (f"{machine}: {n['left']} left and {n['right']} right cycles, stride "
+    return (f"{machine}: {' and '.join(f'{n[side]} {side}' for side in SIDE_NAMES)} cycles, stride "
             f"{figures['stride_length_m']['mean']:.2f} m in {figures['stride_time_s']['mean']:.2f} s, "
             + (f"naturalness {figures['naturalness']:.2f}" if figures.get("naturalness") is not None else
                f"a {figures.get('kind')}: no human reference"))
@@ -172,7 +173,7 @@ def _sides(pair: dict | None, scale: float = 100.0, unit: str = " %") -> str:
 def _figure_rows(f: dict) -> list[tuple[str, str]]:
     cv, asym = f.get("variability_cv") or {}, f.get("asymmetry") or {}
     return [
-        ("steady cycles (left / right)", f"{f['cycles']['left']} / {f['cycles']['right']}"),
+        (f"steady cycles ({' / '.join(SIDE_NAMES)})", " / ".join(str(f["cycles"][s]) for s in SIDE_NAMES)),
         ("stride length", _num((f.get("stride_length_m") or {}).get("mean"), " m")),
         ("stride time", _num((f.get("stride_time_s") or {}).get("mean"), " s")),
         ("cadence", _num(f.get("cadence_steps_per_min"), " steps/min", digits=4)),

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from fsmtool.report import tables
 from fsmtool.report.files import atomic
+from fsmtool.report.plots import PLOTS
 from fsmtool.report.tables import esc
 from fsmtool.report.video import HEIGHT, WIDTH
 
@@ -32,13 +33,6 @@ SUMMARY_KEYS = (
     ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"), ("timestep_s", "physics timestep", "s"),
     ("physics_steps", "physics steps", ""), ("wall_s", "wall time", "s"),
 )
-PLOT_TITLES = {
-    "joints.png": "Joint angles against their targets (FSM states shaded, the stance leg along the top)",
-    "com.png": "Centre of mass: forward speed and height (dashed: perturbations)",
-    "torso.png": "Torso pitch",
-    "contacts.png": "Foot contacts",
-    "torques.png": "Joint torques against the actuator limits",
-}
 
 
 def _value(value) -> str:
@@ -87,7 +81,7 @@ def video_section(video: str | None, gif: str | None, size=None) -> str:
 def plots_section(plots: list[str]) -> str:
     parts = ["<h2>Plots</h2>"]
     for name in plots:
-        caption = PLOT_TITLES.get(name, name)
+        caption = PLOTS.get(name, name)
         parts.append(f'<h3>{html.escape(caption)}</h3><img src="{name}" alt="{html.escape(caption)}">')
     return "\n".join(parts)
 

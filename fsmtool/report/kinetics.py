@@ -9,13 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
-from fsmtool.analysis.events import LABELS, SIDE_NAMES
+from fsmtool.analysis.events import LABELS
 from fsmtool.analysis.grf import PERCENT as STANCE_PERCENT
 from fsmtool.analysis.grf import human_stance
 from fsmtool.analysis.kinetics import PERCENT, TITLES, VARIABLES
 from fsmtool.report.cycles import HUMAN_BAND, HUMAN_MEAN, SIDE_COLOURS
 from fsmtool.report.files import atomic
 from fsmtool.report.svg import Chart
+from fsmtool.spec.model import SIDE_NAMES
 
 KINETICS, GRF, MAP = "kinetics.svg", "grf.svg", "map.svg"
 LAB_FILES = (KINETICS, GRF, MAP)

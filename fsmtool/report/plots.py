@@ -15,6 +15,7 @@ import numpy as np
 from fsmtool.body.channels import leg_names
 from fsmtool.report.colours import FALL, LEG, STANCE_COLOUR, state_colours, state_key
 from fsmtool.report.files import atomic
+from fsmtool.spec.model import SIDE_NAMES
 
 DPI = 100
 MAX_POINTS = 4000  # lines are thinned to about this many points: a plot cannot show more
@@ -23,6 +24,15 @@ MARGINS = {"left": 0.1, "right": 0.97}  # [-] of the figure width
 BAND_ALPHA = 0.25
 PAD = 0.015  # [-] of the time range added right of the end, so that a fall's line stays in sight
 STRIP = 0.06  # [-] of an axes' height: the strip along its top in the colour of the stance leg
+# Every time plot: its file, in the order write_plots draws them and report.html shows them, and the
+# caption report.html gives it.
+PLOTS = {
+    "joints.png": "Joint angles against their targets (FSM states shaded, the stance leg along the top)",
+    "com.png": "Centre of mass: forward speed and height (dashed: perturbations)",
+    "torso.png": "Torso pitch",
+    "contacts.png": "Foot contacts",
+    "torques.png": "Joint torques against the actuator limits",
+}
 
 
 def state_labels(program) -> list[str]:
@@ -179,7 +189,7 @@ def contacts_figure(c: Canvas, ts: dict) -> object:
     fig, (ax,) = _figure(3.5, 1)
     c.dress(ax, label_fall=True)
     contact = np.asarray(ts["contact"], bool)
-    for row, side in enumerate(("left", "right")):
+    for row, side in enumerate(SIDE_NAMES):
         spans = [(s, e - s) for s, e, on in _bands(contact[:, row].astype(int), c.time) if on]
         ax.broken_barh(spans, (row + 0.2, 0.6), color=LEG[side])
     ax.set_ylim(0, 2)
@@ -216,11 +226,6 @@ def write_plots(ts: dict, labels: list[str], out: Path, *, channels: tuple[str, 
     the fall's mark, ``end`` [s] the time simulated, ``at_limit`` the share of time at the torque limit.
     """
     c = canvas(ts, labels, phases, events=events, fall=fall, end=end)
-    figures = {
-        "joints.png": joints_figure(c, ts, channels),
-        "com.png": com_figure(c, ts),
-        "torso.png": torso_figure(c, ts),
-        "contacts.png": contacts_figure(c, ts),
-        "torques.png": torques_figure(c, ts, channels, torque_low, torque_high, at_limit),
-    }
-    return [_save(fig, out / name) for name, fig in figures.items()]
+    figures = (joints_figure(c, ts, channels), com_figure(c, ts), torso_figure(c, ts), contacts_figure(c, ts),
+               torques_figure(c, ts, channels, torque_low, torque_high, at_limit))  # in PLOTS' order
+    return [_save(fig, out / name) for name, fig in zip(PLOTS, figures, strict=True)]

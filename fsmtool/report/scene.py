@@ -10,19 +10,19 @@ import copy
 import numpy as np
 
 from fsmtool.report.colours import LEG, rgba
+from fsmtool.spec.model import SIDE_NAMES
 from fsmtool.spec.scenario import heading
 
 ARROW_M_PER_N = 1 / 600  # [m/N] arrow length per newton of push: a 300 N push is 0.5 m long
 ARROW_LENGTH = (0.2, 1.5)  # [m] shortest and longest arrow, so that any push is visible and on screen
 ARROW_WIDTH = 0.06  # [m]
 ARROW_RGBA = (0.85, 0.1, 0.1, 1.0)
-SIDES = ("left", "right")  # the order of Biped.foot_bodies
 
 
 def leg_bodies(model, biped) -> dict[str, list[int]]:
     """Body ids of each leg: from its foot up to, not including, the body the root joints move."""
     out = {}
-    for side, foot in zip(SIDES, biped.foot_bodies, strict=True):
+    for side, foot in zip(SIDE_NAMES, biped.foot_bodies, strict=True):  # both left first
         chain, body = [], int(foot)
         while body > 0 and body != biped.root_body:
             chain.append(body)

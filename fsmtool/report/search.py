@@ -9,6 +9,7 @@ from pathlib import Path
 from fsmtool.report.files import atomic, write_atomic
 
 DPI = 100
+PROGRESS = "progress.png"  # the search's plot, beside report.html, which shows it
 
 
 def write_progress(path: Path, records: list[dict], heldout: list[dict]) -> Path:
@@ -90,7 +91,7 @@ every evaluation in
 <h2>Changed parameters</h2>
 {_table(["parameter", "before", "after"], changes)}
 <h2>Progress</h2>
-<img src="progress.png" alt="cost against evaluations">
+<img src="{PROGRESS}" alt="cost against evaluations">
 </body></html>
 """
     return write_atomic(path, page)

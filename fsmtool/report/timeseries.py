@@ -12,6 +12,7 @@ import numpy as np
 from fsmtool.body.channels import leg_names
 from fsmtool.report.files import atomic
 from fsmtool.report.fixed import fits, fixed_cells, text_cell, text_cells
+from fsmtool.spec.model import SIDE_NAMES
 
 # What each array holds, for the file's own `readme` entry and docs/report.md.
 README = """time [s] (T,); phase (T,) index into state_names; angle, target (T, 7) [rad] in channel order \
@@ -41,7 +42,7 @@ BLOCK = 4096  # rows formatted at once: about 15 MB of numpy scratch
 
 def csv_columns(channels: tuple[str, ...]) -> list[tuple[str, str, list[str]]]:
     """Each recorded array with its unit and the names of its columns."""
-    legs, feet = leg_names(channels), ("left", "right")
+    legs, feet = leg_names(channels), SIDE_NAMES
     return [("angle", "rad", [f"angle_{c}" for c in channels]),
             ("target", "rad", [f"target_{c}" for c in channels]),
             ("torque", "N m", [f"torque_{j}" for j in legs]),

@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from fsmtool.body.channels import PLANAR, ChannelSet
+from fsmtool.body.channels import PLANAR, TRANSVERSE_PLANE, ChannelSet
 from fsmtool.body.played import channel_set, expand, legs_of, role_channels, role_sign, side_of_channel
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles
@@ -89,8 +89,9 @@ def _phase_rows(machine: Machine, state: State, stance: Stance, channels: Channe
             target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))
             kp[ch], kd[ch] = gains.kp, gains.kd
             defined[ch] = True
-    if channels.spatial:  # the swing thigh's yaw is written relative to the heading
-        heading, yaw = channels.index("heading"), channels.planes[2].hips
+    if channels.spatial:  # the swing thigh's yaw is written relative to the heading (the plane's trunk)
+        turn = channels.plane(TRANSVERSE_PLANE)
+        heading, yaw = turn.trunk, turn.hips
         target[list(yaw)] += np.where(defined[list(yaw)], target[heading], 0.0)
     st, sw = legs_of(stance)
     if sw < 0:  # double support: both hips share the torso torque
@@ -118,7 +119,8 @@ def _lay_out_segment(s: int, seg: Segment, channels: ChannelSet, rows: dict, inf
         stance = state.stance.mirrored() if mirrored else state.stance
         tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
         if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
-            turned = [channels.index("heading"), *channels.planes[2].hips]
+            turn = channels.plane(TRANSVERSE_PLANE)
+            turned = [turn.trunk, *turn.hips]
             tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
         balance = machine.balance_for(state)
         for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),

@@ -7,7 +7,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from fsmtool.spec.model import ModelRef, Physics, is_spatial
+from fsmtool.spec.model import SIDE_NAMES, ModelRef, Physics, is_spatial
 from fsmtool.spec.source import SourceMap
 
 # What a state's key pose can target. The stance hip has no target of its own: SIMBICON gives it the
@@ -63,8 +63,7 @@ class Exit(enum.Enum):
 class Stance(enum.Enum):
     """Which leg carries the body in a state."""
 
-    LEFT = "left"
-    RIGHT = "right"
+    LEFT, RIGHT = SIDE_NAMES  # one leg carries
     BOTH = "both"  # double support: both hips share the torso torque, both legs take stance_* targets
 
     def mirrored(self) -> Stance:

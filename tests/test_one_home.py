@@ -1,0 +1,65 @@
+"""One home per fact: the side names, the search's defaults and the channel planes are imported, not copied.
+
+Each test reads the code, or compares what the copies' owners see with the home: a new copy spelled out
+again, or a copy that drifted from its home, fails here.
+"""
+
+from __future__ import annotations
+
+import ast
+from dataclasses import fields
+from pathlib import Path
+
+from fsmtool.spec import settings
+from fsmtool.spec.model import SIDE_NAMES
+
+PACKAGE = Path(__file__).resolve().parents[1] / "fsmtool"
+
+
+def _trees():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        yield path.relative_to(PACKAGE).as_posix(), ast.parse(path.read_text(encoding="utf-8"))
+
+
+def _constant_tuple(node) -> tuple | None:
+    if isinstance(node, ast.Tuple | ast.List) and all(isinstance(e, ast.Constant) for e in node.elts):
+        return tuple(e.value for e in node.elts)
+    return None
+
+
+def test_the_side_names_are_spelled_once():
+    """('left', 'right') is written in fsmtool/spec/model.py only; everything else imports SIDE_NAMES."""
+    copies = [f"{name}:{node.lineno}" for name, tree in _trees() for node in ast.walk(tree)
+              if _constant_tuple(node) in (SIDE_NAMES, SIDE_NAMES[::-1]) and name != "spec/model.py"]
+    assert not copies, copies
+
+
+def test_planes_are_read_by_name():
+    """No `.planes[2]`: a plane is ChannelSet.plane(name), so a reordered channel set cannot misread it."""
+    copies = [f"{name}:{node.lineno}" for name, tree in _trees() for node in ast.walk(tree)
+              if isinstance(node, ast.Subscript) and isinstance(node.value, ast.Attribute)
+              and node.value.attr == "planes" and isinstance(node.slice, ast.Constant)]
+    assert not copies, copies
+
+
+def test_every_search_default_is_the_settings_one():
+    """A search file's omitted keys, the command line's absent flags and the engine's config agree."""
+    from fsmtool.cli.optimize import DEFAULTS as CLI
+    from fsmtool.load.search import DEFAULTS as LOADER
+    from fsmtool.optimize.search import SearchConfig
+    from fsmtool.spec.search import Search, Term
+
+    assert LOADER == settings.DEFAULTS
+    assert CLI == {k: v for k, v in settings.DEFAULTS.items() if k != "holdout_every"}
+    for cls in (Search, SearchConfig):
+        stated = {f.name: f.default for f in fields(cls) if f.name in settings.DEFAULTS}
+        assert stated == {k: settings.DEFAULTS[k] for k in stated}, cls.__name__
+    assert Term("distance", 1.0).allowance == settings.DRIFT_ALLOWANCE
+
+
+def test_a_search_file_refuses_the_quick_runs_flags_from_one_table():
+    from fsmtool.cli import search
+    from fsmtool.optimize.quick import FLAG_NAMES
+
+    assert search.FLAG_NAMES is FLAG_NAMES
+    assert set(FLAG_NAMES.values()) == {"--gain-range", "--min-speed", "--scenario"}
