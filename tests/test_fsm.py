@@ -180,3 +180,20 @@ def test_frozen_simulations_raise_no_more_events():
     d.run_until(1.0)
     assert {sim for _, sim, _ in d.log} == {0}
     assert d.clocks.wake[1] == np.inf
+
+
+def test_each_per_phase_field_is_declared_once_and_laid_out_per_phase():
+    """Program's per-phase fields come from one table (name, unit, how a phase gives its row): each
+    compiled array has a row per phase, and the tunable ones are exactly a batch's parameters."""
+    from dataclasses import fields
+
+    from fsmtool.sim.program import PHASE_FIELDS, PHASE_TABLE
+
+    program = compile_program(WALK)
+    assert program.n_phase == 4
+    for f in PHASE_TABLE:
+        assert f.metadata["unit"], f.name
+        assert getattr(program, f.name).shape[0] == program.n_phase, f.name
+    assert tuple(f.name for f in fields(BatchParams)) == PHASE_FIELDS
+    assert program.duration.tolist() == [0.3] * 4 and program.successor.tolist() == [1, 2, 3, 0]
+    assert BatchParams.repeat(program, 3).duration.shape == (3, 4)

@@ -6,7 +6,8 @@ Every name is resolved here, once; the step loop only gathers rows by phase inde
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from collections.abc import Callable
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
@@ -18,8 +19,6 @@ from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, pl
 EXIT_CODES = {Exit.TIMEOUT: 0, Exit.SWING_CONTACT: 1, Exit.NEVER: 2}
 SWITCH_CYCLE_END, SWITCH_IMMEDIATE = 0, 1
 SWITCH_CODES = {SwitchRule.CYCLE_END: SWITCH_CYCLE_END, SwitchRule.IMMEDIATE: SWITCH_IMMEDIATE}
-# Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
-PHASE_FIELDS = ("target", "target_next", "kp", "kd", "cd", "cv", "cd_lateral", "cv_lateral", "duration")
 
 
 @dataclass(frozen=True)
@@ -33,29 +32,62 @@ class PhaseInfo:
     mirrored: bool
 
 
+@dataclass(frozen=True)
+class Played:
+    """One phase as laid out: what each per-phase field of a Program is read from."""
+
+    machine: Machine  # the segment's, its gain overrides merged
+    state: State
+    rows: dict  # the state's rows as played with its stance (_phase_rows), the segment's turn added
+    successor: int  # [phase index]
+    cycle_end: bool  # leaving this phase completes the machine's cycle
+    segment: int
+
+
+def phase_field(unit: str, read: Callable[[Played], object] | None, dtype: type = float, *,
+                tunable: bool = False):
+    """A per-phase array of Program, declared once: its unit, how a phase's row is read from the phase as
+    played (None: worked out from the other fields in compile_program), its dtype, and whether it may
+    differ between the simulations of one batch (an optimiser varies it: BatchParams)."""
+    return field(metadata={"unit": unit, "read": read, "dtype": dtype, "tunable": tunable})
+
+
+def _row(key: str) -> Callable[[Played], object]:
+    return lambda played: played.rows[key]
+
+
+def _balance(key: str) -> Callable[[Played], float]:
+    return lambda played: getattr(played.machine.balance_for(played.state), key)
+
+
 @dataclass
 class Program:
-    """Per-phase arrays (leading axis: phase) and per-segment arrays (leading axis: segment)."""
+    """Per-phase arrays (leading axis: phase, each a phase_field) and per-segment arrays (leading axis:
+    segment)."""
 
     phases: tuple[PhaseInfo, ...]
-    target: np.ndarray  # (P, C) [rad] channel targets; world frame for the trunk and swing hip
-    target_next: np.ndarray  # (P, C) [rad] where a linear blend ends (= target under hold)
-    kp: np.ndarray  # (P, C) [N m/rad]
-    kd: np.ndarray  # (P, C) [N m s/rad]
-    hip_world: np.ndarray  # (P, 2)
-    hip_stance: np.ndarray  # (P, 2)
-    stance_share: np.ndarray  # (P,)
-    stance_side: np.ndarray  # (P,) 0 left, 1 right (left in double support: no balance term there)
-    swing_side: np.ndarray  # (P,) 0, 1, or -1 in double support
-    cd: np.ndarray  # (P,) [rad/m]
-    cv: np.ndarray  # (P,) [rad s/m]
-    cd_lateral: np.ndarray  # (P,) [rad/m] coronal foot placement (0 on a planar body)
-    cv_lateral: np.ndarray  # (P,) [rad s/m]
-    duration: np.ndarray  # (P,) [s]
-    exit: np.ndarray  # (P,) EXIT_CODES
-    successor: np.ndarray  # (P,) phase index
-    cycle_end: np.ndarray  # (P,) True where leaving this phase completes the machine's cycle
-    segment: np.ndarray  # (P,) segment index
+    # (P, C) channel targets; world frame for the trunk and swing hip
+    target: np.ndarray = phase_field("rad", _row("target"), tunable=True)
+    # (P, C) where a linear blend ends (= target under hold)
+    target_next: np.ndarray = phase_field("rad", None, tunable=True)
+    kp: np.ndarray = phase_field("N m/rad", _row("kp"), tunable=True)  # (P, C)
+    kd: np.ndarray = phase_field("N m s/rad", _row("kd"), tunable=True)  # (P, C)
+    hip_world: np.ndarray = phase_field("-", _row("hip_world"))  # (P, 2)
+    hip_stance: np.ndarray = phase_field("-", _row("hip_stance"))  # (P, 2)
+    stance_share: np.ndarray = phase_field("-", _row("stance_share"))  # (P,)
+    # (P,) 0 left, 1 right (left in double support: no balance term there)
+    stance_side: np.ndarray = phase_field("-", _row("stance_side"), int)
+    swing_side: np.ndarray = phase_field("-", _row("swing_side"), int)  # (P,) 0, 1, or -1 in double support
+    cd: np.ndarray = phase_field("rad/m", _balance("cd"), tunable=True)  # (P,)
+    cv: np.ndarray = phase_field("rad s/m", _balance("cv"), tunable=True)  # (P,)
+    # (P,) coronal foot placement (0 on a planar body)
+    cd_lateral: np.ndarray = phase_field("rad/m", _balance("cd_lateral"), tunable=True)
+    cv_lateral: np.ndarray = phase_field("rad s/m", _balance("cv_lateral"), tunable=True)  # (P,)
+    duration: np.ndarray = phase_field("s", lambda played: played.state.duration, tunable=True)  # (P,)
+    exit: np.ndarray = phase_field("-", lambda played: EXIT_CODES[played.state.exit], int)  # (P,) EXIT_CODES
+    successor: np.ndarray = phase_field("-", lambda played: played.successor, int)  # (P,) phase index
+    cycle_end: np.ndarray = phase_field("-", lambda played: played.cycle_end, bool)  # (P,)
+    segment: np.ndarray = phase_field("-", lambda played: played.segment, int)  # (P,) segment index
     seg_end: np.ndarray  # (S,) [s]
     seg_switch: np.ndarray  # (S,)
     seg_first: np.ndarray  # (S,) first phase of each segment
@@ -74,8 +106,14 @@ class Program:
         return self.channel_set.names
 
 
-def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet):
-    """Target, gain and rule rows of one state played with a given stance."""
+PHASE_TABLE = tuple(f for f in fields(Program) if "read" in f.metadata)  # every per-phase field
+READ = tuple(f for f in PHASE_TABLE if f.metadata["read"] is not None)  # those read from a played phase
+# Numeric per-phase fields that may differ between simulations of one batch (an optimiser varies them).
+PHASE_FIELDS = tuple(f.name for f in PHASE_TABLE if f.metadata["tunable"])
+
+
+def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet) -> dict:
+    """Target, gain and rule rows of one state played with a given stance (and which channels it sets)."""
     n = len(channels.names)
     target = np.zeros(n)
     kp = np.zeros(n)
@@ -94,12 +132,15 @@ def _phase_rows(machine: Machine, state: State, stance: Stance, channels: Channe
         heading, yaw = turn.trunk, turn.hips
         target[list(yaw)] += np.where(defined[list(yaw)], target[heading], 0.0)
     st, sw = legs_of(stance)
+    share = 1.0
     if sw < 0:  # double support: both hips share the torso torque
         hip_stance[:] = 1.0
-        return target, kp, kd, defined, hip_world, hip_stance, 0.5, st, sw
-    hip_world[sw] = 1.0
-    hip_stance[st] = 1.0
-    return target, kp, kd, defined, hip_world, hip_stance, 1.0, st, sw
+        share = 0.5
+    else:
+        hip_world[sw] = 1.0
+        hip_stance[st] = 1.0
+    return {"target": target, "kp": kp, "kd": kd, "defined": defined, "hip_world": hip_world,
+            "hip_stance": hip_stance, "stance_share": share, "stance_side": st, "swing_side": sw}
 
 
 def _played_machine(segment: Segment) -> Machine:
@@ -117,21 +158,16 @@ def _lay_out_segment(s: int, seg: Segment, channels: ChannelSet, rows: dict, inf
     for (i, mirrored), succ in zip(phases, successors, strict=True):
         state = machine.states[i]
         stance = state.stance.mirrored() if mirrored else state.stance
-        tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
+        row = _phase_rows(machine, state, stance, channels)
         if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
             turn = channels.plane(TRANSVERSE_PLANE)
             turned = [turn.trunk, *turn.hips]
-            tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
-        balance = machine.balance_for(state)
-        for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
-                           ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
-                           ("stance_side", st), ("swing_side", sw), ("cd", balance.cd),
-                           ("cv", balance.cv), ("cd_lateral", balance.cd_lateral),
-                           ("cv_lateral", balance.cv_lateral), ("duration", state.duration),
-                           ("exit", EXIT_CODES[state.exit]), ("successor", offset + succ),
-                           ("cycle_end", succ == initial), ("segment", s),
-                           ("linear", machine.interpolation is Interpolation.LINEAR)):
-            rows[key].append(value)
+            row["target"][turned] += np.where(row["defined"][turned], seg.heading, 0.0)
+        played = Played(machine, state, row, offset + succ, succ == initial, s)
+        for f in READ:
+            rows[f.name].append(f.metadata["read"](played))
+        rows["defined"].append(row["defined"])  # for the blends (compile_program)
+        rows["linear"].append(machine.interpolation is Interpolation.LINEAR)
         infos.append(PhaseInfo(machine.name, state.name, stance.value, s, mirrored))
     return offset + initial
 
@@ -142,45 +178,25 @@ def compile_program(spec: Machine | Composite) -> Program:
     A plain machine is a schedule of one segment that never ends.
     """
     segments = list(spec.segments) if isinstance(spec, Composite) else [Segment(spec, path="")]
-    rows: dict[str, list] = {k: [] for k in (
-        "target", "kp", "kd", "defined", "hip_world", "hip_stance", "stance_share", "stance_side",
-        "swing_side", "cd", "cv", "cd_lateral", "cv_lateral", "duration", "exit", "successor", "cycle_end",
-        "segment", "linear")}
+    rows: dict[str, list] = {k: [] for k in (*(f.name for f in READ), "defined", "linear")}
     infos: list[PhaseInfo] = []
     seg_first = []
     channels = channel_set(segments[0].machine.model)  # one body per run (fsmtool.body.body_of)
     for s, seg in enumerate(segments):
         seg_first.append(_lay_out_segment(s, seg, channels, rows, infos))
     arrays = {k: np.array(v) for k, v in rows.items()}
-    target = arrays["target"].astype(float)
-    succ = arrays["successor"]
+    per_phase = {f.name: arrays[f.name].astype(f.metadata["dtype"]) for f in READ}
+    target, succ = per_phase["target"], arrays["successor"]
     # A linear blend heads, channel by channel, for the successor's target where the successor
     # targets that channel in the same frame; elsewhere the key pose is held.
     same = arrays["defined"] & arrays["defined"][succ]
     for plane in channels.planes:
         same[:, list(plane.hips)] &= arrays["hip_world"] == arrays["hip_world"][succ]
     blend = same & arrays["linear"][:, None]
-    target_next = np.where(blend, target[succ], target)
     return Program(
         phases=tuple(infos),
-        target=target,
-        target_next=target_next,
-        kp=arrays["kp"].astype(float),
-        kd=arrays["kd"].astype(float),
-        hip_world=arrays["hip_world"].astype(float),
-        hip_stance=arrays["hip_stance"].astype(float),
-        stance_share=arrays["stance_share"].astype(float),
-        stance_side=arrays["stance_side"].astype(int),
-        swing_side=arrays["swing_side"].astype(int),
-        cd=arrays["cd"].astype(float),
-        cv=arrays["cv"].astype(float),
-        cd_lateral=arrays["cd_lateral"].astype(float),
-        cv_lateral=arrays["cv_lateral"].astype(float),
-        duration=arrays["duration"].astype(float),
-        exit=arrays["exit"].astype(int),
-        successor=succ.astype(int),
-        cycle_end=arrays["cycle_end"].astype(bool),
-        segment=arrays["segment"].astype(int),
+        **per_phase,
+        target_next=np.where(blend, target[succ], target),
         seg_end=np.array([np.inf if seg.until is None else seg.until for seg in segments], float),
         seg_switch=np.array([SWITCH_CODES[seg.switch] for seg in segments], int),
         seg_first=np.array(seg_first, int),
