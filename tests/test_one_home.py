@@ -63,3 +63,26 @@ def test_a_search_file_refuses_the_quick_runs_flags_from_one_table():
 
     assert search.FLAG_NAMES is FLAG_NAMES
     assert set(FLAG_NAMES.values()) == {"--gain-range", "--min-speed", "--scenario"}
+
+
+def test_the_machine_schema_names_the_legs_and_stances_as_the_side_names():
+    """The schema repeats the side names (a binding's legs, a state's stance and its default): they are
+    SIDE_NAMES, in their order, and Stance's values."""
+    import json
+
+    from fsmtool.spec.machine import Stance
+
+    schema = json.loads((PACKAGE.parent / "schemas" / "machine.schema.json").read_text(encoding="utf-8"))
+    legs = schema["properties"]["model"]["properties"]["legs"]
+    assert tuple(legs["required"]) == SIDE_NAMES and tuple(legs["properties"]) == SIDE_NAMES
+    stance = schema["definitions"]["state"]["properties"]["stance"]
+    assert stance["enum"] == [s.value for s in Stance] == [*SIDE_NAMES, "both"]
+    assert Stance(stance["default"]) is Stance.LEFT and Stance.LEFT.value == SIDE_NAMES[0]
+
+
+def test_the_optimize_guide_states_the_settings_defaults():
+    """docs/optimize.md repeats the gain range and the drift allowance: they are settings.py's."""
+    text = (PACKAGE.parent / "docs" / "optimize.md").read_text(encoding="utf-8")
+    assert f"default {settings.DEFAULT_RANGE:g}, clipped" in text
+    assert f"`[start / F, start * F]`, default {settings.DEFAULT_RANGE:g})" in text
+    assert f"(default {settings.DRIFT_ALLOWANCE:g} m), for a stand" in text
