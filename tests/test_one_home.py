@@ -81,8 +81,10 @@ def test_the_machine_schema_names_the_legs_and_stances_as_the_side_names():
 
 
 def test_the_optimize_guide_states_the_settings_defaults():
-    """docs/optimize.md repeats the gain range and the drift allowance: they are settings.py's."""
+    """docs/optimize.md repeats the gain range, the drift allowance and the default speed share: they are
+    settings.py's."""
     text = (PACKAGE.parent / "docs" / "optimize.md").read_text(encoding="utf-8")
     assert f"default {settings.DEFAULT_RANGE:g}, clipped" in text
     assert f"`[start / F, start * F]`, default {settings.DEFAULT_RANGE:g})" in text
     assert f"(default {settings.DRIFT_ALLOWANCE:g} m), for a stand" in text
+    assert f"(default: {100 * settings.SPEED_SHARE:.0f} % of the starting machine's own speed;" in text

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from fsmtool.errors import UsageError
 from fsmtool.optimize.checkpoint import CHECKPOINT
-from fsmtool.spec.settings import DEFAULT_RANGE, METHODS
+from fsmtool.spec.settings import DEFAULT_RANGE, METHODS, SPEED_SHARE
 from fsmtool.spec.settings import DEFAULTS as SEARCH
 
 # The settings a flag may give, at the search's defaults (a search file states its own; a flag given
@@ -32,8 +32,9 @@ def add_parser(parser) -> None:
     parser.add_argument("--gain-range", type=float, metavar="F", help="each gain stays within [k0/F, k0*F] "
                         f"(default {DEFAULT_RANGE:g}; machine files only)")
     parser.add_argument("--min-speed", type=float, metavar="MPS",
-                        help="required mean speed [m/s] (default: 90%% of the machine's own speed, if it "
-                        "stays up; a machine that stays put must keep staying put; machine files only)")
+                        help=f"required mean speed [m/s] (default: {100 * SPEED_SHARE:.0f}%% of the "
+                        "machine's own speed, if it stays up; a machine that stays put must keep staying "
+                        "put; machine files only)")
     parser.add_argument("--scenario", metavar="FILE",
                         help="scenario every candidate runs in (pushes, balls, terrain), so that the "
                         "search keeps gains that stay up; default: flat ground (machine files only)")

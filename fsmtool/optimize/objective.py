@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fsmtool.sim.metrics import SimResult
-from fsmtool.spec.settings import DRIFT_ALLOWANCE, RECORDING, TERM_KINDS, WALK, WALK_TERMS
+from fsmtool.spec.settings import DRIFT_ALLOWANCE, RECORDING, SPEED_SHARE, TERM_KINDS, WALK, WALK_TERMS
 
 # Weights that make the guards dominate: any fall costs more than any effort saving, and so does
 # walking slower than asked. (Optimising effort alone makes winners fall or walk in place.)
@@ -23,7 +23,6 @@ SPATIAL_FIGURES = ("lateral_distance_m", "heading_drift_deg")  # metrics of a 3D
 # bounded (fsmtool/optimize/resume.py MAX_COST) and every figure of a search is finite.
 NOT_FINITE = 1e6
 STAND_SPEED = 0.2  # [m/s] a start slower than this on average is a stand: it must keep standing
-SPEED_SHARE = 0.9  # [-] the default target: 90 % of the start's own speed (only from a start that stays up)
 
 
 def figures(result: SimResult) -> dict:
@@ -138,8 +137,8 @@ def default_terms(baseline_runs: dict[str, dict], gait: bool, target: float | No
                   ask: str = ASK_TARGET) -> tuple:
     """The default objective as terms: effort + 1000 fall + 200 speed (or drift) shortfall.
 
-    The speed target is ``target`` when given, else 90 % of the start's mean speed; from a start that
-    falls (its speed says nothing) a gait needs a stated target: UsageError saying so, and ``ask`` how.
+    The speed target is ``target`` when given, else SPEED_SHARE of the start's mean speed; from a start
+    that falls (its speed says nothing) a gait needs a stated target: UsageError saying so, and ``ask`` how.
     """
     from fsmtool.errors import UsageError
     from fsmtool.spec.search import Term

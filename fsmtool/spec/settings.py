@@ -24,6 +24,9 @@ DEFAULTS = {
 }
 # [m] the drift a stand's `distance` term forgives: a search file's default and the default objective's
 DRIFT_ALLOWANCE = 0.1
+# [-] the default objective's speed target (no --min-speed, no stated target): this share of the start's
+# own mean speed, from a start that stays up
+SPEED_SHARE = 0.9
 
 # Where a term's value comes from: the run's plain figures, the recorded run's gait analysis
 # (naturalness), or the recorded run's walk figures after WARMUP_S (fsmtool/analysis/walk_terms.py).
