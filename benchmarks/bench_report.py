@@ -52,8 +52,8 @@ def main() -> None:
                         ctrl_high=run.biped.ctrl_high, events=run.metrics.get("perturbations"))
     stages["plots"] = time.perf_counter() - t
     t = time.perf_counter()
-    frames = write_video(run.world.model, np.asarray(run.world.frames),
-                         frame_labels(run.world.frame_times, run.timeseries, labels),
+    frames = write_video(run.world.model, np.asarray(run.film.frames),
+                         frame_labels(run.film.frame_times, run.timeseries, labels),
                          out / "report.mp4", out / "report.gif")
     stages[f"video ({frames} frames)"] = time.perf_counter() - t
     t = time.perf_counter()

@@ -36,7 +36,7 @@ def test_every_shipped_scenario_loads(path):
     scenario = load_file(path)
     assert isinstance(scenario, Scenario)
     # every shipped scenario does something to the biped
-    assert scenario.pushes or scenario.balls or scenario.terrain or scenario.start_noise > 0
+    assert scenario.pushes or scenario.balls or scenario.terrain or scenario.start_noise > 0 or scenario.more
 
 
 def test_the_issue_examples_build_the_spec():

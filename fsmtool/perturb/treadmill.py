@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 
 from fsmtool.findings import Finding, error, locate
 from fsmtool.perturb.base import EPS, Effect
+from fsmtool.spec.model import SIDE_NAMES
 from fsmtool.spec.scenario import Scenario
 
 if TYPE_CHECKING:  # numpy only inside the effects: loading a scenario imports none
@@ -64,13 +65,13 @@ def semantics(data: dict, source) -> list[Finding]:
     if raw is None:
         return []
     findings = []
-    split = [k for k in ("left", "right") if k in raw]
+    split = [k for k in SIDE_NAMES if k in raw]  # a split belt: one speed per leg, by the leg's name
     if "speed" in raw and split:
         findings.append(error(f"treadmill gives 'speed' and '{split[0]}'; give one speed, or 'left' and "
                               "'right' for a split belt", "scenario.treadmill",
                               locate(source, f"/{KEY}/{split[0]}", at_key=True)))
     elif "speed" not in raw and len(split) != 2:
-        missing = "right" if split == ["left"] else "left" if split else "speed"
+        missing = next(k for k in SIDE_NAMES if k not in split) if split else "speed"
         findings.append(error(f"treadmill needs '{missing}' (one 'speed', or 'left' and 'right')",
                               "scenario.treadmill", locate(source, f"/{KEY}")))
     if data.get("terrain"):
@@ -84,7 +85,7 @@ def parse(data: dict) -> dict:
     raw = data.get(KEY)
     if raw is None:
         return {}
-    left, right = (raw["speed"], raw["speed"]) if "speed" in raw else (raw["left"], raw["right"])
+    left, right = (raw["speed"],) * 2 if "speed" in raw else (raw[side] for side in SIDE_NAMES)
     return {"more": ((KEY, Treadmill(float(left), float(right), float(raw.get("ramp", 0.0)))),)}
 
 

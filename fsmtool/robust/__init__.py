@@ -1,1 +1,1 @@
-"""Robustness that generalises: push-recovery maps and random courses, run as batches through the front door."""
+"""Robustness that generalises: push-recovery maps and random courses, batched through the front door."""
