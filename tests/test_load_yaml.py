@@ -165,7 +165,7 @@ def test_read_yaml_reports_a_missing_file(tmp_path):
 
 
 def test_read_yaml_refuses_a_huge_file(tmp_path):
-    from fsmtool.load.scalars import MAX_BYTES
+    from fsmtool.reading import MAX_BYTES
 
     path = tmp_path / "huge.yaml"
     path.write_bytes(b"# " + b"x" * MAX_BYTES + b"\n")

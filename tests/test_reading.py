@@ -1,11 +1,11 @@
-"""Reading untrusted files (fsmtool/load/reading.py): regular files only, never past the limit, no block."""
+"""Reading untrusted files (fsmtool/reading.py): regular files only, never past the limit, no block."""
 
 from __future__ import annotations
 
 import os
 
-from fsmtool.load import reading
-from fsmtool.load.reading import examine, identity, read_limited
+from fsmtool import reading
+from fsmtool.reading import examine, identity, read_limited
 
 
 def test_a_regular_file_is_read_whole(tmp_path):

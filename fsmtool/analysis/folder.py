@@ -1,7 +1,7 @@
 """A simulate run folder read back: its manifest, metrics.json and timeseries.npz, bounded and checked.
 
 Everything read here may come from anywhere: each file is a regular file within a size limit (read with
-fsmtool/load/reading.py), the npz is never unpickled, every array's size is checked from its header
+fsmtool/reading.py), the npz is never unpickled, every array's size is checked from its header
 before numpy allocates it, and the arrays gait analysis indexes with are checked against each other.
 """
 
@@ -22,8 +22,8 @@ import numpy as np
 from fsmtool.body.channels import LEG_KINDS, channel, leg_names
 from fsmtool.errors import UsageError
 from fsmtool.findings import excerpt, printable, quote
-from fsmtool.load.reading import read_limited
 from fsmtool.load.scalars import MAX_INT_DIGITS
+from fsmtool.reading import read_limited
 from fsmtool.spec import limits as L
 
 MANIFEST = "fsmtool-run.json"  # fsmtool/cli/outputs.py writes it (not imported: that module is the CLI's)

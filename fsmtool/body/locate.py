@@ -77,7 +77,7 @@ def binding_path(binding: ModelBinding) -> Path:
     else:
         path = Path(binding.base).joinpath(*rel.parts)
         where = f"relative to {binding.base}"
-    from fsmtool.load.reading import kind_of_mode  # the words for what is not a file, in one place
+    from fsmtool.reading import kind_of_mode  # the words for what is not a file, in one place
 
     try:
         mode, size = path.stat().st_mode, path.stat().st_size

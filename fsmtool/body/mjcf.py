@@ -2,7 +2,7 @@
 
 MuJoCo's parser reads what an MJCF includes (`<include file>`, meshes, textures, height fields, skins,
 attached models) on its own, and takes time superlinear in the elements it builds. So before it runs,
-fsmtool reads the MJCF and its includes itself, bounded (fsmtool/load/reading.py: regular files only,
+fsmtool reads the MJCF and its includes itself, bounded (fsmtool/reading.py: regular files only,
 never blocking), refuses any file the MJCF names that is a FIFO, a device, a directory or too large,
 and counts the elements MuJoCo would build (a `<replicate count>` multiplies what it holds). The files it
 finds are the one answer to "which files does this MJCF make MuJoCo read": a search hashes them for its
@@ -60,7 +60,7 @@ class _Survey:
                             "a few dozen bodies and joints; a <replicate> counts each copy)")
 
     def read(self, path: Path, named: str | None) -> bytes:
-        from fsmtool.load.reading import read_limited
+        from fsmtool.reading import read_limited
 
         data, problem = read_limited(path, MAX_MJCF_BYTES - self.bytes)
         if problem is not None:
@@ -115,7 +115,7 @@ class _Survey:
         """A file the MJCF names: refused when it is not a regular file or too large; an include (or an
         attached model) is surveyed too. Every folder MuJoCo may look in is tried (the naming file's, the
         top file's, the <compiler> folders); a file in none is left to MuJoCo's own message."""
-        from fsmtool.load.reading import examine
+        from fsmtool.reading import examine
 
         if "\x00" in value or not value:
             raise self.fail(f"names the file {quote(value)} in its <{tag}>, which is no file name")

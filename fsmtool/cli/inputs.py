@@ -13,7 +13,7 @@ _KIND_WORDS = {"Machine": "machine", "Composite": "composite", "Scenario": "scen
 def check_input(text: str, role: str = "file") -> None:
     """UsageError unless ``text`` names a regular file (a FIFO, device or folder says what it is)."""
     from fsmtool.findings import quote
-    from fsmtool.load.reading import examine
+    from fsmtool.reading import examine
 
     problem = examine(text)
     if problem is not None and problem.reason == "missing":

@@ -8,9 +8,9 @@ from pathlib import Path
 from fsmtool.findings import Finding, Severity, error, locate, quote
 from fsmtool.load.analysis import analysis_findings, build_analysis
 from fsmtool.load.machine import check_machine_data
-from fsmtool.load.reading import examine, identity
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.reading import examine, identity
 from fsmtool.spec.composite import Composite, Ramp, Segment, SwitchRule
 from fsmtool.spec.machine import ALL_GAIN_KEYS, Gains
 from fsmtool.spec.source import SourceMap

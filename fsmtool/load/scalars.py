@@ -5,8 +5,8 @@ from __future__ import annotations
 import re
 
 from fsmtool.findings import Finding, Location, error
+from fsmtool.reading import MAX_BYTES
 
-MAX_BYTES = 1_000_000  # a machine file is a few kilobytes
 # Digits of an integer the reader converts: every bound is far below 10**100, and Python refuses to print
 # integers of more than 4300 digits (a message quoting one would crash).
 MAX_INT_DIGITS = 100

@@ -13,9 +13,9 @@ import math
 from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
-from fsmtool.load.reading import examine
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.reading import examine
 from fsmtool.spec import limits as L
 from fsmtool.spec.composite import Composite
 from fsmtool.spec.machine import Machine

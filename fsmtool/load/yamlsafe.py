@@ -1,6 +1,6 @@
 """Safe YAML reading: plain data plus the position of every key and value; every problem a Finding.
 
-The file is read bounded (fsmtool/load/reading.py), decoded (scalars.decode) and parsed by PyYAML's pure
+The file is read bounded (fsmtool/reading.py), decoded (scalars.decode) and parsed by PyYAML's pure
 Python safe parser, whose events fsmtool/load/builder.py builds into data; this module is the front door
 and words what the parser refuses (syntax, indentation, characters YAML does not allow).
 """
@@ -14,8 +14,8 @@ import yaml
 from fsmtool.findings import Finding, Location, error
 from fsmtool.load.builder import Builder, Stop, mark_position
 from fsmtool.load.indentation import indentation_problem
-from fsmtool.load.reading import read_limited
 from fsmtool.load.scalars import decode
+from fsmtool.reading import read_limited
 from fsmtool.spec.source import Position, SourceMap
 
 

@@ -22,7 +22,7 @@ OLD_KIND = "checkpoint"
 
 def file_digest(path: str | Path) -> str:
     """The SHA-256 of a machine or scenario file: a resume needs the very file the search began with."""
-    from fsmtool.load.reading import read_limited
+    from fsmtool.reading import read_limited
 
     data, problem = read_limited(path)
     if problem is not None:
@@ -32,7 +32,7 @@ def file_digest(path: str | Path) -> str:
 
 def read_json(path: Path, limit: int):
     """The JSON of checkpoint ``path`` (at most ``limit`` bytes, no NaN); UsageError when absent."""
-    from fsmtool.load.reading import read_limited
+    from fsmtool.reading import read_limited
 
     data, problem = read_limited(path, limit)
     if problem is not None and problem.reason == "missing":

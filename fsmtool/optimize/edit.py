@@ -46,7 +46,7 @@ def best_text(path: str | Path, before, after, changes: dict[str, float], *, nam
 
 
 def _read(path) -> str | None:
-    from fsmtool.load.reading import read_limited
+    from fsmtool.reading import read_limited
 
     raw, problem = read_limited(path)
     if problem is not None:

@@ -1,4 +1,8 @@
-"""Reading an untrusted file: regular files only, never more than a size limit, never blocking on a pipe."""
+"""Reading an untrusted file: regular files only, never more than a size limit, never blocking on a pipe.
+
+Below the loader and the body layer, so that both (and whatever reads a run folder or a checkpoint) read
+untrusted bytes the same way.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +12,8 @@ import stat
 from dataclasses import dataclass
 
 from fsmtool.findings import quote
-from fsmtool.load.scalars import MAX_BYTES
+
+MAX_BYTES = 1_000_000  # [bytes] the default limit: a machine file is a few kilobytes
 
 # What a path that is not a regular file is, in a message.
 _KINDS = (
