@@ -30,24 +30,22 @@ Scalars ``(mean, sd)``: speed_mps, and where given cadence_steps_per_min, step_l
 (Pinzone); speed_dimensionless, toe_off_percent, opposite_toe_off_percent, opposite_foot_contact_percent,
 double_support_percent (Schwartz: the sum of both double-support phases).
 
-Pure: numpy, json and importlib.resources only.
+Pure: numpy only; the names and the parsed files come from fsmtool/spec/references.py.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
-from importlib import resources
 from types import MappingProxyType
 
 import numpy as np
 
 from fsmtool.errors import FsmtoolError
+from fsmtool.spec.references import choices, documents, families, reference_keys
 
 PERCENT_REF = np.arange(0.0, 101.0, 2.0)  # [%] of the cycle, the data's own sampling (51 points)
-FILES = ("pinzone2014.json", "schwartz2008.json")  # one family each, in fsmtool/analysis/data/
 DEFAULT_REFERENCE = "pinzone2014"  # a key, and its family's name
 DEFAULT_FAMILY = "pinzone2014"
 WALK = "walk"  # the activity of every shipped reference
@@ -118,28 +116,8 @@ def _reference(doc: dict, item: dict) -> Reference:
 
 @lru_cache(maxsize=1)
 def _all() -> dict[str, tuple[Reference, ...]]:
-    """Every shipped reference, by family, read once."""
-    out = {}
-    for name in FILES:
-        text = resources.files("fsmtool.analysis").joinpath("data", name).read_text(encoding="utf-8")
-        doc = json.loads(text)
-        out[doc["family"]] = tuple(_reference(doc, item) for item in doc["references"])
-    return out
-
-
-def families() -> tuple[str, ...]:
-    """The reference families (a family of one reference has the reference's key as its name)."""
-    return tuple(_all())
-
-
-def reference_keys() -> tuple[str, ...]:
-    """Every reference's key, family by family, bands from slow to fast."""
-    return tuple(r.key for refs in _all().values() for r in refs)
-
-
-def choices() -> tuple[str, ...]:
-    """What a machine's ``analysis: {reference: ...}`` or ``--reference`` may name: a family or a key."""
-    return tuple(dict.fromkeys(families() + reference_keys()))
+    """Every shipped reference, by family, built once from the documents spec/references.py reads."""
+    return {doc["family"]: tuple(_reference(doc, item) for item in doc["references"]) for doc in documents()}
 
 
 def reference(key: str) -> Reference:

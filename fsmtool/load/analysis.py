@@ -6,6 +6,7 @@ import json
 
 from fsmtool.findings import Finding, error, locate, quote
 from fsmtool.spec.machine import Analysis
+from fsmtool.spec.references import choices
 from fsmtool.spec.source import SourceMap
 
 POINTER = "/analysis/reference"
@@ -23,8 +24,6 @@ def analysis_findings(data, source: SourceMap) -> list[Finding]:
     name = raw.get("reference") if isinstance(raw, dict) else None
     if not isinstance(name, str):
         return []  # absent, or not a string: the schema says so
-    from fsmtool.analysis.reference import choices  # the shipped data are the list's one home
-
     if name in choices():
         return []
     return [error(f"unknown human reference {quote(name)}; available: {', '.join(choices())}",
