@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 from fsmtool.cli.main import main
-from fsmtool.optimize.record import MAX_SEARCH_CHECKPOINT_BYTES
 from fsmtool.optimize.record import read_search_checkpoint as read_checkpoint
+from fsmtool.optimize.resume import MAX_SEARCH_CHECKPOINT_BYTES
 from fsmtool.spec import limits as L
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -18,10 +18,14 @@ from pathlib import Path
 
 from fsmtool import __version__
 from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.optimize.checkpoint import CHECKPOINT
 from fsmtool.report.files import temporary_name, write_json
 
 RUNS = Path("runs")  # where a run goes without --out: runs/<name>
 MANIFEST = "fsmtool-run.json"
+# What a search's folder holds (fsmtool/cli/search.py writes it), and what a resume keeps of it.
+SEARCH_FILES = (CHECKPOINT, "best.yaml", "result.json", "history.csv", "progress.png", "report.html")
+SEARCH_KEPT = (CHECKPOINT, "best.yaml", "history.csv", "progress.png")
 _STAGING = ".fsmtool-"  # hidden siblings: .<folder>.fsmtool-<pid>-<random> (new), ...-old-... (replaced)
 # The file fsmtool puts in every hidden sibling it makes: a stale sibling is removed only when it holds
 # this marker and nothing but files fsmtool writes (a user's folder of that name is never touched).
@@ -91,10 +95,8 @@ def check_replaceable(out: Path, outputs: tuple[str, ...], shown: str | Path) ->
 
 
 def _a_search(names: list[str]) -> bool:
-    """Whether ``names`` are all files a search writes (cli/search.py OUTPUTS) or their temporaries."""
-    from fsmtool.cli.search import OUTPUTS
-
-    return all(_ours(n, OUTPUTS) for n in names)
+    """Whether ``names`` are all files a search writes (SEARCH_FILES) or their temporaries."""
+    return all(_ours(n, SEARCH_FILES) for n in names)
 
 
 def manifest(verb: str, name: str, files, *, complete: bool = True, **extra) -> dict:

@@ -13,8 +13,6 @@ from fsmtool.errors import FsmtoolError, UsageError
 from fsmtool.optimize.checkpoint import CHECKPOINT
 from fsmtool.optimize.objective import ASK_TARGET
 
-OUTPUTS = (CHECKPOINT, "best.yaml", "result.json", "history.csv", "progress.png", "report.html")
-KEPT = (CHECKPOINT, "best.yaml", "history.csv", "progress.png")  # what a resume keeps
 FILE_ONLY = {"gain_range": "--gain-range", "min_speed": "--min-speed", "scenario": "--scenario"}
 
 
@@ -35,7 +33,14 @@ def run_search_file(args, search, given: dict) -> int:
 def run_search(args, search, files: list[dict], *, machine_file, flags: dict | None = None,
                target: float | None = None, ask: str = ASK_TARGET) -> int:
     """Run ``search`` into ``args.out`` (or resume it): ``flags`` and ``target`` [m/s] for a quick run."""
-    from fsmtool.cli.outputs import check_replaceable, claim_in_place, default_out, manifest
+    from fsmtool.cli.outputs import (
+        SEARCH_FILES,
+        SEARCH_KEPT,
+        check_replaceable,
+        claim_in_place,
+        default_out,
+        manifest,
+    )
     from fsmtool.optimize.backend import backend, check_backend
     from fsmtool.optimize.engine import SearchRun
     from fsmtool.spec import limits
@@ -62,12 +67,12 @@ def run_search(args, search, files: list[dict], *, machine_file, flags: dict | N
         start = None
     # A folder of someone else's files is refused before Ray starts (seconds); a Ray that cannot be
     # started or reached is refused before the folder is touched.
-    check_replaceable(Path(os.path.realpath(out)), OUTPUTS, out)
+    check_replaceable(Path(os.path.realpath(out)), SEARCH_FILES, out)
     runner.backend = backend(args.backend, args.address)
     try:
         # The folder is the search's: result.json, report.html (written at the end) and stale temporaries
         # go, what a resume continues stays; before any simulation, so a bad folder is found first.
-        claim_in_place(out, OUTPUTS, keep=KEPT if args.resume else (),
+        claim_in_place(out, SEARCH_FILES, keep=SEARCH_KEPT if args.resume else (),
                        record=manifest("optimize", search.name, [], complete=False))
         if hasattr(runner.backend, "where"):  # which cluster the tasks (and their pickled results) go to
             print(f"backend: {runner.backend.where()}", file=sys.stderr)
@@ -101,7 +106,7 @@ def _resume(path: Path, search, files, keys, runner, flags):
 
 
 def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
-    from fsmtool.cli.outputs import MANIFEST, manifest, write_errors
+    from fsmtool.cli.outputs import MANIFEST, SEARCH_FILES, manifest, write_errors
     from fsmtool.optimize.backend import BackendError
     from fsmtool.optimize.record import checkpoint_data, history_csv
     from fsmtool.report.files import write_atomic, write_json
@@ -138,7 +143,7 @@ def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
         result = _result(runner, run, flags)
         write_json(out / "result.json", result)
         write_report(out / "report.html", result)
-        write_json(out / MANIFEST, manifest("optimize", search.name, OUTPUTS,
+        write_json(out / MANIFEST, manifest("optimize", search.name, SEARCH_FILES,
                                             generations=run.search.generation))
     print(json.dumps({k: result[k] for k in ("baseline", "best", "changes", "evaluations")}, indent=2))
     print(f"best machine: {out / 'best.yaml'}", file=sys.stderr)

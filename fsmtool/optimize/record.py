@@ -1,9 +1,9 @@
 """A search's checkpoint: plain JSON of schemas/search-checkpoint.schema.json, and history.csv.
 
 One format for a search file's search and a quick run of a machine file (whose flags it keeps as
-``flags``). Read back as untrusted (checkpoint.py): at most MAX_SEARCH_CHECKPOINT_BYTES, checked by its
-schema, and a resume is refused unless it is the same search: the same bytes of every file read and the
-same settings (only the generations may change).
+``flags``). Read back as untrusted (checkpoint.py): at most MAX_SEARCH_CHECKPOINT_BYTES (resume.py, with
+the other bounds a resume checks), checked by its schema, and a resume is refused unless it is the same
+search: the same bytes of every file read and the same settings (only the generations may change).
 """
 
 from __future__ import annotations
@@ -15,13 +15,10 @@ from pathlib import Path
 from fsmtool.errors import FsmtoolError, MachineError
 from fsmtool.findings import quote
 from fsmtool.optimize.engine import RunState
+from fsmtool.optimize.resume import MAX_SEARCH_CHECKPOINT_BYTES, check_lengths
 from fsmtool.optimize.search import SearchState
 from fsmtool.spec.source import SourceMap
 
-# The largest search within the limits (MAX_EVALUATIONS records of MAX_PARAMETERS values, a held-out
-# check of MAX_SCENARIOS runs every one of MAX_GENERATIONS generations, every number 23 characters,
-# indented) writes about 35 MiB; tests/test_checkpoint.py builds it.
-MAX_SEARCH_CHECKPOINT_BYTES = 64 * 2**20  # [bytes]
 FORMAT = {"kind": "search-checkpoint", "version": 1}
 MAX_PATH_SHOWN = 300  # [characters] of a file's path in a refusal (this run's own paths)
 SETTINGS = ("method", "generations", "population", "duration", "sigma", "seed", "holdout_every")
@@ -69,7 +66,6 @@ def read_search_checkpoint(path: Path, limit: int = MAX_SEARCH_CHECKPOINT_BYTES,
     (resume.list_bounds) before the schema; UsageError when absent, MachineError on its shape."""
     from fsmtool.load.schema import validate_against_schema
     from fsmtool.optimize.checkpoint import read_json, strict_integers, strictly_valid
-    from fsmtool.optimize.resume import check_lengths
 
     raw = read_json(path, limit)
     if bounds is not None:

@@ -24,6 +24,10 @@ MAX_COST = len(TERMS) * L.MAX_WEIGHT * NOT_FINITE
 _NUMBER = -1.2345678901234567e-100  # the longest text a float has in JSON
 _FIGURES = ("survived_s", "duration_s", "distance_m", "mean_speed_mps", "sum_abs_joint_velocity",
             "naturalness", "lateral_distance_m", "heading_drift_deg", "cost")
+# The largest search within the limits (MAX_EVALUATIONS records of MAX_PARAMETERS values, a held-out
+# check of MAX_SCENARIOS runs every one of MAX_GENERATIONS generations, every number 23 characters,
+# indented) writes about 35 MiB; tests/test_checkpoint.py builds it.
+MAX_SEARCH_CHECKPOINT_BYTES = 64 * 2**20  # [bytes]
 MAX_KEYS = 64  # entries of any mapping of a checkpoint (the largest, a set's runs, holds MAX_SCENARIOS)
 MAX_FILES = 256  # files a search reads: the search, machine, segments, scenarios, models
 SLACK = 64 * 1024  # [bytes] for what the estimate below leaves out (long strings escaped, settings)
@@ -53,8 +57,6 @@ def _evaluation(labels: list[str]) -> dict:
 def size_limit(search, keys: list[str], files: list[dict], training: list[str], heldout: list[str]) -> int:
     """[bytes] the largest checkpoint this search writes (every number of the longest text), capped by the
     limit for any search: a larger file is refused before it is parsed."""
-    from fsmtool.optimize.record import MAX_SEARCH_CHECKPOINT_BYTES
-
     dim, population = len(keys), search.population
     generations = _generations(population)
     records = min(L.MAX_EVALUATIONS, generations * population) + 1

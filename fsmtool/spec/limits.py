@@ -83,7 +83,7 @@ MAX_CONTROL_DT = MIN_TIME  # [s]
 MAX_SEED = 2**32 - 1  # seeds are non-negative (numpy refuses -1); 32 bits are plenty and print short
 MAX_PLAYBACK_SPEED = 100.0  # [-] `view --speed`: beyond that the viewer shows one frame per second of walk
 # A gain search: a checkpoint keeps every generation's costs (CMA-ES replays them on resume), so these
-# also bound a checkpoint's size (fsmtool/optimize/record.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
+# also bound a checkpoint's size (fsmtool/optimize/resume.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
 MAX_GENERATIONS = 1000  # hours of search at any population: more is a new search from best.yaml
 MAX_POPULATION = 256  # [candidates per generation] 16 batches of the default 16
 MAX_SIGMA = 5.0  # [-] log-gain units: a step of exp(5), a factor of 150, is beyond any gain range
@@ -96,7 +96,7 @@ MAX_SEGMENTS = 100  # segments of a composite's schedule
 MAX_PARAMETERS = 64  # searched numbers: every gain, target, duration and balance term of a 4-state machine
 MAX_SCENARIOS = 16  # scenarios in a training or held-out set: each costs one batch per generation
 # A search's evaluations (generations x population): each is a row of the checkpoint and of history.csv,
-# which bounds the checkpoint (fsmtool/optimize/record.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
+# which bounds the checkpoint (fsmtool/optimize/resume.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
 MAX_EVALUATIONS = 10_000
 MAX_WEIGHT = 1e6  # [-] of a term: a million times another is already "only this term"
 MAX_PARAMETER_VALUE = MAX_KP  # the largest number a parameter's bound may state (a kp; times are smaller)

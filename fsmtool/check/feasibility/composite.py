@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from fsmtool.check.feasibility.machine import check_machine_feasibility, check_switch
 from fsmtool.findings import Finding, Severity, locate
 from fsmtool.spec.machine import Exit
 
@@ -27,8 +28,6 @@ def _ramped(segment):
 
 def check_composite(composite) -> list[Finding]:
     """Findings of every machine (once per file), of its shortest ramped durations, and of each switch."""
-    from fsmtool.check.feasibility import check_machine_feasibility, check_switch
-
     findings: list[Finding] = []
     seen: set[str] = set()
     for index, segment in enumerate(composite.segments):
