@@ -10,8 +10,10 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+import numpy as np
+
 from fsmtool.body.channels import PLANAR, SPATIAL, TRUNK_CHANNELS, ChannelSet, channel_name
-from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, role_kind
+from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles, role_kind
 from fsmtool.spec.model import ModelRef, is_spatial
 
 SIDE_OF = {Stance.LEFT: 0, Stance.RIGHT: 1}  # the carrying leg of a single-support stance
@@ -127,6 +129,29 @@ def side_of_channel(channels: ChannelSet, ch: int) -> int:
     """0 for a left leg channel, 1 for a right one, -1 for a trunk channel."""
     name = channels.names[ch]
     return {"l": 0, "r": 1}.get(name.rsplit("_", 1)[-1], -1) if ch not in channels.trunks else -1
+
+
+def played_targets(machine: Machine, state: State, stance: Stance, channels: ChannelSet,
+                   turn: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """(C,) [rad] the channel targets of ``state`` played with ``stance``, and (C,) which channels it targets.
+
+    As the controller reads them: each role's value with its leg's sign, the trunk and a swinging hip in
+    the world frame. On a 3D body the swing thigh's yaw is written relative to the heading, and ``turn``
+    [rad] (a composite segment's heading) turns the heading and that yaw with it.
+    """
+    target, defined = np.zeros(len(channels.names)), np.zeros(len(channels.names), bool)
+    for role in played_roles(machine.roles, stance):
+        for ch in role_channels(role, stance, channels):
+            target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))
+            defined[ch] = True
+    if channels.spatial:
+        heading = channels.index("heading")
+        yaw = list(next(p for p in channels.planes if p.name == "transverse").hips)
+        target[yaw] += np.where(defined[yaw], target[heading], 0.0)
+        if turn:
+            turned = [heading, *yaw]
+            target[turned] += np.where(defined[turned], turn, 0.0)
+    return target, defined
 
 
 def joint_pose(state: State, stance: Stance, spatial: bool = False) -> dict[str, float]:

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from fsmtool.body.channels import ChannelSet
+from fsmtool.body.played import channel_set, expand, played_stance, played_targets
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import GAIN_KEYS, Exit
@@ -68,49 +72,64 @@ def _planar_turns(composite: Composite) -> list[Finding]:
     return out
 
 
+@dataclass(frozen=True)
+class _Pose:
+    """A phase as the pose-jump check reads it: its state, channel targets [rad] and which it targets."""
+
+    state: str
+    target: np.ndarray
+    targeted: np.ndarray
+
+
+def _played(segment: Segment, channels: ChannelSet) -> tuple[list[_Pose], list[int], int]:
+    """A segment's phases as played (body/played.py, the interpreter's rule), their successors, the first."""
+    machine = segment.machine
+    order, successors, initial = expand(machine)
+    poses = []
+    for i, mirrored in order:
+        state = machine.states[i]
+        stance = played_stance(state, mirrored)
+        # what a phase targets is what the played rule defines: the trunk and the local joints always, a
+        # hip only while it swings (world frame); a carrying hip follows the stance rule, it has no target
+        target, targeted = played_targets(machine, state, stance, channels, segment.heading)
+        poses.append(_Pose(state.name, target, targeted))
+    return poses, successors, initial
+
+
 def _switch_jump(composite: Composite, index: int) -> list[Finding]:
     """A warning where the pose that ends segment ``index`` and the next one's first pose are far apart."""
-    from fsmtool.sim.program import compile_program
-
     before, after = composite.segments[index], composite.segments[index + 1]
-    program = compile_program(Composite(composite.name, (before, after)))
-    first = program.seg_first[1]
-    mine = np.flatnonzero(program.segment == 0)
-    ending = mine if _switches_anywhere(before) else mine[program.cycle_end[mine]]
-    theirs = np.flatnonzero(program.segment == 1)
-    usual = np.zeros(len(program.target[first]))
-    for phase in theirs:
-        usual = np.maximum(usual, _jump(program, phase, int(program.successor[phase])))
+    channels = channel_set(before.machine.model)
+    mine, mine_next, mine_first = _played(before, channels)
+    theirs, theirs_next, first = _played(after, channels)
+    anywhere = _switches_anywhere(before)  # else only at the end of its cycle: leaving a phase for the first
+    ending = [k for k, nxt in enumerate(mine_next) if anywhere or nxt == mine_first]
+    usual = np.zeros(len(channels.names))
+    for k, pose in enumerate(theirs):
+        usual = np.maximum(usual, _jump(pose, theirs[theirs_next[k]]))
     worst = (0.0, None, None)
-    for phase in ending:
-        excess = _jump(program, phase, first) - usual
+    for k in ending:
+        excess = _jump(mine[k], theirs[first]) - usual
         channel = int(np.argmax(excess))
         if excess[channel] > worst[0]:
-            worst = (float(excess[channel]), int(phase), channel)
-    size, phase, channel = worst
-    if phase is None or size <= POSE_JUMP_TOLERANCE:
+            worst = (float(excess[channel]), k, channel)
+    size, k, channel = worst
+    if k is None or size <= POSE_JUMP_TOLERANCE:
         return []
-    jump = _jump(program, phase, first)[channel]
+    jump = _jump(mine[k], theirs[first])[channel]
     return [warning(
-        f"switch from '{before.path}' to '{after.path}': {program.channels[channel]} target jumps "
-        f"{jump:.2f} rad (state '{program.phases[phase].state}' -> '{program.phases[first].state}'), "
+        f"switch from '{before.path}' to '{after.path}': {channels.names[channel]} target jumps "
+        f"{jump:.2f} rad (state '{mine[k].state}' -> '{theirs[first].state}'), "
         f"{size:.2f} rad more than any step of '{after.path}''s own cycle (tolerance "
         f"{POSE_JUMP_TOLERANCE} rad)", "composite.pose-jump",
         locate(composite.source, f"/schedule/{index + 1}/machine"))]
 
 
-def _jump(program, a: int, b: int) -> np.ndarray:
-    """(7,) [rad] target change from phase a to phase b on channels both target in the same frame."""
-    both = _targeted(program, a) & _targeted(program, b)
-    return np.where(both, np.abs(program.target[a] - program.target[b]), 0.0)
+def _jump(a: _Pose, b: _Pose) -> np.ndarray:
+    """(C,) [rad] target change from pose a to pose b on channels both target in the same frame."""
+    both = a.targeted & b.targeted
+    return np.where(both, np.abs(a.target - b.target), 0.0)
 
 
 def _switches_anywhere(segment: Segment) -> bool:
     return segment.switch is SwitchRule.IMMEDIATE or any(s.exit is Exit.NEVER for s in segment.machine.states)
-
-
-def _targeted(program, phase: int) -> np.ndarray:
-    """(7,) which channels a phase targets: torso, knees, ankles always; a hip only when it swings."""
-    targeted = np.ones(len(program.target[phase]), bool)
-    targeted[1:3] = program.hip_world[phase] > 0
-    return targeted

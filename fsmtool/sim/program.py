@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fsmtool.body.channels import PLANAR, ChannelSet
-from fsmtool.body.played import channel_set, expand, legs_of, role_channels, role_sign, side_of_channel
+from fsmtool.body.played import channel_set, expand, legs_of, played_targets, role_channels
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles
 
@@ -74,24 +74,17 @@ class Program:
         return self.channel_set.names
 
 
-def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet):
-    """Target, gain and rule rows of one state played with a given stance."""
-    n = len(channels.names)
-    target = np.zeros(n)
-    kp = np.zeros(n)
-    kd = np.zeros(n)
-    defined = np.zeros(n, bool)
+def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet, turn: float):
+    """Target, gain and rule rows of one state played with a given stance (targets: body/played.py)."""
+    target, defined = played_targets(machine, state, stance, channels, turn)
+    kp = np.zeros(len(channels.names))
+    kd = np.zeros(len(channels.names))
     hip_world = np.zeros(2)
     hip_stance = np.zeros(2)
     for role in played_roles(machine.roles, stance):
         gains = machine.gains_for(state, role)
         for ch in role_channels(role, stance, channels):
-            target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))
             kp[ch], kd[ch] = gains.kp, gains.kd
-            defined[ch] = True
-    if channels.spatial:  # the swing thigh's yaw is written relative to the heading
-        heading, yaw = channels.index("heading"), channels.planes[2].hips
-        target[list(yaw)] += np.where(defined[list(yaw)], target[heading], 0.0)
     st, sw = legs_of(stance)
     if sw < 0:  # double support: both hips share the torso torque
         hip_stance[:] = 1.0
@@ -116,10 +109,8 @@ def _lay_out_segment(s: int, seg: Segment, channels: ChannelSet, rows: dict, inf
     for (i, mirrored), succ in zip(phases, successors, strict=True):
         state = machine.states[i]
         stance = state.stance.mirrored() if mirrored else state.stance
-        tgt, kp, kd, defined, hw, hs, share, st, sw = _phase_rows(machine, state, stance, channels)
-        if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
-            turned = [channels.index("heading"), *channels.planes[2].hips]
-            tgt[turned] += np.where(defined[turned], seg.heading, 0.0)
+        rows_of_phase = _phase_rows(machine, state, stance, channels, seg.heading)
+        tgt, kp, kd, defined, hw, hs, share, st, sw = rows_of_phase
         balance = machine.balance_for(state)
         for key, value in (("target", tgt), ("kp", kp), ("kd", kd), ("defined", defined),
                            ("hip_world", hw), ("hip_stance", hs), ("stance_share", share),
