@@ -6,9 +6,10 @@ from pathlib import Path
 
 import pytest
 
+from fsmtool.cli.checked import check_file
 from fsmtool.cli.main import main
 from fsmtool.findings import Severity
-from fsmtool.load import check_file, load_file
+from fsmtool.load import load_file
 from fsmtool.spec import Composite, Machine, SwitchRule
 
 CORPUS = Path(__file__).parent / "corpus" / "composite"

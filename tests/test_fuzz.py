@@ -18,9 +18,10 @@ from pathlib import Path
 import pytest
 import yaml
 
+from fsmtool.cli.checked import check_file
 from fsmtool.errors import FsmtoolError
 from fsmtool.findings import Severity
-from fsmtool.load import check_file, parse_yaml
+from fsmtool.load import parse_yaml
 from fsmtool.spec import limits as L
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -184,13 +184,13 @@ def test_push_repeats_stop_at_the_longest_run():
     ("degrees", 400.0, "schema.maximum"), ("radians", 6.0, None),
 ])
 def test_angles_are_held_to_a_turn_in_either_unit(units, value, rule):
-    from fsmtool.load import check_data, parse_yaml
+    from fsmtool.load import load_data, parse_yaml
 
     text = (f"version: 1\nname: x\nunits: {units}\ngains: {{torso: {{kp: 1, kd: 1}}, hip: {{kp: 1, kd: 1}}, "
             "knee: {kp: 1, kd: 1}, ankle: {kp: 1, kd: 1}}\nstates:\n  - name: a\n    duration: 0.3\n"
             f"    targets: {{swing_hip: {value}}}\n")
     data, source, _ = parse_yaml(text, "m.yaml")
-    findings = [f for f in check_data(data, source)[1] if f.rule.startswith("schema.")]
+    findings = [f for f in load_data(data, source).findings if f.rule.startswith("schema.")]
     if rule is None:
         assert not findings, [f.render() for f in findings]
     else:

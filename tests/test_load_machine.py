@@ -9,9 +9,10 @@ from pathlib import Path
 
 import pytest
 
+from fsmtool.cli.checked import check_file, checked_spec
 from fsmtool.errors import MachineError
-from fsmtool.load import check_machine_file, dump_machine, load_file, load_machine, load_schema, read_yaml
-from fsmtool.load.kinds import kind_of
+from fsmtool.load import dump_machine, load_file, load_machine, load_path, load_schema, read_yaml
+from fsmtool.load.named import kind_of
 from fsmtool.load.schema import SPATIAL_MARK
 from fsmtool.spec import GAIN_KEYS, ROLES, Balance, Exit, Gains, Interpolation, Stance
 from fsmtool.spec.machine import (
@@ -158,11 +159,21 @@ def test_load_machine_raises_with_every_error(tmp_path):
     assert str(path) in str(caught.value) and "(and 1 more)" in str(caught.value)
 
 
-def test_check_machine_file_returns_machine_and_findings(tmp_path):
-    ok, findings = check_machine_file(CORPUS / "valid" / "walk_minimal.yaml")
-    assert ok is not None and ok.name == "walk-minimal" and findings == []
-    bad, findings = check_machine_file(CORPUS / "invalid" / "python_tag.yaml")
-    assert bad is None and {f.rule for f in findings} == {"yaml.tag"}
+def test_loading_gives_the_machine_and_its_own_findings_and_the_chain_checks_it(tmp_path):
+    ok = load_path(CORPUS / "valid" / "walk_minimal.yaml")
+    assert ok.spec is not None and ok.spec.name == "walk-minimal" and ok.findings == ()
+    bad = load_path(CORPUS / "invalid" / "python_tag.yaml")
+    assert bad.spec is None and {f.rule for f in bad.findings} == {"yaml.tag"}
+    # A successor naming no state is a semantic error: the loader builds the machine without a word, the
+    # chain (fsmtool/cli/checked.py) reports it and refuses the file.
+    states = "states:\n  - {name: a, duration: 0.5, next: b}\n"
+    path = _write(tmp_path, "version: 1\nname: t\n" + GAINS + states)
+    assert load_machine(path).states[0].next == "b" and load_path(path).findings == ()
+    spec, findings = check_file(path)
+    assert spec is not None and [f.rule for f in findings] == ["semantics.unknown-successor"]
+    with pytest.raises(MachineError) as caught:
+        checked_spec(path)
+    assert [f.rule for f in caught.value.findings] == ["semantics.unknown-successor"]
 
 
 def test_load_file_dispatches_on_kind(tmp_path):

@@ -7,9 +7,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from fsmtool.cli.checked import check_file
 from fsmtool.cli.main import main
 from fsmtool.findings import Severity
-from fsmtool.load import check_file
 
 ROOT = Path(__file__).resolve().parent.parent
 STAND = ROOT / "machines" / "stand.yaml"

@@ -10,8 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsmtool.cli.checked import check_file
 from fsmtool.errors import MachineError, UsageError
-from fsmtool.load import check_file, load_file
+from fsmtool.load import load_file
 from fsmtool.optimize.objective import default_terms, evaluate_terms
 from fsmtool.optimize.space import LINEAR_SPAN, ParamSpace
 from fsmtool.spec import limits as L

@@ -12,7 +12,7 @@ import pytest
 from fsmtool.body import load_body
 from fsmtool.errors import MachineError
 from fsmtool.load import load_file
-from fsmtool.load.kinds import check_data
+from fsmtool.load.kinds import load_data
 from fsmtool.load.yamlsafe import parse_yaml
 from fsmtool.report.scene import arrow_ends
 from fsmtool.report.tables import perturbations_section
@@ -27,8 +27,8 @@ HEAD = "kind: scenario\nversion: 1\nname: s\n"
 
 def _check(body: str):
     data, source, findings = parse_yaml(HEAD + body, "s.yaml")
-    spec, more = check_data(data, source)
-    return spec, findings + more
+    loaded = load_data(data, source)
+    return loaded.spec, findings + list(loaded.findings)
 
 
 @pytest.mark.parametrize("key, angle", [

@@ -10,8 +10,8 @@ import pytest
 
 from fsmtool.body import load_body
 from fsmtool.errors import MachineError
-from fsmtool.load import check_file, load_file
-from fsmtool.load.kinds import check_data
+from fsmtool.load import load_file, load_path
+from fsmtool.load.kinds import load_data
 from fsmtool.load.yamlsafe import parse_yaml
 from fsmtool.sim.scenery import ground_height, ground_profile
 from fsmtool.sim.world import survived
@@ -24,8 +24,8 @@ STAND = ROOT / "machines" / "stand.yaml"
 
 def _check(text: str):
     data, source, findings = parse_yaml(text, "s.yaml")
-    spec, more = check_data(data, source)
-    return spec, findings + more
+    loaded = load_data(data, source)
+    return loaded.spec, findings + list(loaded.findings)
 
 
 HEAD = "kind: scenario\nversion: 1\nname: s\n"
@@ -87,7 +87,7 @@ def test_load_file_raises_with_every_finding(tmp_path):
     with pytest.raises(MachineError) as info:
         load_file(bad)
     assert len(info.value.findings) == 2
-    assert check_file(bad)[0] is None
+    assert load_path(bad).spec is None
 
 
 def test_repeated_pushes_alternate_and_stop():

@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fsmtool.cli.checked import check_data
 from fsmtool.load import dump_machine, load_machine, read_yaml
-from fsmtool.load.kinds import kind_of
-from fsmtool.load.machine import check_machine_data
+from fsmtool.load.named import kind_of
 from fsmtool.load.yamlsafe import parse_yaml
 from fsmtool.sim.program import compile_program
 
@@ -60,7 +60,7 @@ def test_machine_file_loads_compiles_to_finite_phases_and_round_trips(path):
     # dump -> load gives the same machine (source positions aside)
     data, source, findings = parse_yaml(dump_machine(machine), f"{path.name} (dumped)")
     assert not findings
-    again, findings = check_machine_data(data, source)
+    again, findings = check_data(data, source)
     assert not [str(f) for f in findings]
     assert again.states == machine.states
     assert dict(again.gains) == dict(machine.gains)

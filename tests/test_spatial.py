@@ -14,7 +14,8 @@ from fsmtool.body import load_body
 from fsmtool.body.channels import PLANAR, SPATIAL
 from fsmtool.body.played import joint_pose
 from fsmtool.check.feasibility import check_machine_feasibility
-from fsmtool.load import check_file, check_machine_file, dump_machine, load_file, load_machine
+from fsmtool.cli.checked import check_file
+from fsmtool.load import dump_machine, load_file, load_machine
 from fsmtool.sim import control
 from fsmtool.sim.feedback import Layout, compile_gains
 from fsmtool.sim.params import BatchParams
@@ -136,7 +137,7 @@ def test_a_3d_key_on_a_planar_body_is_a_located_error(tmp_path):
         states:
           - {name: a, duration: 0.3, targets: {swing_hip: 0.4, swing_hip_roll: 0.1}}
         """)
-    _, findings = check_machine_file(path)
+    _, findings = check_file(path)
     dims = [(f.location.line, f.location.column, f.message) for f in findings
             if f.rule == "semantics.dimensions"]
     # at the keys: gains hip_roll, balance cd_lateral, the state's swing_hip_roll
@@ -148,7 +149,7 @@ def test_a_planar_machine_on_the_3d_body_is_one_located_error(tmp_path):
     text = (ROOT / "machines" / "walk.yaml").read_text().replace("model: biped2d", "model: biped3d")
     path = tmp_path / "walk.yaml"
     path.write_text(text)
-    _, findings = check_machine_file(path)
+    _, findings = check_file(path)
     dims = [f for f in findings if f.rule == "semantics.dimensions"]
     assert len(dims) == 1 and "is 3D" in dims[0].message and dims[0].location.json_path == "/model"
     assert not [f for f in findings if f.rule == "semantics.gains"]  # said once, not per 3D joint
@@ -158,7 +159,7 @@ def test_a_3d_target_beyond_its_joint_names_the_joint_and_the_side(tmp_path):
     text = WALK3D.read_text().replace("swing_hip_roll: 0.05", "swing_hip_roll: 0.9", 1)
     path = tmp_path / "walk3d.yaml"
     path.write_text(text)
-    _, findings = check_machine_file(path)
+    _, findings = check_file(path)
     limits = [f for f in findings if f.rule == "semantics.joint-limit"]
     assert len(limits) == 1
     assert "'hip_roll_r'" in limits[0].message and "'swing_hip_roll'" in limits[0].message
@@ -230,12 +231,12 @@ def test_any_3d_mjcf_binds_through_the_model_key_and_runs_as_the_bundled_one(tmp
 def test_a_3d_binding_gives_its_3d_joints_all_together(tmp_path):
     model = bound_mapping("biped3d", "models/biped3d.xml", package="fsmtool")
     partial = {**model, "root": {k: v for k, v in model["root"].items() if k not in ("yaw", "roll")}}
-    _, findings = check_machine_file(_bound(tmp_path, partial))
+    _, findings = check_file(_bound(tmp_path, partial))
     assert [(f.rule, f.location.json_path) for f in findings] == [("schema.required", "/model/root")]
     assert "lateral, yaw, roll are given together" in findings[0].message
     left = {k: v for k, v in model["legs"]["left"].items() if k not in ("hip_roll", "ankle_roll", "hip_yaw")}
     planar_legs = {**model, "legs": {**model["legs"], "left": left}}
-    _, findings = check_machine_file(_bound(tmp_path, planar_legs))
+    _, findings = check_file(_bound(tmp_path, planar_legs))
     found = [(f.rule, f.location.json_path) for f in findings if f.rule == "semantics.model"]
     assert found == [("semantics.model", "/model/legs/left")]
 

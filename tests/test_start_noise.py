@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fsmtool.body import load_body
-from fsmtool.load import check_file, load_file
+from fsmtool.load import load_file, load_path
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import compile_program
 from fsmtool.sim.run import RunOptions, run_batch
@@ -25,8 +25,7 @@ def test_the_shipped_scenario_loads_and_a_negative_noise_is_refused(tmp_path):
     assert scenario.start_noise == pytest.approx(0.01)
     bad = tmp_path / "bad.yaml"
     bad.write_text("version: 1\nkind: scenario\nname: bad\nstart_noise: -0.1\n")
-    _, findings = check_file(bad)
-    [finding] = findings
+    [finding] = load_path(bad).findings
     assert finding.rule == "schema.minimum" and (finding.location.line, finding.location.column) == (4, 14)
 
 

@@ -9,12 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from fsmtool.body.channels import PLANAR, SPATIAL, TRUNK_CHANNELS, ChannelSet, channel_name
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles, role_kind
 from fsmtool.spec.model import ModelRef, is_spatial
+
+if TYPE_CHECKING:  # numpy is imported by played_targets alone: the semantic checks read the rest without it
+    import numpy as np
 
 SIDE_OF = {Stance.LEFT: 0, Stance.RIGHT: 1}  # the carrying leg of a single-support stance
 SIDE_LETTER = {Stance.LEFT: "l", Stance.RIGHT: "r"}
@@ -139,6 +141,8 @@ def played_targets(machine: Machine, state: State, stance: Stance, channels: Cha
     the world frame. On a 3D body the swing thigh's yaw is written relative to the heading, and ``turn``
     [rad] (a composite segment's heading) turns the heading and that yaw with it.
     """
+    import numpy as np
+
     target, defined = np.zeros(len(channels.names)), np.zeros(len(channels.names), bool)
     for role in played_roles(machine.roles, stance):
         for ch in role_channels(role, stance, channels):

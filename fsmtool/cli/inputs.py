@@ -1,4 +1,4 @@
-"""Input files of the CLI verbs: must exist, must load, and must be the kind of file the verb takes."""
+"""Input files of the CLI verbs: must exist, must load and pass the checks, and be the kind the verb takes."""
 
 from __future__ import annotations
 
@@ -23,17 +23,31 @@ def check_input(text: str, role: str = "file") -> None:
 
 
 def read_spec(text: str, accepted: tuple[type, ...], role: str = "file"):
-    """The spec of file ``text``, one of ``accepted``; UsageError when missing or of another kind.
+    """The checked spec of file ``text``, one of ``accepted``; UsageError when missing or of another kind.
 
     Invalid files raise MachineError with every finding (the CLI prints them all).
     """
-    from fsmtool.load import load_file
+    from fsmtool.cli.checked import checked_spec
 
     path = Path(text)
     check_input(text, role)
-    spec = load_file(path)
+    spec = checked_spec(path)
     if not isinstance(spec, accepted):
         wanted = " or ".join(_KIND_WORDS.get(t.__name__, t.__name__) for t in accepted)
         found = _KIND_WORDS.get(type(spec).__name__, type(spec).__name__)
         raise UsageError(f"'{path}' is a {found} file; a {wanted} file is expected here")
     return spec
+
+
+def read_runnable(text: str):
+    """The Machine or Composite of file ``text`` (what simulate and view run)."""
+    from fsmtool.spec import Composite, Machine
+
+    return read_spec(text, (Machine, Composite))
+
+
+def read_scenario(text: str):
+    """The Scenario of file ``text``; UsageError when it is missing or another kind of file."""
+    from fsmtool.spec.scenario import Scenario
+
+    return read_spec(text, (Scenario,), role="scenario file")

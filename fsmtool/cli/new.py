@@ -76,8 +76,9 @@ def _target(name: str, out: str | None) -> Path:
 
 
 def run(args) -> int:
+    from fsmtool.cli.checked import check_data
     from fsmtool.findings import Severity, quote
-    from fsmtool.load import check_data, parse_yaml
+    from fsmtool.load import parse_yaml
     from fsmtool.spec.limits import NAME_PATTERN
 
     if not re.match(NAME_PATTERN, args.name):

@@ -39,6 +39,7 @@ def add_parser(parser) -> None:
 
 
 def run(args) -> int:
+    from fsmtool.cli.inputs import read_runnable, read_scenario
     from fsmtool.cli.options import seconds, seed
     from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
     from fsmtool.spec.limits import MAX_CONTROL_DT
@@ -59,10 +60,10 @@ def run(args) -> int:
     reference = _reference(args.reference)
     if reference is not None and args.no_report:
         raise UsageError("--reference scores the report's gait analysis; it cannot go with --no-report")
-    spec = _runnable(args.file)
+    spec = read_runnable(args.file)
     if args.feasibility:
         warn_feasibility(spec, "simulate")
-    scenario = _scenario(args.scenario) if args.scenario is not None else None
+    scenario = read_scenario(args.scenario) if args.scenario is not None else None
     from fsmtool.report.bundle import REPORT_FILES
 
     out = Path(args.out) if args.out else default_out(spec.name)
@@ -130,14 +131,6 @@ def _write(args, result, staging: Path, size=None, reference: str | None = None)
     return [p.name for p in written]
 
 
-def _runnable(text: str):
-    """The Machine or Composite of file ``text`` (what simulate and view run)."""
-    from fsmtool.cli.inputs import read_spec
-    from fsmtool.spec import Composite, Machine
-
-    return read_spec(text, (Machine, Composite))
-
-
 def warn_feasibility(spec, verb: str) -> None:
     """Print on stderr, as warnings, the feasibility findings that make `fsmtool validate` refuse ``spec``."""
     import dataclasses
@@ -156,14 +149,6 @@ def warn_feasibility(spec, verb: str) -> None:
           "(--no-feasibility skips this check):", file=sys.stderr)
     for finding in findings:
         print(dataclasses.replace(finding, severity=Severity.WARNING).render(), file=sys.stderr)
-
-
-def _scenario(text: str):
-    """The Scenario of file ``text``; UsageError when it is missing or another kind of file."""
-    from fsmtool.cli.inputs import read_spec
-    from fsmtool.spec.scenario import Scenario
-
-    return read_spec(text, (Scenario,), role="scenario file")
 
 
 def video_size(text: str) -> tuple[int, int]:

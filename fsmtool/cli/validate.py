@@ -38,7 +38,7 @@ FEASIBILITY = {
 
 def check_file(path: str, feasibility: bool = True) -> list[Finding]:
     """Every finding of one file, whatever its kind (see fsmtool.load.kinds.KINDS)."""
-    from fsmtool.load import check_file as check_any
+    from fsmtool.cli.checked import check_file as check_any
 
     spec, findings = check_any(path)
     checker = FEASIBILITY.get(type(spec).__name__)

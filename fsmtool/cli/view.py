@@ -130,8 +130,8 @@ class LivePlayer:
 
 
 def run(args) -> int:
+    from fsmtool.cli.inputs import read_runnable, read_scenario
     from fsmtool.cli.options import number, seconds
-    from fsmtool.cli.simulate import _runnable, _scenario
     from fsmtool.spec.limits import MAX_PLAYBACK_SPEED
 
     try:
@@ -155,8 +155,8 @@ def run(args) -> int:
     from fsmtool.sim.world import World
     from fsmtool.spec.scenario import Scenario
 
-    spec = _runnable(args.file)
-    scenario = _scenario(args.scenario) if args.scenario is not None else Scenario()
+    spec = read_runnable(args.file)
+    scenario = read_scenario(args.scenario) if args.scenario is not None else Scenario()
     duration = duration or (scenario.duration if args.scenario else None) or natural_duration(spec)
     program = compile_program(spec)
     labels = [f"{label}  (stance {p.stance})"

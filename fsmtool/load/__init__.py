@@ -1,15 +1,16 @@
 """Reading files into specs: safe YAML with source positions, JSON-Schema checks, every problem a Finding.
 
-The names below load on first use, so that a module needing one helper (a bounded read) does not import
-the YAML and JSON-Schema code with it.
+Loading is not checking: fsmtool.check reads the specs loaded here, and fsmtool/cli/checked.py chains
+the two. The names below load on first use, so that a module needing one of them (a schema, say) imports
+only the module that holds it.
 """
 
 from __future__ import annotations
 
 _LAZY = {
-    "KINDS": "fsmtool.load.kinds", "check_data": "fsmtool.load.kinds", "check_file": "fsmtool.load.kinds",
-    "load_file": "fsmtool.load.kinds", "check_machine_data": "fsmtool.load.machine",
-    "check_machine_file": "fsmtool.load.machine", "dump_machine": "fsmtool.load.machine",
+    "KINDS": "fsmtool.load.kinds", "load_data": "fsmtool.load.kinds", "load_path": "fsmtool.load.kinds",
+    "load_file": "fsmtool.load.kinds", "Loaded": "fsmtool.load.loaded",
+    "load_machine_data": "fsmtool.load.machine", "dump_machine": "fsmtool.load.machine",
     "load_machine": "fsmtool.load.machine", "load_schema": "fsmtool.load.schema",
     "validate_against_schema": "fsmtool.load.schema", "parse_yaml": "fsmtool.load.yamlsafe",
     "read_yaml": "fsmtool.load.yamlsafe",

@@ -7,7 +7,8 @@ from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
 from fsmtool.load.analysis import analysis_findings, build_analysis
-from fsmtool.load.machine import check_machine_data
+from fsmtool.load.loaded import Loaded, Part, part_of
+from fsmtool.load.machine import load_machine_data
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.reading import examine, identity
@@ -18,51 +19,56 @@ from fsmtool.spec.source import SourceMap
 SCHEMA = "composite"
 
 
-def check_composite_data(data, source: SourceMap) -> tuple[Composite | None, list[Finding]]:
-    """Schema, referenced machines (their findings point into their own files) and schedule checks."""
-    from fsmtool.check.composite import check_composite
-
+def load_composite_data(data, source: SourceMap) -> Loaded:
+    """Schema and referenced machines (their findings point into their own files); the Composite when
+    nothing is wrong so far. Its schedule, and its machines' semantics, are for the checks (``parts``)."""
     findings = validate_against_schema(data, SCHEMA, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, findings
+        return Loaded(None, tuple(findings))
     base = Path(source.path).parent if source.path else Path.cwd()
-    machines: dict[Path, object] = {}
+    parts: dict[tuple, Part | None] = {}
     segments = []
     for index, raw in enumerate(data["schedule"]):
         pointer = f"/schedule/{index}/machine"
         # Read through the path as joined, so findings in it read like the composite's own path.
         path = base / raw["machine"]
         key = identity(path)  # never Path.resolve(): it raises on a symlink loop
-        if key not in machines:
-            machines[key] = _referenced_machine(path, raw["machine"], source, pointer, findings)
-        machine = machines[key]
+        if key not in parts:
+            parts[key] = _referenced_machine(path, raw["machine"], source, pointer, findings)
+        machine = parts[key].spec if parts[key] is not None else None
         if machine is None:
             continue
-        segments.append(Segment(
-            machine=machine,
-            path=raw["machine"],
-            until=raw.get("until"),
-            switch=SwitchRule(raw.get("switch", "cycle_end")),
-            durations=_ramp(raw.get("durations")),
-            gain_scale=_ramp(raw.get("gain_scale")),
-            gains={k: Gains(float(v["kp"]), float(v["kd"])) for k, v in (raw.get("gains") or {}).items()
-                   if k in ALL_GAIN_KEYS},  # an unknown key is a finding already, ignored by the build
-            heading=float(raw.get("heading", 0.0)),
-        ))
+        segments.append(_segment(machine, raw))
+    named = tuple(part for part in parts.values() if part is not None)
     if any(f.severity is Severity.ERROR for f in findings):
-        return None, sort_findings(findings)
+        return Loaded(None, tuple(sort_findings(findings)), parts=named)
     composite = Composite(name=data["name"], segments=tuple(segments),
                           description=data.get("description", ""), version=data["version"],
                           source=source, analysis=build_analysis(data.get("analysis")))
-    return composite, sort_findings(findings + check_composite(composite) + analysis_findings(data, source))
+    return Loaded(composite, tuple(sort_findings(findings + analysis_findings(data, source))), parts=named)
+
+
+def _segment(machine, raw: dict) -> Segment:
+    return Segment(
+        machine=machine,
+        path=raw["machine"],
+        until=raw.get("until"),
+        switch=SwitchRule(raw.get("switch", "cycle_end")),
+        durations=_ramp(raw.get("durations")),
+        gain_scale=_ramp(raw.get("gain_scale")),
+        gains={k: Gains(float(v["kp"]), float(v["kd"])) for k, v in (raw.get("gains") or {}).items()
+               if k in ALL_GAIN_KEYS},  # an unknown key is a finding already, ignored by the build
+        heading=float(raw.get("heading", 0.0)),
+    )
 
 
 MAX_SCANNED = 1000  # files of the composite's folder a "not found" message looks through for a near name
 
 
 def _referenced_machine(path: Path, written: str, source: SourceMap, pointer: str,
-                        findings: list[Finding]):
-    """The Machine a segment names, or None with a finding at the segment's line saying why not.
+                        findings: list[Finding]) -> Part | None:
+    """The machine file a segment names as loaded, or None with a finding at the segment's line saying
+    why it could not be read as one.
 
     Another file's content is never quoted here: a file that is not a machine (not a mapping with
     `states`) is reported as such, without its findings, which would quote it.
@@ -94,13 +100,9 @@ def _referenced_machine(path: Path, written: str, source: SourceMap, pointer: st
                               "'states'", "composite.invalid-machine", where))
         return None
     findings.extend(parse_findings)
-    machine, machine_findings = check_machine_data(data, machine_source)
-    findings.extend(machine_findings)
-    if machine is None or any(f.severity is Severity.ERROR for f in machine_findings):
-        findings.append(error(f"{named} is invalid (its errors are listed at its own lines)",
-                              "composite.invalid-machine", where))
-        return None
-    return machine
+    invalid = error(f"{named} is invalid (its errors are listed at its own lines)",
+                    "composite.invalid-machine", where)
+    return part_of(load_machine_data(data, machine_source), invalid, findings)
 
 
 def _kind_of_value(data) -> str:

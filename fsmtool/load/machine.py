@@ -1,4 +1,4 @@
-"""Machine files: YAML -> schema -> Machine spec -> semantic findings, and Machine -> YAML text."""
+"""Machine files: YAML -> schema -> Machine spec (the checks run above, on it), and Machine -> YAML text."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import math
 from fsmtool.errors import MachineError
 from fsmtool.findings import Finding, Severity, error, locate
 from fsmtool.load.analysis import analysis_findings, build_analysis, dump_analysis
+from fsmtool.load.loaded import Loaded, usable
 from fsmtool.load.model import build_model_ref, build_physics, dump_lines
 from fsmtool.load.schema import sort_findings, subject, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
@@ -39,27 +40,25 @@ def roles_of(stance: Stance, roles: tuple[str, ...] = ROLES) -> tuple[str, ...]:
     return played_roles(roles, stance)
 
 
-def check_machine_data(data, source: SourceMap) -> tuple[Machine | None, list[Finding]]:
-    """Schema then semantic findings of parsed machine data; the Machine when it could be built.
+def load_machine_data(data, source: SourceMap) -> Loaded:
+    """Schema findings of parsed machine data, and the Machine built for the semantic checks.
 
-    Semantic checks still run after schema errors that are local to one number (a duration, a target, a
-    gain, a balance term: the build uses a placeholder there and semantic findings about it are dropped)
-    or that are unknown keys (ignored by the build). Any other schema error stops at the schema findings.
+    The build goes on after schema errors that are local to one number (a duration, a target, a gain, a
+    balance term: the build uses a placeholder there, its spec is withheld, and semantic findings at those
+    pointers are moot) or that are unknown keys (ignored by the build). Any other schema error stops at
+    the schema findings: there is nothing to check.
     """
-    from fsmtool.check.semantics import check_machine
-
     findings = validate_against_schema(data, SCHEMA, source)
     findings = sort_findings(findings + _radian_bounds(data, source))
     repaired = _repair(data, findings)
     if repaired is None:
-        return None, findings
+        return Loaded(None, tuple(findings))
     data, patched = repaired
     machine = build_machine(data, source)
-    typos = _misspelt_durations(findings)
-    semantic = [f for f in check_machine(machine, data.get("units", "radians"))
-                if f.location.json_path not in patched and f.location.json_path not in typos]
-    semantic += analysis_findings(data, source)
-    return (None if patched else machine), sort_findings(findings + semantic)
+    moot = frozenset(patched | _misspelt_durations(findings))
+    findings = sort_findings(findings + analysis_findings(data, source))
+    return Loaded(None if patched else machine, tuple(findings), draft=machine,
+                  units=data.get("units", "radians"), moot=moot)
 
 
 # Numbers whose schema bound is in degrees (the larger unit): (key, leaves, bound in radians, in degrees).
@@ -123,22 +122,14 @@ def _misspelt_durations(findings: list[Finding]) -> set[str]:
             if f.rule == "schema.unknown-key" and "did you mean 'duration'?" in f.message}
 
 
-def check_machine_file(path) -> tuple[Machine | None, list[Finding]]:
-    """Every finding of machine file ``path`` (YAML, schema, semantics), and its Machine when buildable."""
+def load_machine(path) -> Machine:
+    """The Machine of file ``path`` as loaded, not checked (fsmtool/cli/checked.py chains the checks);
+    MachineError carrying every error finding of loading it."""
     data, source, findings = read_yaml(path)
     if data is None and findings:
-        return None, findings
-    machine, more = check_machine_data(data, source)
-    return machine, sort_findings(findings + more)
-
-
-def load_machine(path) -> Machine:
-    """The Machine of file ``path``; raises MachineError carrying every error finding."""
-    machine, findings = check_machine_file(path)
-    errors = [f for f in findings if f.severity is Severity.ERROR]
-    if errors or machine is None:
-        raise MachineError(errors)
-    return machine
+        raise MachineError([f for f in findings if f.severity is Severity.ERROR])
+    loaded = load_machine_data(data, source).after(findings)
+    return usable(loaded.spec, loaded.findings)
 
 
 def build_machine(data: dict, source: SourceMap | None = None) -> Machine:

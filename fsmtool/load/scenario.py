@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from fsmtool.findings import Finding, error, locate
+from fsmtool.load.loaded import Loaded
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.spec.scenario import PUSH_DIRECTIONS, Ball, BallSide, Push, Scenario, Terrain, TerrainKind
 from fsmtool.spec.source import SourceMap
@@ -12,15 +13,17 @@ SCHEMA = "scenario"
 TERRAIN_KEYS = {"step": ("height", "degrees"), "slope": ("degrees", "height")}
 
 
-def check_scenario_data(data, source: SourceMap) -> tuple[Scenario | None, list[Finding]]:
-    """Schema then semantic findings of parsed scenario data; the Scenario when it could be built."""
+def load_scenario_data(data, source: SourceMap) -> Loaded:
+    """Schema findings of parsed scenario data, then those of the rules the schema cannot express (the
+    terrain's order, a push's repeats); the Scenario when it could be built. What a scenario asks of the
+    model it runs on is checked above, where both are known (fsmtool/check/scenario.py)."""
     findings = validate_against_schema(data, SCHEMA, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, findings
+        return Loaded(None, tuple(findings))
     findings += _semantics(data, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, sort_findings(findings)
-    return build_scenario(data, source), sort_findings(findings)
+        return Loaded(None, tuple(sort_findings(findings)))
+    return Loaded(build_scenario(data, source), tuple(sort_findings(findings)))
 
 
 def _semantics(data: dict, source: SourceMap) -> list[Finding]:

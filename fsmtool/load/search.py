@@ -1,7 +1,8 @@
 """Search files (kind: search): YAML -> schema -> the machine and scenarios they name -> Search spec.
 
 The machine and scenario files are read like a composite's segments (relative to the search file, their
-findings at their own lines, a finding at the search file's line naming the one that failed); every
+findings at their own lines, a finding at the search file's line naming the one that failed, the
+machine's semantics checked above, by fsmtool/cli/checked.py, like a composite's machines); every
 parameter path is resolved on the machine, its bounds checked against the start value and the kind's
 own bounds (fsmtool/spec/limits.py).
 """
@@ -13,6 +14,8 @@ import math
 from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
+from fsmtool.load.loaded import Loaded, Part, part_of
+from fsmtool.load.named import NAMED_KINDS, kind_of
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
 from fsmtool.reading import examine
@@ -42,16 +45,22 @@ DEFAULTS = {"method": "local", "generations": 20, "population": 16, "sigma": 0.3
             "seed": 0, "holdout_every": 5}
 
 
-def check_search_data(data, source: SourceMap) -> tuple[Search | None, list[Finding]]:
-    """Schema, the files it names, parameter paths and bounds; the Search when nothing is wrong."""
+def load_search_data(data, source: SourceMap) -> Loaded:
+    """Schema, the files it names, parameter paths and bounds; the Search when nothing is wrong so far.
+
+    The machine (or composite) it names is handed to the checks as a part, like a composite's machines.
+    """
     findings = validate_against_schema(data, SCHEMA, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, findings
+        return Loaded(None, tuple(findings))
     base = Path(source.path).parent if source.path else Path.cwd()
-    machine = _referenced(base, data["machine"], source, "/machine", ("machine", "composite"), findings)
+    parts: list[Part] = []
+    machine = _referenced(base, data["machine"], source, "/machine", ("machine", "composite"),
+                          findings, parts)
     sets = data.get("scenarios") or {}
-    training = _scenarios(base, sets.get("training") or [FLAT], source, "/scenarios/training", findings)
-    heldout = _scenarios(base, sets.get("heldout") or [], source, "/scenarios/heldout", findings)
+    training = _scenarios(base, sets.get("training") or [FLAT], source, "/scenarios/training",
+                          findings, parts)
+    heldout = _scenarios(base, sets.get("heldout") or [], source, "/scenarios/heldout", findings, parts)
     parameters = _parameters(machine, data.get("parameters") or [], source, findings) if machine else ()
     terms = _terms(data.get("objective") or {}, source, findings)
     settings = {k: data.get(k, v) for k, v in DEFAULTS.items()}
@@ -61,18 +70,17 @@ def check_search_data(data, source: SourceMap) -> tuple[Search | None, list[Find
                               "search.too-many-evaluations",
                               locate(source, "/generations" if "generations" in data else "")))
     if any(f.severity is Severity.ERROR for f in findings) or machine is None:
-        return None, sort_findings(findings)
+        return Loaded(None, tuple(sort_findings(findings)), parts=tuple(parts))
     search = Search(name=data["name"], machine_path=data["machine"], machine=machine, parameters=parameters,
                     terms=terms, training=training, heldout=heldout, description=data.get("description", ""),
                     version=data["version"], source=source, **{k: settings[k] for k in DEFAULTS})
-    return search, sort_findings(findings)
+    return Loaded(search, tuple(sort_findings(findings)), parts=tuple(parts))
 
 
 def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds: tuple[str, ...],
-                findings: list[Finding]):
-    """The spec of a file the search names, or None with a finding at ``pointer`` saying why not."""
-    from fsmtool.load.kinds import check_data
-
+                findings: list[Finding], parts: list[Part]):
+    """The spec of a file the search names (its part added to ``parts``), or None with a finding at
+    ``pointer`` saying why not."""
     path, where, named = base / written, locate(source, pointer), f"file {quote(written)}"
     problem = examine(path)
     if problem is not None:
@@ -91,20 +99,17 @@ def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds
         findings.append(error(f"{named} {what}", "search.wrong-kind", where))
         return None
     findings.extend(parse_findings)
-    spec, more = check_data(data, file_source)
-    findings.extend(more)
-    if spec is None or any(f.severity is Severity.ERROR for f in more):
-        findings.append(error(f"{named} is invalid (its errors are listed at its own lines)",
-                              "search.invalid-file", where))
-        return None
-    return spec
+    invalid = error(f"{named} is invalid (its errors are listed at its own lines)", "search.invalid-file",
+                    where)
+    part = part_of(NAMED_KINDS[kind_of(data)](data, file_source), invalid, findings)
+    parts.append(part)
+    return part.spec
 
 
 def _not_of_kind(data, kinds: tuple[str, ...]) -> str | None:
     """Why parsed ``data`` is none of ``kinds`` (a file of another kind, not a mapping, a mapping that is
     no machine), in words that quote nothing of it; None when it is one."""
     from fsmtool.load.composite import _kind_of_value
-    from fsmtool.load.kinds import KINDS, kind_of
 
     expected = " or ".join(kinds)
     if not isinstance(data, dict):
@@ -114,18 +119,19 @@ def _not_of_kind(data, kinds: tuple[str, ...]) -> str | None:
         return f"is not a {expected} file: it holds a mapping without 'kind' or 'states'"
     if kind in kinds:
         return None
-    other = f"a {kind} file" if isinstance(kind, str) and kind in KINDS else "of an unknown kind"
+    known = isinstance(kind, str) and (kind in NAMED_KINDS or kind == SCHEMA)
+    other = f"a {kind} file" if known else "of an unknown kind"
     return f"is {other}; a {expected} file is expected here"
 
 
 def _scenarios(base: Path, entries: list[str], source: SourceMap, pointer: str,
-               findings: list[Finding]) -> tuple[ScenarioRef, ...]:
+               findings: list[Finding], parts: list[Part]) -> tuple[ScenarioRef, ...]:
     out = []
     for index, written in enumerate(entries):
         if written == FLAT:
             out.append(ScenarioRef(FLAT, Scenario()))
             continue
-        scenario = _referenced(base, written, source, f"{pointer}/{index}", ("scenario",), findings)
+        scenario = _referenced(base, written, source, f"{pointer}/{index}", ("scenario",), findings, parts)
         if scenario is not None:
             out.append(ScenarioRef(written, scenario))
     return tuple(out)

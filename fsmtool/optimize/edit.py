@@ -137,13 +137,13 @@ def _with_description(lines: list[str], source, description: str) -> str:
 
 def _reads_as(text: str, expected, where: Path) -> bool:
     """Whether ``text``, read as a file at ``where``, gives ``expected`` (positions aside)."""
-    from fsmtool.load.kinds import check_data
+    from fsmtool.load.kinds import load_data
     from fsmtool.load.yamlsafe import parse_yaml
 
     data, source, findings = parse_yaml(text, str(where))
     if data is None:
         return False
-    spec, more = check_data(data, source)
+    spec = load_data(data, source).spec  # loaded, not checked: the same spec is what matters here
     if spec is None or type(spec) is not type(expected):
         return False
     return _same(spec, expected)
