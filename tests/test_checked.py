@@ -3,6 +3,8 @@ runs a spec refuses one whose checks fail, with the findings fsmtool validate pr
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -70,3 +72,14 @@ def test_the_verbs_refuse_what_validate_refuses(tmp_path, monkeypatch, capsys, a
     assert not (tmp_path / "runs").exists()
     assert main(["validate", "--no-feasibility", str(paths["bad"])]) == 1
     assert UNKNOWN_NEXT in capsys.readouterr().out
+
+
+def test_loading_a_bound_model_reads_no_mjcf_and_runs_no_check():
+    """The review's first finding: loading a machine bound to a model compiled its MJCF through the checks."""
+    code = ("import sys\nfrom fsmtool.load import load_file\n"
+            f"machine = load_file({str(ROOT / 'machines' / 'dm_walker' / 'walk.yaml')!r})\n"
+            "assert machine.model.mjcf is not None\n"
+            "heavy = ('mujoco', 'fsmtool.body', 'fsmtool.check')\n"
+            "print(sorted(m for m in sys.modules if m.startswith(heavy)))\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert (proc.returncode, proc.stdout.strip()) == (0, "[]"), proc.stderr
