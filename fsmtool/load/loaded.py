@@ -31,14 +31,18 @@ class Part:
 
 @dataclass(frozen=True)
 class Loaded:
-    """One file as loaded (and, through ``parts``, the files it names)."""
+    """One file as loaded (and, through ``parts``, the files it names).
+
+    ``draft`` is a machine file's Machine as built, placeholders and all: what the semantic checks read,
+    also when ``spec`` is withheld. ``moot`` holds the pointers where a semantic finding would only
+    repeat a schema finding (a placeholder's number, a misspelt duration).
+    """
 
     spec: object | None  # Machine, Composite, Scenario, Search; None when the file cannot be used
     findings: tuple[Finding, ...]  # the loader's: YAML, schema, the files it names, the analysis reference
-    draft: Machine | None = None  # a machine file's Machine as built, placeholders and all: what the
-    #                               semantic checks read, even when ``spec`` is withheld
+    draft: Machine | None = None
     units: str = "radians"  # the machine file's `units` (the Machine holds radians whatever it said)
-    moot: frozenset[str] = frozenset()  # pointers whose semantic findings a schema finding already makes
+    moot: frozenset[str] = frozenset()
     parts: tuple[Part, ...] = ()
 
     @property
