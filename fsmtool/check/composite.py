@@ -8,6 +8,7 @@ import numpy as np
 
 from fsmtool.body.channels import ChannelSet
 from fsmtool.body.played import channel_set, expand, played_stance, played_targets
+from fsmtool.check.reference import check_reference
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import GAIN_KEYS, Exit
@@ -46,7 +47,7 @@ def check_composite(composite: Composite) -> list[Finding]:
         findings.append(error(f"segments run on different models ({', '.join(labels)}); one "
                               "composite drives one model", "composite.model-mismatch",
                               locate(source, "/schedule")))
-    findings += _planar_turns(composite)
+    findings += _planar_turns(composite) + check_reference(composite)
     for index in range(last):
         findings.extend(_switch_jump(composite, index))
     return findings

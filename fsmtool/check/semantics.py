@@ -6,6 +6,7 @@ import difflib
 import math
 
 from fsmtool.check.dimensions import TORSO_RANGE, check_dimensions, spatial_gains_missing
+from fsmtool.check.reference import check_reference
 from fsmtool.findings import Finding, error, locate, warning
 from fsmtool.spec.machine import SPATIAL_ONLY_ROLES, Exit, Machine, Stance, played_roles, role_kind
 
@@ -34,6 +35,7 @@ def check_machine(machine: Machine, units: str = "radians") -> list[Finding]:
     findings += _check_limits(machine)
     findings += check_dimensions(machine)
     findings += check_units(machine, units)
+    findings += check_reference(machine)
     return findings
 
 

@@ -6,7 +6,7 @@ import os
 from pathlib import Path
 
 from fsmtool.findings import Finding, Severity, error, locate, quote
-from fsmtool.load.analysis import analysis_findings, build_analysis
+from fsmtool.load.analysis import build_analysis
 from fsmtool.load.loaded import Loaded, Part, part_of
 from fsmtool.load.machine import load_machine_data
 from fsmtool.load.schema import sort_findings, suggest, validate_against_schema
@@ -45,7 +45,7 @@ def load_composite_data(data, source: SourceMap) -> Loaded:
     composite = Composite(name=data["name"], segments=tuple(segments),
                           description=data.get("description", ""), version=data["version"],
                           source=source, analysis=build_analysis(data.get("analysis")))
-    return Loaded(composite, tuple(sort_findings(findings + analysis_findings(data, source))), parts=named)
+    return Loaded(composite, tuple(sort_findings(findings)), parts=named)
 
 
 def _segment(machine, raw: dict) -> Segment:

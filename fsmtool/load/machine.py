@@ -8,7 +8,7 @@ import math
 
 from fsmtool.errors import MachineError
 from fsmtool.findings import Finding, Severity, error, locate
-from fsmtool.load.analysis import analysis_findings, build_analysis, dump_analysis
+from fsmtool.load.analysis import build_analysis, dump_analysis
 from fsmtool.load.loaded import Loaded, usable
 from fsmtool.load.model import build_model_ref, build_physics, dump_lines
 from fsmtool.load.schema import sort_findings, subject, validate_against_schema
@@ -56,7 +56,6 @@ def load_machine_data(data, source: SourceMap) -> Loaded:
     data, patched = repaired
     machine = build_machine(data, source)
     moot = frozenset(patched | _misspelt_durations(findings))
-    findings = sort_findings(findings + analysis_findings(data, source))
     return Loaded(None if patched else machine, tuple(findings), draft=machine,
                   units=data.get("units", "radians"), moot=moot)
 
