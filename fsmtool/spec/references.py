@@ -1,9 +1,10 @@
 """The shipped human gait references' names (families and keys), read from the data files themselves.
 
 The data (fsmtool/analysis/data/, rebuilt by tools/build_reference.py) are the one home of which
-references exist: this module reads them with the standard library only, so that the loader checks a
-machine's ``analysis: {reference: ...}`` and the gait analysis (fsmtool/analysis/reference.py) builds
-its curves from the same documents, without the loader importing the gait analysis.
+references exist: this module reads them with the standard library only, so that the checks
+(fsmtool/check/reference.py: a machine's ``analysis: {reference: ...}``) and the gait analysis
+(fsmtool/analysis/reference.py, which builds the curves from the same documents) read one list, low
+enough for both, without the checks importing the gait analysis above them.
 """
 
 from __future__ import annotations
