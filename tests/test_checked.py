@@ -60,6 +60,18 @@ def test_a_file_naming_a_machine_that_fails_its_checks_is_refused_at_the_referen
         checked_spec(path)
 
 
+def test_a_search_says_nothing_of_its_paths_on_a_machine_that_fails_its_checks(tmp_path):
+    """A parameter path is resolved on the machine by the loader; on an invalid machine it is noise, as
+    before loading and checking were two steps."""
+    text = _files(tmp_path)["search"].read_text(encoding="utf-8").replace("gains.torso.kp", "gains.elbow.kp")
+    expected = {"stand": ["search.unknown-path"], "bad": ["search.invalid-file", UNKNOWN_NEXT]}
+    for machine, rules in expected.items():
+        path = tmp_path / f"on-{machine}.yaml"
+        path.write_text(text.replace("machine: bad.yaml", f"machine: {machine}.yaml"), encoding="utf-8")
+        assert "search.unknown-path" in {f.rule for f in load_path(path).findings}
+        assert sorted(f.rule for f in check_file(path)[1]) == sorted(rules)
+
+
 @pytest.mark.parametrize("argv", [["simulate", "--no-feasibility", "--no-report", "{bad}"],
                                   ["simulate", "--no-feasibility", "--no-report", "{composite}"],
                                   ["optimize", "{search}"]])

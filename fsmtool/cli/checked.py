@@ -42,7 +42,10 @@ def checked(loaded: Loaded) -> tuple[object | None, list[Finding]]:
     """The spec of a loaded file (None when it cannot be used) and every finding: the loader's, the
     checks'."""
     more, usable_spec = check_findings(loaded)
-    return (loaded.spec if usable_spec else None), sort_findings([*loaded.findings, *more])
+    # findings about a named file's content are noise once that file is invalid (a parameter path on a
+    # machine whose states are wrong): reported only with it valid
+    own = [f for f in loaded.findings if usable_spec or f not in loaded.conditional]
+    return (loaded.spec if usable_spec else None), sort_findings([*own, *more])
 
 
 def check_data(data, source) -> tuple[object | None, list[Finding]]:

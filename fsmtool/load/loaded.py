@@ -35,7 +35,9 @@ class Loaded:
 
     ``draft`` is a machine file's Machine as built, placeholders and all: what the semantic checks read,
     also when ``spec`` is withheld. ``moot`` holds the pointers where a semantic finding would only
-    repeat a schema finding (a placeholder's number, a misspelt duration).
+    repeat a schema finding (a placeholder's number, a misspelt duration). ``conditional`` holds those of
+    ``findings`` that are about a file it names (a search's parameters, resolved on its machine): they
+    stand only if that file passes its checks.
     """
 
     spec: object | None  # Machine, Composite, Scenario, Search; None when the file cannot be used
@@ -44,6 +46,7 @@ class Loaded:
     units: str = "radians"  # the machine file's `units` (the Machine holds radians whatever it said)
     moot: frozenset[str] = frozenset()
     parts: tuple[Part, ...] = ()
+    conditional: tuple[Finding, ...] = ()
 
     @property
     def errors(self) -> list[Finding]:

@@ -61,7 +61,9 @@ def load_search_data(data, source: SourceMap) -> Loaded:
     training = _scenarios(base, sets.get("training") or [FLAT], source, "/scenarios/training",
                           findings, parts)
     heldout = _scenarios(base, sets.get("heldout") or [], source, "/scenarios/heldout", findings, parts)
-    parameters = _parameters(machine, data.get("parameters") or [], source, findings) if machine else ()
+    found: list[Finding] = []  # about the machine's numbers: moot if its checks find it invalid
+    parameters = _parameters(machine, data.get("parameters") or [], source, found) if machine else ()
+    findings += found
     terms = _terms(data.get("objective") or {}, source, findings)
     settings = {k: data.get(k, v) for k, v in DEFAULTS.items()}
     if settings["generations"] * settings["population"] > L.MAX_EVALUATIONS:
@@ -70,11 +72,11 @@ def load_search_data(data, source: SourceMap) -> Loaded:
                               "search.too-many-evaluations",
                               locate(source, "/generations" if "generations" in data else "")))
     if any(f.severity is Severity.ERROR for f in findings) or machine is None:
-        return Loaded(None, tuple(sort_findings(findings)), parts=tuple(parts))
+        return Loaded(None, tuple(sort_findings(findings)), parts=tuple(parts), conditional=tuple(found))
     search = Search(name=data["name"], machine_path=data["machine"], machine=machine, parameters=parameters,
                     terms=terms, training=training, heldout=heldout, description=data.get("description", ""),
                     version=data["version"], source=source, **{k: settings[k] for k in DEFAULTS})
-    return Loaded(search, tuple(sort_findings(findings)), parts=tuple(parts))
+    return Loaded(search, tuple(sort_findings(findings)), parts=tuple(parts), conditional=tuple(found))
 
 
 def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds: tuple[str, ...],
