@@ -9,7 +9,7 @@ import pytest
 
 from fsmtool.body import load_body
 from fsmtool.load import load_file
-from fsmtool.load.scenario import check_scenario_data
+from fsmtool.load.scenario import load_scenario_data
 from fsmtool.perturb import conditions
 from fsmtool.perturb.treadmill import Treadmill
 from fsmtool.sim.trial import Trial, simulate
@@ -23,14 +23,14 @@ HEAD = {"kind": "scenario", "version": 1, "name": "belt"}
 
 
 def _rules(data: dict) -> list[tuple[str, str]]:
-    spec, findings = check_scenario_data({**HEAD, **data}, SourceMap())
-    return [(f.rule, f.message) for f in findings]
+    loaded = load_scenario_data({**HEAD, **data}, SourceMap())
+    return [(f.rule, f.message) for f in loaded.findings]
 
 
 def test_one_speed_or_one_per_leg_loads_as_the_belt_speeds():
-    spec, _ = check_scenario_data({**HEAD, "treadmill": {"speed": 1.3}}, SourceMap())
+    spec = load_scenario_data({**HEAD, "treadmill": {"speed": 1.3}}, SourceMap()).spec
     assert spec.get("treadmill") == Treadmill(1.3, 1.3)
-    spec, _ = check_scenario_data({**HEAD, "treadmill": {"left": 1.0, "right": 1.4, "ramp": 2}}, SourceMap())
+    spec = load_scenario_data({**HEAD, "treadmill": {"left": 1.0, "right": 1.4, "ramp": 2}}, SourceMap()).spec
     assert spec.get("treadmill") == Treadmill(1.0, 1.4, 2.0)
     assert conditions(spec) == ["split belt 1 / 1.4 m/s (left / right), ramped over 2 s"]
     assert Scenario().get("treadmill") is None

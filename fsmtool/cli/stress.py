@@ -52,7 +52,7 @@ def impulses(text: str | None) -> tuple[float, ...] | None:
 def run(args) -> int:
     from fsmtool.cli.options import integer, number, seconds, seed
     from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
-    from fsmtool.cli.simulate import _runnable
+    from fsmtool.cli.inputs import read_runnable
     from fsmtool.report.stress import STRESS_FILES, write_stress
     from fsmtool.robust.courses import CourseDistribution
     from fsmtool.spec.limits import MAX_CONTROL_DT, MAX_SLOPE_DEG, MAX_STEP_HEIGHT
@@ -69,7 +69,7 @@ def run(args) -> int:
         slope=number(args.slope, "--slope", 0.0, MAX_SLOPE_DEG, unit="deg"))
     if not args.map and not count:
         raise UsageError("nothing to do: --no-map and --courses 0")
-    spec = _runnable(args.file)
+    spec = read_runnable(args.file)
     if not hasattr(spec, "states"):
         raise UsageError("stress takes a machine file (a walk or a run), not a composite")
     out = Path(args.out) if args.out else default_out(f"stress_{spec.name}")

@@ -130,8 +130,8 @@ class LivePlayer:
 
 
 def run(args) -> int:
+    from fsmtool.cli.inputs import read_runnable, read_scenario
     from fsmtool.cli.options import number, seconds
-    from fsmtool.cli.simulate import _runnable, _scenario
     from fsmtool.spec.limits import MAX_PLAYBACK_SPEED
 
     try:
@@ -151,8 +151,8 @@ def run(args) -> int:
     from fsmtool.report.plots import state_labels
     from fsmtool.sim.trial import Trial
 
-    spec = _runnable(args.file)
-    scenario = _scenario(args.scenario) if args.scenario is not None else None
+    spec = read_runnable(args.file)
+    scenario = read_scenario(args.scenario) if args.scenario is not None else None
     program = Trial(spec, scenario, duration=duration).program
     labels = [f"{label}  (stance {p.stance})"
               for label, p in zip(state_labels(program), program.phases, strict=True)]

@@ -7,7 +7,7 @@ schema and how it becomes the Scenario's fields; this module only chains them.
 from __future__ import annotations
 
 from fsmtool import perturb
-from fsmtool.findings import Finding
+from fsmtool.load.loaded import Loaded
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.spec.scenario import Scenario
 from fsmtool.spec.source import SourceMap
@@ -15,15 +15,18 @@ from fsmtool.spec.source import SourceMap
 SCHEMA = "scenario"
 
 
-def check_scenario_data(data, source: SourceMap) -> tuple[Scenario | None, list[Finding]]:
-    """Schema then semantic findings of parsed scenario data; the Scenario when it could be built."""
+def load_scenario_data(data, source: SourceMap) -> Loaded:
+    """Schema findings of parsed scenario data, then those of the rules the schema cannot express (each
+    kind's: the terrain's order, a push's repeats, a treadmill's speeds); the Scenario when it could be
+    built. What a scenario asks of the model it runs on is each kind's ``fits`` (fsmtool/perturb), checked
+    where both are known."""
     findings = validate_against_schema(data, SCHEMA, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, findings
+        return Loaded(None, tuple(findings))
     findings += perturb.semantics(data, source)
     if any(f.rule != "schema.unknown-key" for f in findings):
-        return None, sort_findings(findings)
-    return build_scenario(data, source), sort_findings(findings)
+        return Loaded(None, tuple(sort_findings(findings)))
+    return Loaded(build_scenario(data, source), tuple(sort_findings(findings)))
 
 
 def build_scenario(data: dict, source: SourceMap | None = None) -> Scenario:

@@ -46,7 +46,7 @@ def best_text(path: str | Path, before, after, changes: dict[str, float], *, nam
 
 
 def _read(path) -> str | None:
-    from fsmtool.load.reading import read_limited
+    from fsmtool.reading import read_limited
 
     raw, problem = read_limited(path)
     if problem is not None:
@@ -137,13 +137,13 @@ def _with_description(lines: list[str], source, description: str) -> str:
 
 def _reads_as(text: str, expected, where: Path) -> bool:
     """Whether ``text``, read as a file at ``where``, gives ``expected`` (positions aside)."""
-    from fsmtool.load.kinds import check_data
+    from fsmtool.load.kinds import load_data
     from fsmtool.load.yamlsafe import parse_yaml
 
     data, source, findings = parse_yaml(text, str(where))
     if data is None:
         return False
-    spec, more = check_data(data, source)
+    spec = load_data(data, source).spec  # loaded, not checked: the same spec is what matters here
     if spec is None or type(spec) is not type(expected):
         return False
     return _same(spec, expected)

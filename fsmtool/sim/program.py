@@ -11,8 +11,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from fsmtool.body.channels import PLANAR, TRANSVERSE_PLANE, ChannelSet
-from fsmtool.body.played import channel_set, expand, legs_of, role_channels, role_sign, side_of_channel
+from fsmtool.body.channels import PLANAR, ChannelSet
+from fsmtool.body.played import channel_set, expand, legs_of, played_targets, role_channels
 from fsmtool.spec.composite import Composite, Segment, SwitchRule
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles
 
@@ -112,25 +112,19 @@ READ = tuple(f for f in PHASE_TABLE if f.metadata["read"] is not None)  # those 
 PHASE_FIELDS = tuple(f.name for f in PHASE_TABLE if f.metadata["tunable"])
 
 
-def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet) -> dict:
-    """Target, gain and rule rows of one state played with a given stance (and which channels it sets)."""
-    n = len(channels.names)
-    target = np.zeros(n)
-    kp = np.zeros(n)
-    kd = np.zeros(n)
-    defined = np.zeros(n, bool)
+def _phase_rows(machine: Machine, state: State, stance: Stance, channels: ChannelSet,
+                turn: float = 0.0) -> dict:
+    """Target, gain and rule rows of one state played with a given stance (targets and which channels it
+    sets: body/played.py, with a segment's ``turn`` [rad])."""
+    target, defined = played_targets(machine, state, stance, channels, turn)
+    kp = np.zeros(len(channels.names))
+    kd = np.zeros(len(channels.names))
     hip_world = np.zeros(2)
     hip_stance = np.zeros(2)
     for role in played_roles(machine.roles, stance):
         gains = machine.gains_for(state, role)
         for ch in role_channels(role, stance, channels):
-            target[ch] = state.targets.get(role, 0.0) * role_sign(role, stance, side_of_channel(channels, ch))
             kp[ch], kd[ch] = gains.kp, gains.kd
-            defined[ch] = True
-    if channels.spatial:  # the swing thigh's yaw is written relative to the heading (the plane's trunk)
-        turn = channels.plane(TRANSVERSE_PLANE)
-        heading, yaw = turn.trunk, turn.hips
-        target[list(yaw)] += np.where(defined[list(yaw)], target[heading], 0.0)
     st, sw = legs_of(stance)
     share = 1.0
     if sw < 0:  # double support: both hips share the torso torque
@@ -158,11 +152,7 @@ def _lay_out_segment(s: int, seg: Segment, channels: ChannelSet, rows: dict, inf
     for (i, mirrored), succ in zip(phases, successors, strict=True):
         state = machine.states[i]
         stance = state.stance.mirrored() if mirrored else state.stance
-        row = _phase_rows(machine, state, stance, channels)
-        if seg.heading and channels.spatial:  # a turn: the heading, and the swing yaw relative to it
-            turn = channels.plane(TRANSVERSE_PLANE)
-            turned = [turn.trunk, *turn.hips]
-            row["target"][turned] += np.where(row["defined"][turned], seg.heading, 0.0)
+        row = _phase_rows(machine, state, stance, channels, seg.heading)
         played = Played(machine, state, row, offset + succ, succ == initial, s)
         for f in READ:
             rows[f.name].append(f.metadata["read"](played))
