@@ -16,7 +16,6 @@ from fsmtool.optimize.quick import FLAG_NAMES
 from fsmtool.report.search import PROGRESS
 
 
-
 def run_search_file(args, search, given: dict) -> int:
     """The search of search file ``args.file`` with the flags in ``given`` overriding its settings."""
     from fsmtool.optimize.record import files_read

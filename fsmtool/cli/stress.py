@@ -50,9 +50,9 @@ def impulses(text: str | None) -> tuple[float, ...] | None:
 
 
 def run(args) -> int:
+    from fsmtool.cli.inputs import read_runnable
     from fsmtool.cli.options import integer, number, seconds, seed
     from fsmtool.cli.outputs import RunFolder, default_out, manifest, write_errors
-    from fsmtool.cli.inputs import read_runnable
     from fsmtool.report.stress import STRESS_FILES, write_stress
     from fsmtool.robust.courses import CourseDistribution
     from fsmtool.spec.limits import MAX_CONTROL_DT, MAX_SLOPE_DEG, MAX_STEP_HEIGHT
