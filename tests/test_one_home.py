@@ -88,3 +88,21 @@ def test_the_optimize_guide_states_the_settings_defaults():
     assert f"`[start / F, start * F]`, default {settings.DEFAULT_RANGE:g})" in text
     assert f"(default {settings.DRIFT_ALLOWANCE:g} m), for a stand" in text
     assert f"(default: {100 * settings.SPEED_SHARE:.0f} % of the starting machine's own speed;" in text
+
+
+def test_the_scenario_schema_states_the_spec_defaults():
+    """A push's and a ball's defaults live on their dataclasses (the loader passes only what a file gives);
+    the schema's stated ``default`` of each is that value."""
+    from fsmtool.load import load_schema
+    from fsmtool.spec.scenario import Ball, Push
+
+    definitions = load_schema("scenario")["definitions"]
+    spelled = {"from": "side"}  # a ball's file key and its field
+    for name, kind in (("push", Push), ("ball", Ball)):
+        defaults = {f.name: f.default for f in fields(kind)}
+        stated = {key: node["default"] for key, node in definitions[name]["properties"].items()
+                  if "default" in node}
+        assert stated, name
+        for key, value in stated.items():
+            field = defaults[spelled.get(key, key)]
+            assert getattr(field, "value", field) == value, (name, key)

@@ -225,14 +225,9 @@ def test_a_composites_best_points_at_its_machines_from_the_output_folder(tmp_pat
     assert dump_machine(best.segments[1].machine) == dump_machine(composite.segments[1].machine)
 
 
-def test_naturalness_is_a_term_when_the_gait_analysis_is_there(tmp_path, monkeypatch):
-    import fsmtool.load.search as loader
-
+def test_naturalness_is_a_term(tmp_path):
     path = write_search(tmp_path, "objective:\n  naturalness: 10\n")
     assert findings_of(path) == []
-    monkeypatch.setattr(loader, "naturalness_available", lambda: False)
-    [finding] = findings_of(path)
-    assert finding.rule == "search.unavailable-term" and finding.location.line == 6
 
 
 def test_a_missing_optional_package_names_its_extra(monkeypatch):

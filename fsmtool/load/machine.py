@@ -156,7 +156,7 @@ def build_machine(data: dict, source: SourceMap | None = None) -> Machine:
 
 
 def _state(raw: dict, balance: Balance, scale: float, model_roles: tuple[str, ...]) -> State:
-    stance = Stance(raw.get("stance", "left"))
+    stance = Stance(raw["stance"]) if "stance" in raw else Stance.LEFT
     given = raw.get("targets") or {}
     # Every applicable role is spelt out (missing ones are 0); swing roles given in double support, and 3D
     # roles given for a planar body, are kept so that the semantic checks can point at them.

@@ -9,7 +9,6 @@ own bounds (fsmtool/spec/limits.py).
 
 from __future__ import annotations
 
-import importlib.util
 import math
 from pathlib import Path
 
@@ -37,12 +36,11 @@ from fsmtool.spec.search import (
     limits_of,
     value_at,
 )
+from fsmtool.spec.settings import DEFAULTS, DRIFT_ALLOWANCE
 from fsmtool.spec.source import SourceMap
 
 SCHEMA = "search"
 FLAT = "flat"  # a scenario entry meaning level ground and no perturbation
-DEFAULTS = {"method": "local", "generations": 20, "population": 16, "sigma": 0.3, "duration": 10.0,
-            "seed": 0, "holdout_every": 5}
 
 
 def load_search_data(data, source: SourceMap) -> Loaded:
@@ -209,25 +207,12 @@ def _terms(raw: dict, source: SourceMap, findings: list[Finding]) -> tuple[Term,
     # only the schema's terms: an unknown key (a finding already) is ignored, whatever it holds
     for name, value in ((k, v) for k, v in raw.items() if k in TERMS):
         entry = value if isinstance(value, dict) else {"weight": value}
-        if name == "naturalness" and not naturalness_available():
-            findings.append(error("term 'naturalness' needs fsmtool.analysis.gait (the gait analysis of "
-                                  "issue 11), which this fsmtool does not have; remove the term",
-                                  "search.unavailable-term",
-                                  locate(source, f"/objective/{name}", at_key=True)))
-            continue
         if name == "speed" and "target" not in entry:
             findings.append(error("term 'speed' needs its target [m/s], the mean speed to reach: "
                                   "speed: {weight: 200, target: 1.0}", "search.speed-target",
                                   locate(source, f"/objective/{name}")))
             continue
         out.append(Term(name, float(entry["weight"]), target=entry.get("target"),
-                        allowance=float(entry.get("allowance", 0.1))))
+                        allowance=float(entry.get("allowance", DRIFT_ALLOWANCE))))
     return tuple(out)
 
-
-def naturalness_available() -> bool:
-    """Whether the gait analysis with its naturalness figure is installed (docs/optimize.md)."""
-    try:
-        return importlib.util.find_spec("fsmtool.analysis.gait") is not None
-    except (ImportError, ValueError):
-        return False
