@@ -21,7 +21,7 @@ def heat_map(push_map: dict, k: int) -> str:
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
              'font-family="sans-serif" font-size="11">']
     direction = push_map["directions_deg"][k]
-    parts.append(f'<text x="{left}" y="16" font-weight="bold">from {direction:g} deg</text>')
+    parts.append(f'<text x="{left}" y="16" font-weight="bold">pushed towards {direction:g} deg</text>')
     for i, impulse in enumerate(impulses):
         y = top + CELL * (len(impulses) - 1 - i)  # the largest impulse on top
         parts.append(f'<text x="{left - 6}" y="{y + CELL / 2 + 4}" text-anchor="end">'
