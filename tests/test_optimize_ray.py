@@ -124,3 +124,60 @@ def test_a_backend_lost_mid_search_says_the_checkpoint_resumes(tmp_path, monkeyp
     monkeypatch.setattr(backends, "backend", lambda *args, **kwargs: backends.LocalBackend())
     assert main([*args, "--resume"]) == 0
     assert json.loads((out / "checkpoint.json").read_text())["state"]["generation"] == 3
+
+
+def test_a_generation_is_split_across_the_cpus_and_reassembled_in_order():
+    """Tasks sized to the cluster: 4 CPUs for 2 scenario batches of 5 candidates are 4 pieces, each
+    batch's points contiguous and in order; the figures of a split batch are those of the whole one."""
+    from fsmtool.optimize.backend import run_batch_task, split_tasks
+
+    task = _task()
+    points = np.vstack([task.points] * 5)[:5]
+    points = points + np.linspace(0.0, 0.2, 5)[:, None]
+    whole = replace(task, points=points)
+    pieces = split_tasks([whole, whole], 4)
+    assert [index for index, _ in pieces] == [0, 0, 1, 1]
+    assert np.array_equal(np.vstack([p.points for i, p in pieces if i == 0]), points)
+    assert len(split_tasks([replace(task, points=points[:1])], 8)) == 1  # never more pieces than points
+    joined = [f for i, p in pieces if i == 0 for f in run_batch_task(p)]
+    assert joined == run_batch_task(whole)
+
+
+def test_ray_runs_the_pieces_and_names_the_nodes(monkeypatch):
+    pytest.importorskip("ray", reason="Ray is the optional extra fsmtool[ray]")
+    from fsmtool.optimize.backend import LocalBackend, RayBackend
+
+    task = _task()
+    points = np.vstack([task.points] * 3) + np.linspace(0.0, 0.1, 3)[:, None]
+    tasks = [replace(task, points=points)]
+    backend = RayBackend(num_cpus=2)
+    try:
+        assert backend.map(tasks) == LocalBackend().map(tasks)
+        assert len(backend.nodes) == 1 and backend.nodes[0].split("/")[0].count(".") == 3
+    finally:
+        backend.close()
+
+
+@pytest.mark.slow
+def test_a_quick_search_on_two_nodes_uses_both_and_finds_the_local_best(tmp_path):
+    """A two-node Ray cluster on this machine (ray.cluster_utils, one CPU each): the generation's pieces
+    run on both nodes, and the search's best is the local one, number for number."""
+    pytest.importorskip("ray", reason="Ray is the optional extra fsmtool[ray]")
+    from ray.cluster_utils import Cluster
+
+    from fsmtool.optimize.backend import LocalBackend, RayBackend
+
+    cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 1})
+    cluster.add_node(num_cpus=1)
+    task = _task()
+    tasks = [replace(task, points=np.vstack([task.points] * 4) + np.linspace(0.0, 0.3, 4)[:, None],
+                     duration=0.5)]
+    try:
+        backend = RayBackend(address=cluster.address)
+        try:
+            assert backend.map(tasks) == LocalBackend().map(tasks)
+            assert len(backend.nodes) == 2, backend.nodes
+        finally:
+            backend.close()
+    finally:
+        cluster.shutdown()

@@ -10,6 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from fsmtool.errors import FsmtoolError, UsageError
+from fsmtool.findings import printable
 from fsmtool.optimize.checkpoint import CHECKPOINT
 from fsmtool.optimize.objective import ASK_TARGET
 from fsmtool.optimize.quick import FLAG_NAMES
@@ -132,7 +133,7 @@ def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
             for generation, after in runner.generations(run):
                 run = after
                 save(run)
-                show.generation(generation, search.generations)
+                show.generation(generation, search.generations, getattr(runner.backend, "nodes", ()))
         except KeyboardInterrupt:
             return interrupted(show, out)
         except BackendError as exc:  # a lost node or head: the finished generations are saved
@@ -185,7 +186,8 @@ class Progress:
         self.bar = ProgressBar("search", unit="evaluations")
         self.total, self.first, self.started, self.clock = total, done, time.perf_counter(), time.perf_counter
 
-    def generation(self, generation, generations: int) -> None:
+    def generation(self, generation, generations: int, nodes=()) -> None:
+        """A line per generation (the bar on a terminal); ``nodes``: the Ray nodes its tasks ran on."""
         state = generation.state
         if self.bar.enabled:
             elapsed, done = self.clock() - self.started, state.evaluations - self.first
@@ -195,8 +197,9 @@ class Progress:
             self.bar(state.evaluations, self.total)
             return
         mark = "*" if generation.improved else " "
+        on = f"  on {len(nodes)} node(s): {printable(', '.join(nodes))}" if nodes else ""
         print(f"{mark} generation {generation.index:3d}/{generations}  best {state.best_cost:9.2f}  this "
-              f"{generation.costs.min():9.2f}  sigma {state.sigma:.3f}", file=sys.stderr)
+              f"{generation.costs.min():9.2f}  sigma {state.sigma:.3f}{on}", file=sys.stderr)
 
     def close(self) -> None:
         self.bar.close()

@@ -59,6 +59,28 @@ def run_batch_task(task: BatchTask) -> list[dict]:
     return out
 
 
+def split_tasks(tasks: list[BatchTask], cpus: int) -> list[tuple[int, BatchTask]]:
+    """(index of its task, piece) of every task cut into contiguous pieces of its points, about ``cpus``
+    pieces in all: each task gets its share of the CPUs, at least one piece, at most one per point."""
+    from dataclasses import replace
+
+    share = max(1, -(-cpus // max(1, len(tasks))))  # ceil(cpus / tasks)
+    pieces = []
+    for index, task in enumerate(tasks):
+        for points in np.array_split(task.points, min(share, len(task.points))):
+            pieces.append((index, replace(task, points=points)))
+    return pieces
+
+
+def _run_on_node(task: BatchTask) -> tuple[str, list[dict]]:
+    """run_batch_task on a Ray worker, with the node it ran on: its address and the start of its id (two
+    nodes of one machine share an address)."""
+    import ray
+
+    node = f"{ray.util.get_node_ip_address()}/{ray.get_runtime_context().get_node_id()[:8]}"
+    return node, run_batch_task(task)
+
+
 class LocalBackend:
     """Batches one after another in this process (each batch uses every core through MuJoCo's threads)."""
 
@@ -103,7 +125,8 @@ class RayBackend:
                 raise FsmtoolError(f"cannot start or reach Ray ({printable(address or 'a local Ray')}): "
                                    f"{_first_line(str(exc), 200)}") from None
             self.started = True
-        self.remote = ray.remote(num_cpus=1)(run_batch_task)
+        self.remote = ray.remote(num_cpus=1)(_run_on_node)
+        self.nodes: list[str] = []  # the nodes the last generation's tasks ran on
 
     def where(self) -> str:
         """Which cluster the batches go to, for the CLI to say: a private local Ray or the one named."""
@@ -120,11 +143,25 @@ class RayBackend:
                 f"{printable(self.address)}; {size})")
 
     def map(self, tasks: list[BatchTask]) -> list[list[dict]]:
-        futures = [self.remote.remote(t) for t in tasks]
+        """Each task split into as many Ray tasks as the cluster has CPUs to share among them (a
+        simulation's figures do not depend on the batch it ran in, so the split changes no number)."""
+        pieces = split_tasks(tasks, self._cpus())
+        futures = [self.remote.remote(piece) for _, piece in pieces]
         try:
-            return self.ray.get(futures)
+            done = self.ray.get(futures)
         except (self.ray.exceptions.RayError, ConnectionError) as exc:
             raise BackendError(f"a Ray task failed{ray_failure(exc)}") from None
+        self.nodes = sorted({node for node, _ in done})
+        out: list[list[dict]] = [[] for _ in tasks]
+        for (index, _), (_, figures) in zip(pieces, done, strict=True):
+            out[index].extend(figures)
+        return out
+
+    def _cpus(self) -> int:
+        try:
+            return max(1, int(self.ray.cluster_resources().get("CPU", 1)))
+        except Exception:  # noqa: BLE001 - Ray Client may not answer: one task per batch then
+            return 1
 
     def close(self) -> None:
         if self.started:
