@@ -83,6 +83,16 @@ NUMBERS = {
         "/$defs/parameter/properties/high": (-L.MAX_PARAMETER_VALUE, L.MAX_PARAMETER_VALUE),
         "/$defs/parameter/properties/range": (1, L.MAX_GAIN_RANGE),
         "/$defs/parameter/properties/spread": (0, L.MAX_PARAMETER_VALUE),
+        "/$defs/draw/properties/count": (1, L.MAX_SET_SCENARIOS),
+        "/$defs/draw/properties/drop": (0, L.MAX_STEP_HEIGHT),
+        "/$defs/draw/properties/step": (0, L.MAX_STEP_HEIGHT),
+        "/$defs/draw/properties/slope": (0, L.MAX_SLOPE_DEG),
+        "/$defs/draw/properties/spacing/items": (L.MIN_SPACING, L.MAX_SPACING),
+        "/$defs/draw/properties/impulse/items": (0, L.MAX_DRAW_IMPULSE),
+        "/$defs/draw/properties/at/items": (0, L.MAX_DURATION),
+        "/$defs/draw/properties/duration": TIME,
+        "/$defs/draw/properties/directions": (1, L.MAX_DIRECTIONS),
+        "/properties/aggregate/oneOf/1": (0.5, 1),
     },
 }
 # Lists with a length bound of their own (the reader's node limit bounds every other list).

@@ -29,8 +29,9 @@ def test_the_wilson_interval_is_the_textbook_one():
 
 def test_a_course_is_the_same_whatever_the_count_and_within_its_bounds():
     shape = CourseDistribution(drop=0.15, step=0.05, slope=6.0, spacing=(1.0, 2.0))
-    course = shape.draw(7, 3)
-    assert course == shape.draw(7, 3) and course != shape.draw(7, 4) and course != shape.draw(8, 3)
+    course = shape.draw((7, 3), "c")
+    assert course == shape.draw((7, 3), "c") and course != shape.draw((7, 4), "c")
+    assert course != shape.draw((8, 3), "c")
     xs = [t.x for t in course.terrain]
     assert xs[0] == shape.start and all(1.0 <= b - a <= 2.0 for a, b in zip(xs, xs[1:], strict=False))
     for change in course.terrain:

@@ -17,6 +17,7 @@ from fsmtool.load.loaded import Loaded, Part, part_of
 from fsmtool.load.named import NAMED_KINDS, kind_of
 from fsmtool.load.schema import sort_findings, validate_against_schema
 from fsmtool.load.yamlsafe import read_yaml
+from fsmtool.perturb.draws import DISTRIBUTIONS
 from fsmtool.reading import examine
 from fsmtool.spec import limits as L
 from fsmtool.spec.composite import Composite
@@ -28,6 +29,7 @@ from fsmtool.spec.search import (
     Parameter,
     PathError,
     Scale,
+    ScenarioDraw,
     ScenarioRef,
     Search,
     Term,
@@ -59,6 +61,12 @@ def load_search_data(data, source: SourceMap) -> Loaded:
     training = _scenarios(base, sets.get("training") or [FLAT], source, "/scenarios/training",
                           findings, parts)
     heldout = _scenarios(base, sets.get("heldout") or [], source, "/scenarios/heldout", findings, parts)
+    for which, refs in (("training", training), ("heldout", heldout)):
+        total = sum(getattr(ref, "count", 1) for ref in refs)
+        if total > L.MAX_SET_SCENARIOS:
+            findings.append(error(f"the {which} set makes {total} scenarios (its files and draws); at most "
+                                  f"{L.MAX_SET_SCENARIOS}", "search.too-many-scenarios",
+                                  locate(source, f"/scenarios/{which}")))
     found: list[Finding] = []  # about the machine's numbers: moot if its checks find it invalid
     parameters = _parameters(machine, data.get("parameters") or [], source, found) if machine else ()
     findings += found
@@ -73,8 +81,14 @@ def load_search_data(data, source: SourceMap) -> Loaded:
         return Loaded(None, tuple(sort_findings(findings)), parts=tuple(parts), conditional=tuple(found))
     search = Search(name=data["name"], machine_path=data["machine"], machine=machine, parameters=parameters,
                     terms=terms, training=training, heldout=heldout, description=data.get("description", ""),
-                    version=data["version"], source=source, **{k: settings[k] for k in DEFAULTS})
+                    version=data["version"], source=source, quantile=_quantile(data.get("aggregate", "mean")),
+                    **{k: settings[k] for k in DEFAULTS})
     return Loaded(search, tuple(sort_findings(findings)), parts=tuple(parts), conditional=tuple(found))
+
+
+def _quantile(aggregate) -> float | None:
+    """None for the mean of the scenarios' costs, else the quantile asked (the schema bounds it)."""
+    return None if aggregate == "mean" else float(aggregate)
 
 
 def _referenced(base: Path, written: str, source: SourceMap, pointer: str, kinds: tuple[str, ...],
@@ -124,10 +138,15 @@ def _not_of_kind(data, kinds: tuple[str, ...]) -> str | None:
     return f"is {other}; a {expected} file is expected here"
 
 
-def _scenarios(base: Path, entries: list[str], source: SourceMap, pointer: str,
-               findings: list[Finding], parts: list[Part]) -> tuple[ScenarioRef, ...]:
+def _scenarios(base: Path, entries: list, source: SourceMap, pointer: str,
+               findings: list[Finding], parts: list[Part]) -> tuple:
     out = []
     for index, written in enumerate(entries):
+        if isinstance(written, dict):
+            drawn = _draw(written, source, f"{pointer}/{index}", findings)
+            if drawn is not None:
+                out.append(ScenarioDraw(f"{written['draw']}[{index}]", int(written["count"]), drawn))
+            continue
         if written == FLAT:
             out.append(ScenarioRef(FLAT, Scenario()))
             continue
@@ -135,6 +154,31 @@ def _scenarios(base: Path, entries: list[str], source: SourceMap, pointer: str,
         if scenario is not None:
             out.append(ScenarioRef(written, scenario))
     return tuple(out)
+
+
+# Each drawn kind's own keys (a key of the other kind is a finding), and its ranges as (low, high) pairs.
+DRAW_KEYS = {"courses": ("drop", "step", "slope", "spacing"),
+             "pushes": ("impulse", "at", "duration", "directions")}
+RANGES = ("spacing", "impulse", "at")
+
+
+def _draw(raw: dict, source: SourceMap, at: str, findings: list[Finding]):
+    """The distribution of a drawn entry (schema-valid), or None with its findings."""
+    kind, before = raw["draw"], len(findings)
+    for key in raw:
+        if key not in ("draw", "count", *DRAW_KEYS[kind]):
+            findings.append(error(f"'{key}' is not a key of a drawn {kind} entry; it takes "
+                                  f"{', '.join(DRAW_KEYS[kind])}", "search.draw-key",
+                                  locate(source, f"{at}/{key}", at_key=True)))
+    for key in RANGES:
+        if key in raw and raw[key][0] > raw[key][1]:
+            findings.append(error(f"'{key}' [{raw[key][0]:g}, {raw[key][1]:g}]: the low end is above the "
+                                  "high end", "search.draw-range", locate(source, f"{at}/{key}")))
+    if len(findings) > before:
+        return None
+    given = {k: tuple(float(v) for v in raw[k]) if k in RANGES else raw[k]
+             for k in DRAW_KEYS[kind] if k in raw}
+    return DISTRIBUTIONS[kind](**given)
 
 
 def _parameters(spec: Machine | Composite, entries: list[dict], source: SourceMap,

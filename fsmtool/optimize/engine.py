@@ -50,9 +50,54 @@ def is_gait(spec) -> bool:
     return any(state.exit is not Exit.NEVER for m in machines for state in m.states)
 
 
+HELD_OUT_STREAM = 2**31 - 1  # the held-out set's draws: a stream no generation index reaches
+
+
+def drawn(refs, seed: int, stream: int) -> list:
+    """``refs`` with each drawn entry made into its scenarios: draw k of entry i from the seed sequence
+    (seed, stream, i, k); ``stream`` is the generation (0: the start) or HELD_OUT_STREAM."""
+    from fsmtool.spec.search import ScenarioDraw, ScenarioRef
+
+    out = []
+    for index, ref in enumerate(refs):
+        if not isinstance(ref, ScenarioDraw):
+            out.append(ref)
+            continue
+        for k in range(ref.count):
+            name = f"{ref.path}#{k + 1}"
+            out.append(ScenarioRef(name, ref.distribution.draw((seed, stream, index, k), name)))
+    return out
+
+
+def _named_draws(draw) -> list:
+    """Stand-ins named as ``drawn`` names the draws of ``draw`` (labels need the names only)."""
+    from fsmtool.spec.scenario import Scenario
+    from fsmtool.spec.search import ScenarioRef
+
+    return [ScenarioRef(f"{draw.path}#{k + 1}", Scenario()) for k in range(draw.count)]
+
+
+def _check_draws(search) -> None:
+    """UsageError for drawn pushes from the side on a planar body (it has no sideways freedom)."""
+    from fsmtool.body import body_of
+    from fsmtool.errors import UsageError
+    from fsmtool.perturb.draws import PushDistribution
+    from fsmtool.spec.search import ScenarioDraw
+
+    sideways = [ref.path for ref in (*search.training, *search.heldout) if isinstance(ref, ScenarioDraw)
+                and isinstance(ref.distribution, PushDistribution) and ref.distribution.directions > 2]
+    if sideways and not body_of(search.machine).binding.spatial:
+        raise UsageError(f"drawn pushes {', '.join(sideways)} come from the side (directions > 2) but the "
+                         "machine's model is planar; give directions: 1 or 2")
+
+
 def labels(refs) -> list[str]:
-    """One key per scenario of a set: its path as written, made unique."""
+    """One key per scenario of a set: its path as written (a drawn entry's k-th draw: ``courses[0]#k``, the
+    same names every generation), made unique."""
+    from fsmtool.spec.search import ScenarioDraw
+
     out: list[str] = []
+    refs = [r for ref in refs for r in (_named_draws(ref) if isinstance(ref, ScenarioDraw) else (ref,))]
     for ref in refs:
         label, n = ref.path, 2
         while label in out:
@@ -73,6 +118,12 @@ class SearchRun:
         self.space = ParamSpace.of(search.machine, parameters_of(search))
         self.config = SearchConfig(search.method, search.generations, search.population, search.sigma,
                                    search.duration, search.seed, control_dt)
+        self.heldout = drawn(search.heldout, search.seed, HELD_OUT_STREAM)  # drawn once, never trained on
+        _check_draws(search)
+
+    def training(self, generation: int) -> list:
+        """The training set of ``generation`` (0: the start's): its drawn entries drawn afresh."""
+        return drawn(self.search.training, self.search.seed, generation)
 
     def run_set(self, points: np.ndarray, refs) -> list[dict[str, dict]]:
         """The figures of every point on every scenario of ``refs``: [{label: figures}] per point."""
@@ -85,16 +136,17 @@ class SearchRun:
                 for i in range(len(points))]
 
     def score_set(self, points: np.ndarray, refs, terms: tuple[Term, ...]) -> list[Evaluation]:
-        return [evaluate_terms(terms, runs, self.search.duration) for runs in self.run_set(points, refs)]
+        return [evaluate_terms(terms, runs, self.search.duration, self.search.quantile)
+                for runs in self.run_set(points, refs)]
 
     def start(self) -> RunState:
         """The start's score on both sets (the terms fixed from it when defaulted); evaluation 1."""
         zero = np.zeros((1, self.space.dimension))
-        [runs] = self.run_set(zero, self.search.training)
+        [runs] = self.run_set(zero, self.training(0))
         terms = self.search.terms or default_terms(runs, is_gait(self.search.machine), self.target,
                                                         self.ask)
-        training = evaluate_terms(terms, runs, self.search.duration)
-        heldout = self.score_set(zero, self.search.heldout, terms)[0] if self.search.heldout else None
+        training = evaluate_terms(terms, runs, self.search.duration, self.search.quantile)
+        heldout = self.score_set(zero, self.heldout, terms)[0] if self.heldout else None
         state = SearchState(best_x=[0.0] * self.space.dimension, best_cost=training.cost,
                             best_score=training.to_dict(), sigma=self.search.sigma, evaluations=1)
         run = RunState(state, [term_dict(t) for t in terms],
@@ -112,14 +164,15 @@ class SearchRun:
         terms = tuple(Term(**t) for t in run.terms)
 
         def evaluator(points):
-            return self.score_set(points, self.search.training, terms)
+            # the generation about to be scored (search() counts it once its scores are in)
+            return self.score_set(points, self.training(run.search.generation + 1), terms)
 
         for generation in search(self.space, self.config, run.search, evaluator=evaluator,
                                  score_class=_evaluation):
             first = generation.state.evaluations - len(generation.points) + 1
             for i, (x, score) in enumerate(zip(generation.points, generation.scores, strict=True)):
                 run.records.append(self.record(generation.index, first + i, x, score))
-            if self.search.heldout and (generation.index % self.search.holdout_every == 0
+            if self.heldout and (generation.index % self.search.holdout_every == 0
                                         or generation.index == self.config.generations):
                 self.check_heldout(run, terms)
             yield generation, run
@@ -131,7 +184,7 @@ class SearchRun:
         if last is not None and last["x"] == state.best_x:
             score = last["evaluation"]
         else:
-            score = self.score_set(np.array([state.best_x]), self.search.heldout, terms)[0].to_dict()
+            score = self.score_set(np.array([state.best_x]), self.heldout, terms)[0].to_dict()
         run.heldout.append({"generation": state.generation, "evaluations": state.evaluations,
                             "x": list(state.best_x), "evaluation": score})
 

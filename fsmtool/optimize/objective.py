@@ -112,8 +112,10 @@ class Evaluation:
         return float(np.mean([r["mean_speed_mps"] for r in self.runs.values()])) if self.runs else 0.0
 
 
-def evaluate_terms(terms, runs: dict[str, dict], duration: float) -> Evaluation:
-    """cost = mean over the scenarios of sum(weight * term); ``runs``: scenario -> figures."""
+def evaluate_terms(terms, runs: dict[str, dict], duration: float,
+                   quantile: float | None = None) -> Evaluation:
+    """cost = mean (or the ``quantile``) over the scenarios of sum(weight * term); ``runs``: scenario ->
+    figures. Each term's figure is its mean over the scenarios."""
     per_scenario = {}
     values: dict[str, list[float]] = {t.name: [] for t in terms}
     for scenario, run in runs.items():
@@ -125,7 +127,8 @@ def evaluate_terms(terms, runs: dict[str, dict], duration: float) -> Evaluation:
         # the walk figures feed the terms only: the terms keep them (a checkpoint stores the runs' figures)
         per_scenario[scenario] = {**{k: v for k, v in run.items() if k != "gait"}, "cost": float(cost)}
     costs = [r["cost"] for r in per_scenario.values()]
-    return Evaluation(float(np.mean(costs)) if costs else 0.0,
+    summary = (np.mean(costs) if quantile is None else np.quantile(costs, quantile)) if costs else 0.0
+    return Evaluation(float(summary),
                       {k: float(np.mean(v)) for k, v in values.items()}, per_scenario)
 
 

@@ -17,6 +17,7 @@ from fsmtool.findings import quote
 from fsmtool.optimize.engine import RunState
 from fsmtool.optimize.resume import MAX_SEARCH_CHECKPOINT_BYTES, check_lengths
 from fsmtool.optimize.search import SearchState
+from fsmtool.spec.search import ScenarioRef
 from fsmtool.spec.source import SourceMap
 
 FORMAT = {"kind": "search-checkpoint", "version": 1}
@@ -39,7 +40,8 @@ def files_read(search, search_path: str | Path | None) -> list[dict]:
     paths = [Path(search_path), machine] if search_path is not None else [machine]
     if isinstance(search.machine, Composite):
         paths += [machine.parent / s.path for s in search.machine.segments]
-    paths += [base / ref.path for ref in (*search.training, *search.heldout) if ref.path != "flat"]
+    paths += [base / ref.path for ref in (*search.training, *search.heldout)
+              if isinstance(ref, ScenarioRef) and ref.path != "flat"]  # a drawn entry names no file
     paths += model_files(search.machine)
     seen, out = set(), []
     for path in paths:

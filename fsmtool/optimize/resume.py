@@ -134,6 +134,7 @@ def check_run(run, search, dimension: int, training: list[str], heldout: list[st
     if len(set(names)) != len(names):
         bad(f"'terms' names a term twice ({', '.join(names)})")
     weights = {t["name"]: t["weight"] for t in run.terms}
+    summed = search.quantile is None  # a mean's cost is its terms' weighted sum; a quantile's is not
     if state.evaluations != 1 + state.generation * population:
         bad(f"{state.evaluations} evaluations are not 1 + {state.generation} generations x population "
             f"{population}")
@@ -147,7 +148,7 @@ def check_run(run, search, dimension: int, training: list[str], heldout: list[st
             bad(f"{where} has {len(record['values'])} values; the search has {dimension} parameters")
         if record["falls"] > len(training):
             bad(f"{where} has {record['falls']} falls in {len(training)} training scenario(s)")
-        _check_cost(bad, where, record, weights)
+        _check_cost(bad, where, record, weights, summed)
     evaluations = [("'baseline.training'", run.baseline["training"], training),
                    ("'state.best_score'", state.best_score, training)]
     if (run.baseline["heldout"] is None) != (not heldout):
@@ -165,22 +166,23 @@ def check_run(run, search, dimension: int, training: list[str], heldout: list[st
         if sorted(evaluation["runs"]) != sorted(labels):
             bad(f"{where} holds runs of {len(evaluation['runs'])} scenario(s), not of the search's "
                 f"{len(labels)}")
-        _check_cost(bad, where, evaluation, weights)
+        _check_cost(bad, where, evaluation, weights, summed)
         for figures in evaluation["runs"].values():
             if figures["cost"] > MAX_COST:
                 bad(f"{where} costs {figures['cost']!r} on one scenario; a cost is at most {MAX_COST:g}")
     _check_state(bad, run, population)
 
 
-def _check_cost(bad, where: str, scored: dict, weights: dict) -> None:
-    """A record's or evaluation's cost: within MAX_COST, the weighted sum of exactly the search's terms."""
+def _check_cost(bad, where: str, scored: dict, weights: dict, summed: bool = True) -> None:
+    """A record's or evaluation's cost: within MAX_COST, of exactly the search's terms, and (``summed``:
+    a mean over the scenarios) their weighted sum."""
     if sorted(scored["terms"]) != sorted(weights):
         bad(f"{where} has the terms {sorted(scored['terms'])}, the search {sorted(weights)}")
     cost = scored["cost"]
     if cost > MAX_COST:
         bad(f"{where} costs {cost!r}; a cost is at most {MAX_COST:g}")
     total = sum(weights[name] * value for name, value in scored["terms"].items())
-    if not math.isclose(cost, total, rel_tol=1e-9, abs_tol=1e-9):
+    if summed and not math.isclose(cost, total, rel_tol=1e-9, abs_tol=1e-9):
         bad(f"{where} costs {cost!r}, its terms weighted add up to {total!r}")
 
 

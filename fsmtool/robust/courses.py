@@ -1,10 +1,8 @@
-"""Random terrain courses from a seeded distribution, and the share of them a gait crosses.
+"""Random terrain courses (fsmtool/perturb/draws.py), and the share of them a gait crosses.
 
-A course is level for its first ``start`` metres, then has a change every ``spacing`` metres (drawn
-uniformly): a drop, a step up or a slope (each equally likely), its size drawn uniformly up to the
-distribution's bound. Course i of seed s is drawn from the seed sequence (s, i), so a course is the
-same whatever the number drawn. A course is crossed when the gait has not fallen by the run's end; the
-crossing rate comes with its 95 % Wilson interval.
+Course i of seed s is drawn from the seed sequence (s, i), so a course is the same whatever the number
+drawn. A course is crossed when the gait has not fallen by the run's end; the crossing rate comes with
+its 95 % Wilson interval.
 """
 
 from __future__ import annotations
@@ -12,40 +10,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from fsmtool.spec.scenario import Scenario, Terrain, TerrainKind
+__all__ = ["CourseDistribution", "CourseResult", "run_courses", "wilson"]
+
+from fsmtool.perturb.draws import CourseDistribution
 
 Z95 = 1.959964  # the standard normal's 97.5 % quantile: a two-sided 95 % interval
-MIN_CHANGE = 0.01  # [m] or [deg]: a drawn change is at least this (a zero step is no feature)
-
-
-@dataclass(frozen=True)
-class CourseDistribution:
-    """What a random course is drawn from."""
-
-    drop: float = 0.2  # [m] largest drop
-    step: float = 0.1  # [m] largest step up
-    slope: float = 8.0  # [deg] steepest slope, up or down
-    spacing: tuple[float, float] = (1.0, 3.0)  # [m] between two changes
-    start: float = 2.0  # [m] level ground before the first change
-    length: float = 60.0  # [m] changes are drawn up to here; the last piece runs on level or sloped
-
-    def draw(self, seed: int, index: int) -> Scenario:
-        """Course ``index`` of ``seed`` as a scenario of terrain changes."""
-        import numpy as np
-
-        rng = np.random.default_rng([seed, index])
-        changes, x = [], self.start
-        while x < self.length:
-            kind = int(rng.integers(3))
-            if kind == 2:
-                size = rng.uniform(MIN_CHANGE, self.slope) * rng.choice((-1.0, 1.0))
-                changes.append(Terrain(TerrainKind.SLOPE, round(x, 6), degrees=float(size)))
-            else:
-                top = self.drop if kind == 0 else self.step
-                size = rng.uniform(MIN_CHANGE, top) * (-1.0 if kind == 0 else 1.0)
-                changes.append(Terrain(TerrainKind.STEP, round(x, 6), height=float(size)))
-            x += float(rng.uniform(*self.spacing))
-        return Scenario(name=f"course-{seed}-{index}", terrain=tuple(changes))
 
 
 @dataclass
@@ -89,8 +58,8 @@ def run_courses(spec, distribution: CourseDistribution, count: int, *, seed: int
 
     crossed, falls = [], []
     for index in range(count):
-        result = Trial(spec, distribution.draw(seed, index), duration=duration, control_dt=control_dt,
-                       nthread=1).run().sims[0]
+        course = distribution.draw((seed, index), f"course-{seed}-{index}")
+        result = Trial(spec, course, duration=duration, control_dt=control_dt, nthread=1).run().sims[0]
         crossed.append(not result.fell)
         falls.append(result.distance_m if result.fell else None)
         if progress is not None:

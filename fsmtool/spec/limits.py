@@ -98,6 +98,12 @@ MAX_SEGMENTS = 100  # segments of a composite's schedule
 # -- search files (kind: search; fsmtool/load/search.py) ------------------------------------------------
 MAX_PARAMETERS = 64  # searched numbers: every gain, target, duration and balance term of a 4-state machine
 MAX_SCENARIOS = 16  # scenarios in a training or held-out set: each costs one batch per generation
+# scenarios of a set in all, its files and its drawn entries' draws: each is one batch (its own model) per
+# generation, and a checkpoint's record counts its falls in them (at most 32, search-checkpoint schema)
+MAX_SET_SCENARIOS = 32
+MAX_DRAW_IMPULSE = 500.0  # [N s] a drawn push's impulse: 2500 N for 0.2 s, beyond any gait's hold
+MAX_DIRECTIONS = 8  # equally spaced ways a drawn push may come from
+MIN_SPACING, MAX_SPACING = 0.2, 20.0  # [m] between two changes of a drawn course
 # A search's evaluations (generations x population): each is a row of the checkpoint and of history.csv,
 # which bounds the checkpoint (fsmtool/optimize/resume.py MAX_SEARCH_CHECKPOINT_BYTES holds the worst).
 MAX_EVALUATIONS = 10_000

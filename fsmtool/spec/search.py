@@ -56,6 +56,16 @@ class ScenarioRef:
 
 
 @dataclass(frozen=True)
+class ScenarioDraw:
+    """A set's drawn entry: ``count`` random scenarios of ``distribution`` (a fsmtool.perturb.draws
+    distribution), drawn afresh each generation; ``path`` is how records name them (``courses[0]``)."""
+
+    path: str
+    count: int
+    distribution: object  # CourseDistribution or PushDistribution (frozen, with draw(seeds, name))
+
+
+@dataclass(frozen=True)
 class Search:
     """What to search, how to score it and how long; defaults are the command line's."""
 
@@ -64,8 +74,8 @@ class Search:
     machine: Machine | Composite
     parameters: tuple[Parameter, ...]  # empty: every default gain, within a factor of 4 (today's search)
     terms: tuple[Term, ...]  # empty: the command line's guarded effort objective
-    training: tuple[ScenarioRef, ...]
-    heldout: tuple[ScenarioRef, ...] = ()
+    training: tuple[ScenarioRef | ScenarioDraw, ...]
+    heldout: tuple[ScenarioRef | ScenarioDraw, ...] = ()
     method: str = DEFAULTS["method"]
     generations: int = DEFAULTS["generations"]
     population: int = DEFAULTS["population"]
@@ -73,6 +83,7 @@ class Search:
     duration: float = DEFAULTS["duration"]  # [s] each evaluation run
     seed: int = DEFAULTS["seed"]
     holdout_every: int = DEFAULTS["holdout_every"]  # [generations]
+    quantile: float | None = None  # the cost over the scenarios: None their mean, else this quantile
     description: str = ""
     version: int = 1
     source: SourceMap = SourceMap()
