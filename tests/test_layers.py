@@ -26,6 +26,7 @@ FLOORS = (
     ("check", "interpreter"),
     ("analysis",),
     ("optimize", "report", "robust"),
+    ("studio",),
     ("cli",),
     ("__main__",),
 )

@@ -18,6 +18,7 @@ VERBS = {
     "models": ("fsmtool.cli.models", "list the bundled biped models"),
     "view": ("fsmtool.cli.view", "play a machine (in a scenario) in MuJoCo's interactive viewer"),
     "optimize": ("fsmtool.cli.optimize", "search a machine's PD gains (local search or CMA-ES)"),
+    "studio": ("fsmtool.cli.studio", "author a machine live in the browser: re-run on save, sliders, pushes"),
     "stress": ("fsmtool.cli.stress", "a gait's push-recovery map and its crossing rate on random courses"),
     "compare": ("fsmtool.cli.compare", "put simulate run folders side by side in compare.html"),
     "doctor": ("fsmtool.cli.doctor", "say which control step runs here (native C or numpy) and why"),

@@ -1,0 +1,1 @@
+"""The studio: a machine file authored live in the browser, re-run on every save and every slider move."""
