@@ -47,6 +47,8 @@ def words(event: dict, short: bool = False) -> str:
 def effect(scenario: Scenario, log: EventLog) -> Effect | None:
     """The effect of the scenario's probe pushes on a run, or None when it has none."""
     probes = scenario.get(KEY)
+    if probes is not None and scenario.pushes:  # both set xfrc_applied wholesale on the bodies they push
+        raise ModelError("probe pushes cannot go with a scenario's pushes; give one or the other")
     return ProbePushes(probes, log) if probes is not None else None
 
 
