@@ -138,8 +138,8 @@ def test_problems_name_what_is_wrong():
     assert "bound twice" in problems["/model/root/up/joint"]
     hinge_root = replace(base, root=(JointRef("root_x"), JointRef("hip_l"), JointRef("root_pitch")))
     assert "must be a slide; it is a hinge" in dict(model_problems(hinge_root))["/model/root/up/joint"]
-    assert model_problems("biped9d") == [("/model",
-                                          "model 'biped9d' is not bundled; available: biped2d, biped3d")]
+    assert model_problems("biped9d") == [
+        ("/model", "model 'biped9d' is not bundled; available: biped2d, biped3d, biped3d_free")]
 
 
 def _modules_outside_the_body_layer():

@@ -32,6 +32,12 @@ NUMBERS = {
         "/definitions/state/properties/targets/properties/*": (-L.MAX_ANGLE_DEG, L.MAX_ANGLE_DEG),
         "/properties/physics/properties/timestep": (L.MIN_TIMESTEP, L.MAX_TIMESTEP),
         "/definitions/jointRef/properties/offset": (-L.MAX_JOINT_OFFSET, L.MAX_JOINT_OFFSET),
+        "/properties/model/properties/held/items/properties/target":
+            (-L.MAX_HELD_TARGET, L.MAX_HELD_TARGET),
+        "/properties/model/properties/held/items/properties/kp": KP,
+        "/properties/model/properties/held/items/properties/kd": KD,
+        "/properties/model/properties/start/properties/height": (0, L.MAX_START_HEIGHT),
+        "/properties/model/properties/axis_tolerance": (0, L.MAX_AXIS_TOLERANCE),
     },
     "composite": {
         "/properties/schedule/items/properties/until": TIME,
@@ -72,6 +78,8 @@ LISTS = {
     ("scenario", "/properties/pushes"): L.MAX_PUSHES,
     ("scenario", "/properties/balls"): L.MAX_BALLS,
     ("scenario", "/properties/terrain"): L.MAX_TERRAIN,
+    ("machine", "/properties/model/properties/passive"): L.MAX_STATED_JOINTS,
+    ("machine", "/properties/model/properties/held"): L.MAX_STATED_JOINTS,
 }
 
 

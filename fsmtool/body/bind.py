@@ -10,14 +10,17 @@ from functools import lru_cache
 
 import numpy as np
 
-from fsmtool.body import assemble
+from fsmtool.body import assemble, free
 from fsmtool.body.biped import Biped
 from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
 from fsmtool.body.check import axis_sign, binding_problems, convention_axis, leg_actuators, world_axis
+from fsmtool.body.indices import ctrl_range, held_joints, root_indices
 from fsmtool.body.locate import model_file
 from fsmtool.body.played import channel_set
+from fsmtool.body.stated import root_joint_name
 from fsmtool.errors import ModelError
 from fsmtool.spec.model import (
+    BUNDLED_FREE,
     BUNDLED_SPATIAL,
     SPATIAL_LEG_PARTS,
     JointRef,
@@ -36,15 +39,16 @@ USERDATA_SLOTS = 2
 
 def bundled_binding(name: str) -> ModelBinding:
     """A bundled model's binding: bundled models name their joints and feet like fsmtool's channels."""
-    spatial = name in BUNDLED_SPATIAL
+    spatial, free = name in BUNDLED_SPATIAL, BUNDLED_FREE.get(name)
     extra = lambda side: {part: JointRef(f"{part}_{side}") for part in SPATIAL_LEG_PARTS} if spatial else {}  # noqa: E731
     legs = tuple(LegRef(*(JointRef(f"{kind}_{side}") for kind in LEG_KINDS), foot=f"foot_{side}",
                         **extra(side)) for side in ("l", "r"))
-    root = (JointRef("root_x"), JointRef("root_z"), JointRef("root_pitch"))
-    lateral = (JointRef("root_y"), JointRef("root_yaw"), JointRef("root_roll")) if spatial else None
+    root = () if free else (JointRef("root_x"), JointRef("root_z"), JointRef("root_pitch"))
+    six = spatial and not free
+    lateral = (JointRef("root_y"), JointRef("root_yaw"), JointRef("root_roll")) if six else None
     # biped3d's torso is a body welded on the pelvis (the root): pushes land on the chest, not the hips
     return ModelBinding(mjcf=f"{name}.xml", root=root, legs=legs, name=name, spatial_root=lateral,
-                        torso="torso" if spatial else None)
+                        torso="torso" if spatial else None, free_root=free)
 
 
 def binding_of(model: ModelRef) -> ModelBinding:
@@ -107,7 +111,7 @@ def _needs(model, binding: ModelBinding) -> assemble.Needs:
 
     joint = lambda ref: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, ref.joint)  # noqa: E731
     body_name = lambda b: model.body(int(b)).name  # noqa: E731
-    root = int(model.jnt_bodyid[joint(binding.root[2])])
+    root = int(model.jnt_bodyid[joint(JointRef(root_joint_name(binding)))])
     feet = tuple(leg.foot or body_name(model.jnt_bodyid[joint(leg.ankle)]) for leg in binding.legs)
     subtree = [b for b in range(1, model.nbody) if _descends(model, b, root)]
     unnamed = [b for b in subtree if not body_name(b)]
@@ -145,14 +149,15 @@ def _sensor(model, key: str, found: dict) -> int:
                        if kind != "ankle" else f"{assemble.PREFIX}ankle_{name}")
 
 
-def channel_refs(binding: ModelBinding) -> list[tuple[JointRef, str]]:
-    """(joint reference, part) of every channel in channel-set order (channels.PLANAR or SPATIAL)."""
+def channel_refs(binding: ModelBinding) -> list[tuple[JointRef | None, str]]:
+    """(joint reference, part) of every channel in channel-set order (channels.PLANAR or SPATIAL); a free
+    root's trunk channels have no joint of their own (None)."""
     legs = binding.legs
-    refs = [(binding.root[2], "pitch"), *((leg.joints()[k], kind) for k, kind in enumerate(LEG_KINDS)
-                                          for leg in legs)]
-    if binding.spatial_root is None:
+    pitch = binding.root[2] if binding.root else None
+    refs = [(pitch, "pitch"), *((leg.joints()[k], kind) for k, kind in enumerate(LEG_KINDS) for leg in legs)]
+    if not binding.spatial:
         return refs
-    _, yaw, roll = binding.spatial_root
+    _, yaw, roll = binding.spatial_root or (None, None, None)
     refs += [(roll, "roll"), (legs[0].hip_roll, "hip_roll"), (legs[1].hip_roll, "hip_roll"),
              (legs[0].ankle_roll, "ankle_roll"), (legs[1].ankle_roll, "ankle_roll"),
              (yaw, "yaw"), (legs[0].hip_yaw, "hip_yaw"), (legs[1].hip_yaw, "hip_yaw")]
@@ -168,36 +173,38 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
     channels = channel_set(binding)
     pairs = channel_refs(binding)
     refs = [r for r, _ in pairs]
-    ids = [joint(r) for r in refs]
-    signs = np.array([r.sign if r.sign is not None else axis_sign(world_axis(model, j), convention_axis(part))
+    ids = [joint(r) if r is not None else -1 for r in refs]
+    signs = np.array([1.0 if r is None else r.sign if r.sign is not None else
+                      axis_sign(world_axis(model, j), convention_axis(part), binding.axis_tolerance)
                       for (r, part), j in zip(pairs, ids, strict=True)], float)
     legs = list(channels.legs)
     actuators = np.array([leg_actuators(model, ids[c])[0] for c in legs])
     per_torque = signs[legs] / (model.actuator_gear[actuators, 0] * model.actuator_gainprm[actuators, 0])
-    low, high = _ctrl_range(model, actuators)
+    low, high = ctrl_range(model, actuators)
     t_a, t_b = low / per_torque, high / per_torque
-    x_joint, z_joint, pitch = (joint(r) for r in binding.root)
-    y_joint = joint(binding.spatial_root[0]) if binding.spatial else -1
+    root = root_indices(model, binding, ids, channels)
     feet = tuple(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f) for f in needs.feet)
-    height, lever, leg = _hip_geometry(model, pitch, ids[1:3], ids[5:7], signs[0], refs[0].offset)
+    offsets = np.array([r.offset if r is not None else 0.0 for r in refs], float)
+    height, lever, leg = _hip_geometry(model, root, ids[1:3], ids[5:7], signs[0], offsets[0])
     return Biped(
         model=model, name=label, channel_set=channels,
-        channel_qpos=np.array([model.jnt_qposadr[j] for j in ids]),
-        channel_dof=np.array([model.jnt_dofadr[j] for j in ids]),
-        channel_sign=signs, channel_offset=np.array([r.offset for r in refs], float),
+        channel_qpos=np.array([model.jnt_qposadr[j] if j >= 0 else -1 for j in ids]),
+        channel_dof=np.array([model.jnt_dofadr[j] if j >= 0 else -1 for j in ids]),
+        channel_sign=signs, channel_offset=offsets,
         leg_ctrl=actuators, ctrl_low=low, ctrl_high=high, ctrl_per_torque=per_torque,
         torque_low=np.minimum(t_a, t_b), torque_high=np.maximum(t_a, t_b),
-        root_x=int(model.jnt_qposadr[x_joint]), root_x_dof=int(model.jnt_dofadr[x_joint]),
-        root_y=int(model.jnt_qposadr[y_joint]) if y_joint >= 0 else -1,
-        root_z=int(model.jnt_qposadr[z_joint]), root_z0=float(model.qpos0[model.jnt_qposadr[z_joint]]),
+        root_x=root["x"], root_x_dof=root["x_dof"], root_y=root["y"], root_z=root["z"],
+        root_z0=float(model.qpos0[root["z"]]),
         foot_contact=np.array([_sensor(model, f"contact:{f}", found) for f in needs.feet]),
         nonfoot_contact=np.array([_sensor(model, f"contact:{b}", found) for b in needs.others], int),
         nonfoot_names=needs.others,
         com=_sensor(model, "com", found), com_vel=_sensor(model, "com_vel", found),
         ankle_pos=np.array([_sensor(model, f"ankle:{a}", found) for a in needs.ankles]),
         timestep=float(model.opt.timestep), hip_height=height, hip_lever=lever, leg_length=leg,
-        foot_bodies=feet, root_body=int(model.jnt_bodyid[pitch]),
-        part_bodies=_parts(model, _torso(model, binding, int(model.jnt_bodyid[pitch])), ids, feet),
+        foot_bodies=feet, root_body=root["body"],
+        part_bodies=_parts(model, _torso(model, binding, root["body"]), ids, feet),
+        angle_col=root.get("angle_col"), rate_col=root.get("rate_col"), free_root=root.get("free"),
+        held=held_joints(model, binding),
     )
 
 
@@ -215,29 +222,23 @@ def _parts(model, root: int, ids: list[int], feet: tuple[int, int]) -> dict[str,
     return dict(zip(BODY_PARTS, bodies, strict=True))
 
 
-def _ctrl_range(model, actuators: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """[ctrl units] each actuator's control range, narrowed by its force range where that is limited."""
-    low = np.where(model.actuator_ctrllimited[actuators], model.actuator_ctrlrange[actuators, 0], -np.inf)
-    high = np.where(model.actuator_ctrllimited[actuators], model.actuator_ctrlrange[actuators, 1], np.inf)
-    gain = model.actuator_gainprm[actuators, 0]
-    limited = model.actuator_forcelimited[actuators].astype(bool)
-    force = model.actuator_forcerange[actuators] / gain[:, None]
-    f_low, f_high = np.minimum(force[:, 0], force[:, 1]), np.maximum(force[:, 0], force[:, 1])
-    return np.where(limited, np.maximum(low, f_low), low), np.where(limited, np.minimum(high, f_high), high)
-
-
-def _hip_geometry(model, pitch: int, hips: list[int], ankles: list[int], sign: float,
+def _hip_geometry(model, root: dict, hips: list[int], ankles: list[int], sign: float,
                   offset: float) -> tuple[float, tuple[float, float], float]:
-    """[m] the pitch axis' height at qpos0, the (forward, up) lever from it to the hips' midpoint, and the
-    hips' height over the ankles' midpoint."""
+    """[m] the pitch axis' height at qpos0 (a free root's: its body's origin), the (forward, up) lever from
+    it to the hips' midpoint, and the hips' height over the ankles' midpoint."""
     import mujoco
 
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
-    axis = data.xanchor[pitch]
+    pitch = root["pitch"]
+    axis = data.xanchor[pitch] if pitch >= 0 else data.xpos[root["body"]]
     hip = (data.xanchor[hips[0]] + data.xanchor[hips[1]]) / 2
     # the lever is taken with the torso upright: undo qpos0's pitch, in the convention
-    theta = float(sign * (model.qpos0[model.jnt_qposadr[pitch]] - offset))
+    if pitch >= 0:
+        theta = float(sign * (model.qpos0[model.jnt_qposadr[pitch]] - offset))
+    else:
+        quat = root["free"][0]
+        theta = float(free.euler(model.qpos0[None, quat:quat + 4])[0, 1])
     dx, dz = float(hip[0] - axis[0]), float(hip[2] - axis[2])
     c, s = np.cos(theta), np.sin(theta)
     lever = (dx * c + dz * s, -dx * s + dz * c) if theta else (dx, dz)

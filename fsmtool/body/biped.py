@@ -14,14 +14,33 @@ from fsmtool.body.channels import PLANAR, ChannelSet
 
 
 @dataclass(frozen=True)
+class Held:
+    """The joints a binding holds at fixed angles (model's own angles), each by a PD servo on its motor."""
+
+    qpos: np.ndarray  # (H,) qpos index of each held joint
+    dof: np.ndarray  # (H,) its qvel index
+    target: np.ndarray  # (H,) [rad] (a slide's [m]) the model's angle it is held at
+    kp: np.ndarray  # (H,) [N m/rad]
+    kd: np.ndarray  # (H,) [N m s/rad]
+    ctrl: np.ndarray  # (H,) its motor
+    ctrl_low: np.ndarray  # (H,) [ctrl units]
+    ctrl_high: np.ndarray  # (H,)
+    ctrl_per_torque: np.ndarray  # (H,) [1/(N m)] control value per model torque (1 / (gear gain))
+
+
+NO_HELD = Held(*(np.zeros(0, int) for _ in range(2)), *(np.zeros(0) for _ in range(3)), np.zeros(0, int),
+               *(np.zeros(0) for _ in range(3)))
+
+
+@dataclass(frozen=True)
 class Biped:
     """A compiled biped model with every name resolved to an index into qpos, qvel, ctrl or sensordata."""
 
     model: object  # mujoco.MjModel
     name: str
     # C channels (7 planar, 15 in 3D: channel_set.names) of which L are leg channels (6 or 12)
-    channel_qpos: np.ndarray  # (C,) qpos index of each channel (trunk channels: the root hinges)
-    channel_dof: np.ndarray  # (C,) qvel index of each channel
+    channel_qpos: np.ndarray  # (C,) qpos index of each channel (trunk channels: the root hinges; -1 on a
+    channel_dof: np.ndarray  # (C,) qvel index of each channel                           free root's)
     channel_sign: np.ndarray  # (C,) +1 or -1: convention angle = sign * (qpos - offset)
     channel_offset: np.ndarray  # (C,) [rad] the model's angle in the convention's zero pose
     leg_ctrl: np.ndarray  # (L,) actuator index driving each leg channel
@@ -52,25 +71,51 @@ class Biped:
     # (2,) qvel index of the forward velocity of each foot's ground (a treadmill's belts), left, right;
     # None: the ground is still. The balance feedback's velocity is taken against the stance foot's ground.
     ground_dof: np.ndarray | None = None
+    # (C,) observation-row column of each channel's angle and rate: qpos and nq + qvel indices, but a free
+    # root's trunk channels read the columns its angles are derived into (free.py); None: from the above
+    angle_col: np.ndarray | None = None
+    rate_col: np.ndarray | None = None
+    # a free root: (its quaternion's qpos index, its angular velocity's qvel index, the first derived column)
+    free_root: tuple[int, int, int] | None = None
+    held: Held = NO_HELD
+
+    def __post_init__(self) -> None:
+        if self.angle_col is None:  # the six-joint or planar root: every channel is a joint
+            object.__setattr__(self, "angle_col", np.asarray(self.channel_qpos))
+            object.__setattr__(self, "rate_col", int(self.model.nq) + np.asarray(self.channel_dof))
+
+    @property
+    def drive_ctrl(self) -> np.ndarray:
+        """(L + H,) the actuators the step writes: the leg channels', then the held joints'."""
+        return np.concatenate([self.leg_ctrl, self.held.ctrl])
+
+    @property
+    def drive_low(self) -> np.ndarray:
+        return np.concatenate([self.ctrl_low, self.held.ctrl_low])
+
+    @property
+    def drive_high(self) -> np.ndarray:
+        return np.concatenate([self.ctrl_high, self.held.ctrl_high])
 
     # Named accessors on batched arrays (n_sim, ...): the rest of the interpreter uses only these.
-    def angles(self, qpos: np.ndarray) -> np.ndarray:
-        """(n, C) [rad] channel angles in fsmtool's convention."""
-        return self.channel_sign * (qpos[:, self.channel_qpos] - self.channel_offset)
+    def angles(self, obs: np.ndarray) -> np.ndarray:
+        """(n, C) [rad] channel angles in fsmtool's convention, of observation rows (fsmtool.sim.feedback)."""
+        return self.channel_sign * (obs[:, self.angle_col] - self.channel_offset)
 
-    def velocities(self, qvel: np.ndarray) -> np.ndarray:
-        return self.channel_sign * qvel[:, self.channel_dof]
+    def velocities(self, obs: np.ndarray) -> np.ndarray:
+        """(n, C) [rad/s] channel rates in fsmtool's convention, of observation rows."""
+        return self.channel_sign * obs[:, self.rate_col]
 
-    def torso_pitch(self, qpos_row: np.ndarray) -> float:
-        """[rad] one simulation's torso pitch (< 0 leans forward)."""
-        return float(self.channel_sign[0] * (qpos_row[self.channel_qpos[0]] - self.channel_offset[0]))
+    def torso_pitch(self, row: np.ndarray) -> float:
+        """[rad] one simulation's torso pitch (< 0 leans forward), of its observation row."""
+        return float(self.channel_sign[0] * (row[self.angle_col[0]] - self.channel_offset[0]))
 
-    def torso_roll(self, qpos_row: np.ndarray) -> float | None:
+    def torso_roll(self, row: np.ndarray) -> float | None:
         """[rad] one simulation's torso roll about +x (> 0 leans right) on a 3D body; None on a planar one."""
         if not self.channel_set.spatial:
             return None
         c = self.channel_set.index("torso_roll")
-        return float(self.channel_sign[c] * (qpos_row[self.channel_qpos[c]] - self.channel_offset[c]))
+        return float(self.channel_sign[c] * (row[self.angle_col[c]] - self.channel_offset[c]))
 
     def hip_z(self, qpos_row: np.ndarray) -> float:
         """[m] one simulation's hip height above z = 0."""

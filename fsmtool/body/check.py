@@ -13,6 +13,7 @@ import numpy as np
 from fsmtool.findings import quote
 from fsmtool.spec.limits import MAX_JOINT_OFFSET, MAX_TIMESTEP, MIN_TIMESTEP
 from fsmtool.spec.model import (
+    DEFAULT_AXIS_TOLERANCE,
     LEG_PARTS,
     ROOT_PARTS,
     SIDE_NAMES,
@@ -22,7 +23,7 @@ from fsmtool.spec.model import (
     ModelBinding,
 )
 
-_SLIDE, _HINGE = 2, 3  # mjtJoint values
+_FREE, _SLIDE, _HINGE = 0, 2, 3  # mjtJoint values
 CONVENTION_AXIS = np.array([0.0, -1.0, 0.0])  # fsmtool's sagittal hinges turn about -y: docs/conventions.md
 ROLL_AXIS = np.array([1.0, 0.0, 0.0])  # a 3D body's roll hinges (root, hips, ankles) turn about +x
 YAW_AXIS = np.array([0.0, 0.0, 1.0])  # and its yaw hinges (root, hips) about +z
@@ -49,8 +50,12 @@ def closest(word: str, names: list[str], what: str = "names") -> str:
 
 
 def joint_pointers(binding: ModelBinding) -> list[tuple[str, JointRef, str]]:
-    """(JSON path, joint reference, part) of every joint of a binding: the root's three, then the legs'."""
-    out = [(f"/model/root/{part}", ref, part) for part, ref in zip(ROOT_PARTS, binding.root, strict=True)]
+    """(JSON path, joint reference, part) of every joint of a binding: the root's (three, six or the free
+    joint), then the legs'."""
+    parts = ROOT_PARTS[:len(binding.root)]  # the three, or none for a free root
+    out = [(f"/model/root/{part}", ref, part) for part, ref in zip(parts, binding.root, strict=True)]
+    if binding.free_root is not None:
+        out.append(("/model/root/free", JointRef(binding.free_root), "free"))
     if binding.spatial_root is not None:
         out += [(f"/model/root/{part}", ref, part)
                 for part, ref in zip(SPATIAL_ROOT_PARTS, binding.spatial_root, strict=True)]
@@ -72,42 +77,62 @@ def world_axis(model, joint: int) -> np.ndarray:
     return np.array(data.xaxis[joint])
 
 
-def axis_sign(axis: np.ndarray, convention: np.ndarray = CONVENTION_AXIS) -> float | None:
+def axis_sign(axis: np.ndarray, convention: np.ndarray = CONVENTION_AXIS,
+              tolerance: float = DEFAULT_AXIS_TOLERANCE) -> float | None:
     """+1 for a hinge about the convention's axis (-y for sagittal hinges), -1 about its opposite, None
-    for any other axis."""
-    if np.allclose(axis, convention, atol=1e-6):
+    for an axis more than ``tolerance`` [rad] from both."""
+    tilt = axis_tilt(axis, convention)
+    if tilt <= tolerance:
         return 1.0
-    if np.allclose(axis, -convention, atol=1e-6):
+    if np.pi - tilt <= tolerance:
         return -1.0
     return None
 
+
+def axis_tilt(axis: np.ndarray, convention: np.ndarray) -> float:
+    """[rad] the angle between ``axis`` and the convention's axis (0..pi; pi: the opposite way)."""
+    unit = np.asarray(axis, float) / np.linalg.norm(axis)
+    # atan2 of the cross and dot products: exact for small angles, where arccos of the dot is not
+    return float(np.arctan2(np.linalg.norm(np.cross(unit, convention)), float(unit @ convention)))
+
+
+def _tilt_words(axis: np.ndarray, convention: np.ndarray, tolerance: float) -> str:
+    """How far ``axis`` is from the convention's axis or its opposite, and the tolerance, for messages."""
+    tilt = axis_tilt(axis, convention)
+    off = min(tilt, np.pi - tilt)
+    return (f"{np.degrees(off):.3g} degrees ({off:.3g} rad) off it, beyond axis_tolerance "
+            f"{tolerance:g} rad")
 
 def convention_axis(part: str) -> np.ndarray:
     """The axis a hinge part turns about in fsmtool's convention."""
     return HINGE_AXES.get(part, CONVENTION_AXIS)
 
 
-def _joint_problem(model, joint: int, part: str, ref: JointRef) -> str | None:
+def _joint_problem(model, joint: int, part: str, ref: JointRef, tolerance: float) -> str | None:
     kind, name = int(model.jnt_type[joint]), quote(ref.joint)
+    if part == "free":
+        return None if kind == _FREE else \
+            f"root free joint {name} must be a free joint; it is a {_kind(kind)}"
     axis = world_axis(model, joint)
     along = axis.round(6).tolist()
     if part in ROOT_AXES:
         if kind != _SLIDE:
             return f"root {part} joint {name} must be a slide; it is a {_kind(kind)}"
-        if not np.allclose(axis, ROOT_AXES[part], atol=1e-6):
+        if axis_tilt(axis, ROOT_AXES[part]) > tolerance:
             return (f"root {part} joint {name} slides along {along}; fsmtool needs "
-                    f"{ROOT_AXES[part].tolist()} (forward is +x, up is +z)")
+                    f"{ROOT_AXES[part].tolist()} (forward is +x, up is +z): "
+                    f"{_tilt_words(axis, ROOT_AXES[part], tolerance)}")
         return None
     if kind != _HINGE:
         return f"{part} joint {name} must be a hinge; it is a {_kind(kind)}"
     convention = convention_axis(part)
-    sign = axis_sign(axis, convention)
+    sign = axis_sign(axis, convention, tolerance)
     letter = "xyz"[int(np.argmax(np.abs(convention)))]
     planar = part not in HINGE_AXES
     if sign is None:
         what = "a planar biped's hinges turn about the y axis" if planar else \
             f"fsmtool's {part} hinges turn about the {letter} axis"
-        return f"{part} joint {name} turns about {along}; {what}"
+        return f"{part} joint {name} turns about {along}; {what}, {_tilt_words(axis, convention, tolerance)}"
     if ref.sign is not None and ref.sign != sign:
         about = "-y" if planar else f"+{letter}"
         return (f"{part} joint {name} turns about {along}, so its sign is {sign:+g}, "
@@ -192,7 +217,7 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
             out.append((where, f"joint {quote(ref.joint)} is bound twice ({seen[ref.joint]} and {pointer})"))
             continue
         seen[ref.joint] = pointer
-        problem = _joint_problem(model, jid, part, ref)
+        problem = _joint_problem(model, jid, part, ref, binding.axis_tolerance)
         if problem is None and abs(ref.offset) > MAX_JOINT_OFFSET:
             problem = f"offset {ref.offset:g} of joint {quote(ref.joint)} is beyond +-{MAX_JOINT_OFFSET:g}"
         if problem is None and part in LEG_HINGES:
@@ -204,7 +229,9 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
         if leg.foot is not None and mujoco.mj_name2id(model, obj.mjOBJ_BODY, leg.foot) < 0:
             message = f"body {quote(leg.foot)} not in model; {closest(leg.foot, bodies, 'bodies')}"
             out.append((f"/model/legs/{side}/foot", message))
-    return out
+    from fsmtool.body.stated import stated_problems  # it uses this module's helpers
+
+    return out + stated_problems(model, binding)
 
 
 def leg_actuators(model, joint: int) -> list[int]:

@@ -7,16 +7,19 @@ import os
 from pathlib import Path
 
 from fsmtool.spec.model import (
+    DEFAULT_AXIS_TOLERANCE,
     LEG_PARTS,
     ROOT_PARTS,
     SIDE_NAMES,
     SPATIAL_LEG_PARTS,
     SPATIAL_ROOT_PARTS,
+    HeldJoint,
     JointRef,
     LegRef,
     ModelBinding,
     ModelRef,
     Physics,
+    Start,
 )
 from fsmtool.spec.source import SourceMap
 
@@ -38,7 +41,8 @@ def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
         return DEFAULT_MODEL
     if isinstance(raw, str):
         return raw
-    root = tuple(_joint(raw["root"][part], scale, part != "pitch") for part in ROOT_PARTS)
+    free = raw["root"].get("free")  # one free joint instead of the six (the schema allows nothing beside)
+    root = () if free else tuple(_joint(raw["root"][part], scale, part != "pitch") for part in ROOT_PARTS)
     # a 3D binding's root and legs add their lateral parts (the schema has them all or none)
     spatial = tuple(_joint(raw["root"][part], scale, part == "lateral") for part in SPATIAL_ROOT_PARTS
                     if part in raw["root"]) or None
@@ -52,7 +56,25 @@ def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
         else "."
     return ModelBinding(mjcf=raw["mjcf"], root=root, legs=legs, package=raw.get("package"), base=base,
                         name=raw.get("name"), spatial_root=spatial if spatial and len(spatial) == 3 else None,
-                        torso=raw.get("torso"))
+                        torso=raw.get("torso"), free_root=free, **_stated(raw))
+
+
+def _stated(raw: dict) -> dict:
+    """The binding's held and passive joints, its start and its axis tolerance, as ModelBinding fields."""
+    out: dict = {}
+    held = raw.get("held") or []
+    if held:  # targets [rad] whatever the file's units: a model's own angle, as MuJoCo has it
+        out["held"] = tuple(HeldJoint(h["joint"], float(h.get("target", 0.0)), float(h["kp"]), float(h["kd"]))
+                            for h in held)
+    if raw.get("passive"):
+        out["passive"] = tuple(raw["passive"])
+    start = raw.get("start")
+    if start:
+        height = start.get("height")
+        out["start"] = Start(None if height is None else float(height), bool(start.get("on_ground", False)))
+    if "axis_tolerance" in raw:
+        out["axis_tolerance"] = float(raw["axis_tolerance"])
+    return out
 
 
 def build_physics(raw) -> Physics:
@@ -87,7 +109,10 @@ def model_data(model: ModelRef, folder: str | None = None):
         out["package"] = model.package
     if model.torso:
         out["torso"] = model.torso
-    out["root"] = {part: _joint_data(ref) for part, ref in zip(ROOT_PARTS, model.root, strict=True)}
+    if model.free_root:
+        out["root"] = {"free": model.free_root}
+    else:
+        out["root"] = {part: _joint_data(ref) for part, ref in zip(ROOT_PARTS, model.root, strict=True)}
     if model.spatial_root is not None:
         out["root"].update({part: _joint_data(ref)
                             for part, ref in zip(SPATIAL_ROOT_PARTS, model.spatial_root, strict=True)})
@@ -100,6 +125,21 @@ def model_data(model: ModelRef, folder: str | None = None):
         if leg.foot:
             entry["foot"] = leg.foot
         out["legs"][side] = entry
+    out.update(_stated_data(model))
+    return out
+
+
+def _stated_data(model: ModelBinding) -> dict:
+    """The held and passive joints, start and axis tolerance of a binding, as a machine file has them."""
+    out: dict = {}
+    if model.held:
+        out["held"] = [{"joint": h.joint, "target": h.target, "kp": h.kp, "kd": h.kd} for h in model.held]
+    if model.passive:
+        out["passive"] = list(model.passive)
+    if model.start is not None:
+        out["start"] = {"on_ground": True} if model.start.on_ground else {"height": model.start.height}
+    if model.axis_tolerance != DEFAULT_AXIS_TOLERANCE:
+        out["axis_tolerance"] = model.axis_tolerance
     return out
 
 

@@ -184,7 +184,7 @@ def _listed(schema: dict, allowed: list[str], data) -> list[str]:
 
     model = data.get("model") if isinstance(data, dict) else None
     root = model.get("root") if isinstance(model, dict) else None
-    spatial_root = isinstance(root, dict) and "lateral" in root
+    spatial_root = isinstance(root, dict) and ("lateral" in root or "free" in root)
     if (isinstance(model, str) and model in BUNDLED_SPATIAL) or spatial_root:
         return allowed
     props = schema.get("properties", {})

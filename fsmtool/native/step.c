@@ -23,12 +23,14 @@
 enum {
   S_N, S_P, S_S, S_WIDTH, S_NQ, S_NV, S_NSENS, S_NU, S_K, S_NFORWARD, S_NCONTROL, S_NRULE, S_NNONFOOT,
   S_HAS_BLENDS, S_RAMPS, S_CLIP, S_RECORD, S_LOGCAP, S_PITCH_Q, S_ROOT_Z, S_EFFORT_RING, S_COM_COL,
-  S_NSTATE, S_STATE_SIG, S_SENS_STRIDE, S_NTAU, S_ROLL_Q, S_COUNT
+  S_NSTATE, S_STATE_SIG, S_SENS_STRIDE, S_NTAU, S_ROLL_Q, S_NEFFORT, S_FREE_QUAT, S_FREE_OMEGA, S_FREE_COL,
+  S_COUNT
 };
 static const char* SCALAR_NAMES[] = {
   "n", "P", "S", "width", "nq", "nv", "nsens", "nu", "k", "nforward", "n_control", "n_rule", "n_nonfoot",
   "has_blends", "ramps", "clip", "record", "log_capacity", "pitch_qpos", "height_qpos", "effort_ring", "com_col",
-  "nstate", "state_sig", "prevsens_stride", "n_tau", "roll_qpos"};
+  "nstate", "state_sig", "prevsens_stride", "n_tau", "roll_qpos", "n_effort", "free_quat", "free_omega",
+  "free_col"};
 
 /* Real scalars, in the order of REALS. */
 enum {
@@ -60,11 +62,12 @@ static const char* POINTER_NAMES[] = {
 enum { I_PHASE, I_ENTRY_STEP, I_TOUCH, I_STATUS, I_STOP_STEP, I_CALLS, I_FEET0, I_FEET1, I_COLS };
 static const char* ICOL_NAMES[] = {"phase", "entry_step", "touch_foot", "status", "stop_step", "calls",
                                    "feet0", "feet1"};
-/* The effort integral and its block take MAX_TAU columns each: the torques of a planar body (6) or a 3D
- * one (12). */
-#define MAX_TAU 12
+/* The torques: a planar body's 6 or a 3D one's 12 leg channels, then its held joints' servos. The effort
+ * integral and its block take MAX_EFFORT columns each: the leg channels only. */
+#define MAX_TAU 64
+#define MAX_EFFORT 12
 enum { D_ENTRY_TIME, D_SEG_START, D_DURATION, D_DEADLINE, D_DUE, D_WAKE, D_EFF_TOTAL,
-       D_EFF_BLOCK = D_EFF_TOTAL + MAX_TAU, D_COLS = 32 };
+       D_EFF_BLOCK = D_EFF_TOTAL + MAX_EFFORT, D_COLS = 32 };
 static const char* DCOL_NAMES[] = {"entry_time", "segment_start", "duration", "deadline", "due_time",
                                    "wake", "effort_total", "effort_block"};
 enum { RUNNING = 0, FELL = 1, STOPPED = 2 };
@@ -179,13 +182,36 @@ static void log_event(const Context* c, int64_t step, int64_t i, int64_t kind, i
   F64(A_LOG_COM)[at] = com;
 }
 
+/* A free root's yaw, pitch, roll and their rates into the row's derived columns, from its quaternion and
+ * body-frame angular velocity: fsmtool/body/free.py's formulas in its order (the yaw unwrapped against the
+ * row's last one). */
+static void free_root_angles(const Context* c, double* obs) {
+  const double* q = obs + c->s[S_FREE_QUAT];
+  const double* om = obs + c->s[S_FREE_OMEGA];
+  double* out = obs + c->s[S_FREE_COL];
+  const double two_pi = 2.0 * M_PI;
+  double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
+  double r00 = 1.0 - 2.0 * (y * y + z * z), r10 = 2.0 * (x * y + w * z), r20 = 2.0 * (x * z - w * y);
+  double r21 = 2.0 * (y * z + w * x), r22 = 1.0 - 2.0 * (x * x + y * y);
+  double theta = atan2(-r20, sqrt(r00 * r00 + r10 * r10));
+  double yaw = atan2(r10, r00), turn = yaw - out[0];
+  yaw = out[0] + (turn - two_pi * nearbyint(turn / two_pi));
+  double roll = atan2(r21, r22), cr = cos(roll), sr = sin(roll);
+  double theta_rate = om[1] * cr - om[2] * sr;
+  double yaw_rate = (om[1] * sr + om[2] * cr) / cos(theta);
+  double roll_rate = om[0] + yaw_rate * sin(theta);
+  out[0] = yaw, out[1] = -theta, out[2] = roll, out[3] = yaw_rate, out[4] = -theta_rate, out[5] = roll_rate;
+}
+
 /* The observation row of simulation i: qpos, qvel, then the sensors of the state before the last substep
- * (run.py's obs; the blend column is the law's to set). */
+ * (run.py's obs; the blend column is the law's to set), then a free root's angles. */
 static void observe(const Context* c, int64_t i, const mjData* d, double* obs) {
   const int64_t nq = c->s[S_NQ], nv = c->s[S_NV];
   memcpy(obs, d->qpos, nq * sizeof(double));
   memcpy(obs + nq, d->qvel, nv * sizeof(double));
   memcpy(obs + nq + nv, F64(A_PREVSENS) + i * c->s[S_SENS_STRIDE], c->s[S_NSENS] * sizeof(double));
+  if (c->s[S_FREE_QUAT] >= 0) free_root_angles(c, obs);
 }
 
 /* The progress through the current segment, with a ramped phase's duration brought up to it; 0 when the
@@ -271,7 +297,7 @@ static void actuate(const Context* c, const int64_t* is, double progress, double
 /* The effort integral: each leg joint's |velocity| added to the block, the block to the total every
  * EFFORT_RING control steps, when metrics' ring of them is summed. */
 static void add_effort(const Context* c, double* ds, const double* obs, int64_t step) {
-  const int64_t ntau = c->s[S_NTAU];
+  const int64_t ntau = c->s[S_NEFFORT];
   double* total = ds + D_EFF_TOTAL;
   double* block = ds + D_EFF_BLOCK;
   for (int j = 0; j < ntau; j++) block[j] += fabs(obs[I64(A_EFFORT_COL)[j]]);
@@ -397,11 +423,20 @@ static int check_tables(const Context* c) {
   if (s[S_COM_COL] < 0 || s[S_COM_COL] >= s[S_WIDTH]) REFUSE("centre-of-mass column out of range");
   if (s[S_SENS_STRIDE] < s[S_NSENS]) REFUSE("sensor rows of %lld numbers are too short", (long long)s[S_SENS_STRIDE]);
   if (s[S_NSTATE] < s[S_NQ] + s[S_NV]) REFUSE("a state row of %lld numbers is too short", (long long)s[S_NSTATE]);
-  if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_NQ] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ]
-      || s[S_ROLL_Q] < -1 || s[S_ROLL_Q] >= s[S_NQ])
-    REFUSE("pitch, roll or height qpos index out of range");
+  /* the pitch and roll are observation columns: a jointed root's qpos, a free root's derived columns */
+  if (s[S_PITCH_Q] < 0 || s[S_PITCH_Q] >= s[S_WIDTH] || s[S_ROOT_Z] < 0 || s[S_ROOT_Z] >= s[S_NQ]
+      || s[S_ROLL_Q] < -1 || s[S_ROLL_Q] >= s[S_WIDTH])
+    REFUSE("pitch, roll or height index out of range");
+  if (s[S_FREE_QUAT] >= 0 && (s[S_FREE_QUAT] + 4 > s[S_NQ] || s[S_FREE_OMEGA] < s[S_NQ]
+                              || s[S_FREE_OMEGA] + 3 > s[S_NQ] + s[S_NV]
+                              || s[S_FREE_COL] < s[S_NQ] + s[S_NV] + s[S_NSENS] + 2
+                              || s[S_FREE_COL] + 6 > s[S_WIDTH]))
+    REFUSE("free root columns out of range");
   if (s[S_NTAU] < 1 || s[S_NTAU] > MAX_TAU)
-    REFUSE("%lld leg torques: fsmtool's native step drives 1 to %d", (long long)s[S_NTAU], MAX_TAU);
+    REFUSE("%lld torques: fsmtool's native step drives 1 to %d", (long long)s[S_NTAU], MAX_TAU);
+  if (s[S_NEFFORT] < 1 || s[S_NEFFORT] > MAX_EFFORT || s[S_NEFFORT] > s[S_NTAU])
+    REFUSE("%lld leg channels: fsmtool's native step counts the effort of 1 to %d", (long long)s[S_NEFFORT],
+           MAX_EFFORT);
   const int64_t ntau = s[S_NTAU];
   int64_t np = s[S_N] * s[S_P], sensor = s[S_NQ] + s[S_NV];
   if (check_index(c, A_SUCCESSOR, s[S_P], 0, s[S_P]) || check_index(c, A_SEGMENT, s[S_P], 0, s[S_S])
@@ -409,7 +444,7 @@ static int check_tables(const Context* c) {
       || check_index(c, A_TIMED, s[S_P], 0, 2) || check_index(c, A_NEVER, s[S_P], 0, 2)
       || check_index(c, A_CYCLE_END, s[S_P], 0, 2) || check_index(c, A_RAMPED, s[S_P], 0, 2)
       || check_index(c, A_SEG_IMMEDIATE, s[S_S], 0, 2) || check_index(c, A_LEG_CTRL, ntau, 0, s[S_NU])
-      || check_index(c, A_FOOT_COL, 2, 0, s[S_NSENS]) || check_index(c, A_EFFORT_COL, ntau, 0, s[S_WIDTH])
+      || check_index(c, A_FOOT_COL, 2, 0, s[S_NSENS]) || check_index(c, A_EFFORT_COL, s[S_NEFFORT], 0, s[S_WIDTH])
       || check_index(c, A_NONFOOT_COL, s[S_NNONFOOT], sensor, sensor + s[S_NSENS])
       || check_index(c, A_ANKLE_Z_COL, 2, sensor, sensor + s[S_NSENS])
       || check_index(c, A_GAIN_COLS, np * s[S_WIDTH], 0, s[S_WIDTH])
@@ -521,5 +556,6 @@ PyMODINIT_FUNC PyInit__step(void) {
   PyModule_AddIntConstant(mod, "LOG_TRANSITION", LOG_TRANSITION);
   PyModule_AddIntConstant(mod, "LOG_CONTACT", LOG_CONTACT);
   PyModule_AddIntConstant(mod, "MAX_TAU", MAX_TAU);
+  PyModule_AddIntConstant(mod, "MAX_EFFORT", MAX_EFFORT);
   return mod;
 }

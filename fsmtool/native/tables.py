@@ -32,7 +32,8 @@ class State:
 
         self.step = _step
         n, clocks = run.n, run.clocks
-        self.n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D (at most _step.MAX_TAU)
+        self.n_tau = run.every_gain.shape[2]  # leg torques (6 planar, 12 in 3D) and held joints' servos
+        self.n_effort = len(run.biped.channel_set.legs)  # the effort integral's: the leg channels
         self.icol = {name: k for k, name in enumerate(_step.ICOLS)}
         self.istate = _lines(n, len(_step.ICOLS), np.int64)
         self.dstate = _lines(n, _step.D_COLS)
@@ -61,7 +62,7 @@ class State:
 
     def effort(self) -> np.ndarray:
         """(n, L) the effort integral so far (|joint velocity| summed over control steps), per leg channel."""
-        total, block, legs = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK, self.n_tau
+        total, block, legs = self.step.D_EFF_TOTAL, self.step.D_EFF_BLOCK, self.n_effort
         return self.dstate[:, total:total + legs] + self.dstate[:, block:block + legs]
 
     def allocate_log(self, capacity: int) -> None:
@@ -191,15 +192,15 @@ def _pointers(run, state: State) -> dict:
     gain_cols, gain_ncols = nonzero_columns(run.every_gain)
     rule_cols, rule_ncols = nonzero_columns(acc.rules.T[:, None, :])
     shape = (run.n_control, run.n) if record else (0, run.n)
-    n_tau = run.every_gain.shape[2]  # leg torques: 6 planar, 12 in 3D
+    n_tau = run.every_gain.shape[2]  # leg torques (6 planar, 12 in 3D), then the held joints' servos
     arrays = {
         "gains": _f64(run.every_gain), "durations": _f64(params.duration),
         **{k: _i64(rules[k]) for k in ("successor", "segment", "touch_foot", "timed", "never", "cycle_end",
                                        "ramped", "seg_immediate", "seg_first")},
         **{k: _f64(rules[k]) for k in ("seg_end", "seg_duration_ramp", "seg_gain_ramp")},
         "rules": _f64(acc.rules.T), "rule_bounds": _f64(acc.bounds),
-        "leg_ctrl": _i64(biped.leg_ctrl), "ctrl_low": _f64(biped.ctrl_low),
-        "ctrl_high": _f64(biped.ctrl_high),
+        "leg_ctrl": _i64(biped.drive_ctrl), "ctrl_low": _f64(biped.drive_low),
+        "ctrl_high": _f64(biped.drive_high),
         "foot_col": _i64(biped.foot_contact),
         "effort_col": _i64(np.sort(biped.channel_dof[list(biped.channel_set.legs)]) + layout.qvel),
         "nonfoot_col": _i64(layout.sensor + np.asarray(biped.nonfoot_contact, np.int64)),
@@ -228,11 +229,20 @@ def _scalars(run, state: State, signature: int, nforward: int, roll: int | None)
         "n_control": run.n_control, "n_rule": acc.rules.shape[1], "n_nonfoot": len(biped.nonfoot_contact),
         "has_blends": has_blends(run.params), "ramps": fsm.has_ramps(program), "clip": run.clip,
         "record": bool(run.options.record), "log_capacity": state.log_capacity,
-        "pitch_qpos": biped.channel_qpos[0], "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING,
+        "pitch_qpos": biped.angle_col[0], "height_qpos": biped.root_z, "effort_ring": metrics.EFFORT_RING,
         "com_col": layout.sensor + biped.com, "nstate": state.fall_state.shape[1], "state_sig": signature,
         "prevsens_stride": state.prevsens.strides[0] // state.prevsens.itemsize,
-        "n_tau": run.every_gain.shape[2], "roll_qpos": biped.channel_qpos[roll] if roll is not None else -1,
+        "n_tau": run.every_gain.shape[2], "roll_qpos": biped.angle_col[roll] if roll is not None else -1,
+        "n_effort": state.n_effort, **_free_columns(biped, layout),
     }
+
+
+def _free_columns(biped, layout) -> dict:
+    """A free root's quaternion, angular velocity and derived columns in the row (-1: a jointed root)."""
+    if biped.free_root is None:
+        return {"free_quat": -1, "free_omega": -1, "free_col": -1}
+    quat, omega, column = biped.free_root
+    return {"free_quat": quat, "free_omega": layout.qvel + omega, "free_col": column}
 
 
 def _reals(run, token: float, roll: int | None) -> dict:

@@ -41,7 +41,7 @@ def fall_rules(biped: Biped, layout: Layout) -> tuple[np.ndarray, np.ndarray]:
     lowest = biped.hip_height - biped.root_z0 + hip_lever_bound(biped, FALL_TORSO_PITCH)
     bounds[0] = 2.0 * (lowest - fall_hip_height(biped))
     for t, ch in enumerate(tilts):  # |pitch| (and on a 3D body |roll|) <= FALL_TORSO_PITCH
-        tilt, sign, offset = biped.channel_qpos[ch], biped.channel_sign[ch], biped.channel_offset[ch]
+        tilt, sign, offset = biped.angle_col[ch], biped.channel_sign[ch], biped.channel_offset[ch]
         # the convention's angle is sign * (qpos - offset)
         rules[tilt, 1 + 2 * t], rules[tilt, 2 + 2 * t] = sign, -sign
         bounds[1 + 2 * t] = FALL_TORSO_PITCH + sign * offset

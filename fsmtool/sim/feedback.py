@@ -1,9 +1,11 @@
 """The control law compiled per (simulation, phase) into one gain matrix over an observation row.
 
 The observation row of a simulation holds its qpos, qvel and sensordata side by side, then a constant 1
-and the phase's blend fraction. For fixed phase parameters SIMBICON's law (control.simbicon_torques, with
-the balance offset of control.balance_offset) is linear in that row, so the step loop computes every
-simulation's leg torques with one stacked matrix product instead of some thirty small numpy calls.
+and the phase's blend fraction, then, for a free-joint root, its yaw, pitch, roll and their rates
+(written by the step before the product, fsmtool/body/free.py). For fixed phase parameters SIMBICON's
+law (control.simbicon_torques, with the balance offset of control.balance_offset) is linear in that row,
+so the step loop computes every simulation's leg torques with one stacked matrix product instead of some
+thirty small numpy calls. A held joint's PD servo is one more row, the same in every phase.
 """
 
 from __future__ import annotations
@@ -12,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.body import free
 from fsmtool.body.biped import Biped
+from fsmtool.errors import FsmtoolError
 from fsmtool.sim import control
 from fsmtool.sim.params import BatchParams
 from fsmtool.sim.program import Program
@@ -66,6 +70,7 @@ class Layout:
     nq: int
     nv: int
     nsensor: int
+    nderived: int = 0  # a free root's angles and rates (free.DERIVED columns), 0 for a jointed root
 
     @property
     def qvel(self) -> int:
@@ -84,12 +89,29 @@ class Layout:
         return self.one + 1
 
     @property
+    def derived(self) -> int:
+        return self.blend + 1
+
+    @property
     def width(self) -> int:
-        return -(-(self.blend + 1) // _ROW_ALIGN) * _ROW_ALIGN
+        return -(-(self.derived + self.nderived) // _ROW_ALIGN) * _ROW_ALIGN
 
     @classmethod
-    def of(cls, model) -> Layout:
-        return cls(int(model.nq), int(model.nv), int(model.nsensordata))
+    def of(cls, model, biped: Biped | None = None) -> Layout:
+        free_root = biped.free_root if biped is not None else None
+        layout = cls(int(model.nq), int(model.nv), int(model.nsensordata), free.DERIVED if free_root else 0)
+        if free_root is not None and free_root[2] != layout.derived:
+            raise FsmtoolError(f"the free root's angles are bound to column {free_root[2]}, but the row "
+                               f"puts them at {layout.derived}")
+        return layout
+
+    def deriver(self, obs: np.ndarray, biped: Biped):
+        """A function writing a free root's angles and rates into ``obs`` from its qpos and qvel columns
+        (call it after every refresh of the rows), or None for a jointed root."""
+        if biped.free_root is None:
+            return None
+        quat, omega, column = biped.free_root
+        return lambda: free.derive(obs, quat, self.qvel + omega, column)
 
     def new_rows(self, n: int) -> np.ndarray:
         """(n, width) observation buffer with the constant column set."""
@@ -113,8 +135,8 @@ class Layout:
 
 
 def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: Layout) -> np.ndarray:
-    """(n, P, L, width) matrices K with controls = K[sim, phase] @ observation row, before limits; L is
-    the number of leg channels (6 planar, 12 in 3D)."""
+    """(n, P, L + H, width) matrices K with controls = K[sim, phase] @ observation row, before limits; L
+    is the number of leg channels (6 planar, 12 in 3D), H the held joints' (their servos' rows)."""
     n, p = params.n_sim, program.n_phase
     m = n * p
     channels = program.channel_set
@@ -126,10 +148,11 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
         flat(params.kp), flat(params.kd), hip_world, per_phase(program.hip_stance),
         per_phase(program.stance_share), channels)
     gains = np.zeros((m, n_tau, layout.width))
-    # Angles in the convention are sign * (qpos - offset): the law reads the model's qpos through them.
+    # Angles in the convention are sign * (qpos - offset): the law reads the model's qpos through them
+    # (a free root's trunk angles: the columns derived from its quaternion).
     sign = biped.channel_sign
-    gains[:, :, biped.channel_qpos] = -stiffness * sign
-    gains[:, :, layout.qvel + biped.channel_dof] = -damping * sign
+    gains[:, :, biped.angle_col] = -stiffness * sign
+    gains[:, :, biped.rate_col] = -damping * sign
     # The balance offset cd (com - stance ankle) + cv com_v moves the world-frame hip targets, along x in
     # the sagittal plane and along y in the coronal plane.
     stance_ankle = biped.ankle_pos[per_phase(program.stance_side)]
@@ -168,9 +191,24 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
         gains[:, :, layout.one] += stiffness @ (sign * biped.channel_offset)
     # Convention torques [N m] to the actuators' control values (gear, gain and axis sign).
     gains *= biped.ctrl_per_torque[None, :, None]
-    out = aligned_zeros((n, p, n_tau, layout.width))
-    out[...] = gains.reshape(n, p, n_tau, layout.width)
+    held = len(biped.held.ctrl)
+    out = aligned_zeros((n, p, n_tau + held, layout.width))
+    out[:, :, :n_tau] = gains.reshape(n, p, n_tau, layout.width)
+    if held:
+        out[:, :, n_tau:] = held_gains(biped, layout)
     return out
+
+
+def held_gains(biped: Biped, layout: Layout) -> np.ndarray:
+    """(H, width) rows of the held joints' PD servos, in control values: kp (target - q) - kd qdot on the
+    model's own angles, the same in every phase (rows after the leg channels' in the gain matrix)."""
+    held = biped.held
+    rows = np.zeros((len(held.ctrl), layout.width))
+    k = np.arange(len(held.ctrl))
+    rows[k, held.qpos] = -held.kp
+    rows[k, layout.qvel + held.dof] = -held.kd
+    rows[k, layout.one] = held.kp * held.target
+    return rows * held.ctrl_per_torque[:, None]
 
 
 def has_blends(params: BatchParams) -> bool:

@@ -36,7 +36,7 @@ class _NumpyStep:
         self.ramps = fsm.has_ramps(run.program)
         # One product per step gives the torques (rows :nt) and the metrics' screens (rows nt:), which stay
         # below their bounds while no simulation may have fallen and no foot changed contact.
-        self.nt = nt = run.every_gain.shape[2]  # leg channels: 6 planar, 12 in 3D
+        self.nt = nt = run.every_gain.shape[2]  # leg channels (6 planar, 12 in 3D), then the held joints
         self.gains = aligned_zeros((n, nt + metrics.n_screens, layout.width))
         self.gains[:, :nt] = run.every_gain[np.arange(n), clocks.phase]
         self.bounds = np.zeros((n, metrics.n_screens))
@@ -45,7 +45,8 @@ class _NumpyStep:
         self.tau, self.screens = self.product[:, :nt, 0], self.product[:, nt:, 0]
         self.quiet = np.zeros(self.bounds.shape, bool)
         self.wake = float(clocks.wake.min())  # [s] no exit or switch is due before
-        self.write_ctrl = column_writer(run.ctrl, run.biped.leg_ctrl)
+        self.write_ctrl = column_writer(run.ctrl, run.biped.drive_ctrl)
+        self.low, self.high = run.biped.drive_low, run.biped.drive_high
         self.recorder = Recording(run) if run.options.record else None
         self.ids = None  # None: step every simulation
         self.progress = None
@@ -70,6 +71,8 @@ class _NumpyStep:
                 else:
                     for dst, src in rest:
                         copyto(dst, src)
+                if run.derive is not None:  # a free root's angles from the rows just copied
+                    run.derive()
             else:
                 run.refresh()
             if self.ramps:
@@ -120,7 +123,7 @@ class _NumpyStep:
         if self.ramps:
             tau *= fsm.gain_scale(run.program, run.clocks, self.progress)[:, None]
         if run.clip:
-            np.clip(tau, run.biped.ctrl_low, run.biped.ctrl_high, out=tau)
+            np.clip(tau, self.low, self.high, out=tau)
         self.write_ctrl(tau)
         run.metrics.effort()
         if self.observe is not None:

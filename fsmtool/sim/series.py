@@ -84,6 +84,7 @@ def timeseries(run: Setup, done: int, stopped_at: np.ndarray, obs: np.ndarray, p
     # the raw state (views into the copied rows, no further copy): gait analysis's inverse dynamics
     # (fsmtool/analysis/kinetics.py) reads it; timeseries.npz does not keep it (fsmtool/report/bundle.py)
     return {"time": np.arange(steps) * run.dt, "phase": phase.astype(np.intp), "angle": shaped(angle),
-            "target": shaped(target), "torque": shaped(biped.torques(flat(tau))), "com": shaped(com.copy()),
+            "target": shaped(target), "torque": shaped(biped.torques(flat(tau)[:, :len(biped.leg_ctrl)])),
+            "com": shaped(com.copy()),
             "com_vel": shaped(com_vel.copy()), "contact": shaped(contact),
             "qpos": shaped(x[:, :layout.qvel]), "qvel": shaped(x[:, layout.qvel:layout.sensor])}

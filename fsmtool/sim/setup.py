@@ -92,9 +92,10 @@ class Setup:
         if userdata is not None:  # before the world's start: its forward() calls meet a marked simulation
             userdata(sims)
         world.start(sims, options.seed)
-        self.layout = layout = Layout.of(model)
+        self.layout = layout = Layout.of(model, biped)
         self.obs = obs = layout.new_rows(n)
         self.copies = layout.copies(obs, self.qpos, self.qvel, self.sensordata)
+        self.derive = layout.deriver(obs, biped)  # a free root's angles, after each copy; None: none
         self.refresh()
         self.contact = np.zeros((n, 2), bool)
         self.feet = live_columns(self.sensordata, biped.foot_contact)
@@ -105,7 +106,7 @@ class Setup:
         metrics.track_effort(obs)
         self.every_gain = compile_gains(program, params, biped, layout)
         # MuJoCo clamps the controls of ctrllimited actuators to their range, exactly as np.clip would.
-        self.clip = not bool(model.actuator_ctrllimited[biped.leg_ctrl].all())
+        self.clip = not bool(model.actuator_ctrllimited[biped.drive_ctrl].all())
         # MuJoCo resets a simulation whose state blows up (and only warns): without this it would carry on
         # from the rest pose as if nothing had happened. The counters are live views, per simulation.
         self.unstable = sims.warning[:, _unstable_warnings(), WARNING_COUNT]
@@ -115,6 +116,8 @@ class Setup:
         """The observation rows from the batch's state and sensors."""
         for dst, src in self.copies:
             np.copyto(dst, src)
+        if self.derive is not None:
+            self.derive()
 
     def result(self, done: int, obs: np.ndarray, wall: float, timeseries: dict) -> BatchResult:
         end_time = min(self.n_control * self.dt, self.options.duration)

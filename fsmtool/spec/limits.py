@@ -45,6 +45,14 @@ MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot
 MIN_TIMESTEP = 0.0001  # [s] 0.1 ms: finer buys nothing for a biped and costs 5x the bundled model's time
 MAX_TIMESTEP = 0.01  # [s] 10 ms: coarser and contacts and PD servos go unstable
 MAX_JOINT_OFFSET = 6.3  # [rad] a joint's zero-pose offset: just over a full turn (2 pi)
+# A held joint's target is a model joint angle: bounded like an offset, a full turn either way.
+MAX_HELD_TARGET = MAX_JOINT_OFFSET  # [rad]
+MAX_STATED_JOINTS = 100  # held or passive joints of a binding: the model has at most 100 joints
+# A start height: a standing adult's pelvis is at 1 m; 5 m is a drop no biped model lands from upright.
+MAX_START_HEIGHT = 5.0  # [m]
+# A joint axis' tilt from fsmtool's axis: CMU's tilted hinges are within 0.5 degree; 0.2 rad (11 degrees)
+# is the most a hinge can be off and still be read as turning about fsmtool's axis (cos 0.2 = 0.98).
+MAX_AXIS_TOLERANCE = 0.2  # [rad]
 MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's walker is 2 kB; meshes are apart)
 
 # -- scenarios -------------------------------------------------------------------------------------------

@@ -9,8 +9,10 @@ LEG_PARTS = ("hip", "knee", "ankle")
 ROOT_PARTS = ("forward", "up", "pitch")  # forward slide, vertical slide, pitch hinge
 SPATIAL_ROOT_PARTS = ("lateral", "yaw", "roll")  # what a 3D root adds: +y slide, yaw and roll hinges
 SPATIAL_LEG_PARTS = ("hip_roll", "ankle_roll", "hip_yaw")  # what a 3D leg adds
-BUNDLED_SPATIAL = frozenset({"biped3d"})  # the bundled models that are 3D (the others are planar)
+BUNDLED_SPATIAL = frozenset({"biped3d", "biped3d_free"})  # the bundled models that are 3D (others: planar)
+BUNDLED_FREE = {"biped3d_free": "root"}  # the bundled models whose root is a free joint: its name
 INTEGRATORS = ("Euler", "RK4", "implicit", "implicitfast")
+DEFAULT_AXIS_TOLERANCE = 1e-6  # [rad] a joint's axis within this of fsmtool's counts as along it
 
 
 @dataclass(frozen=True)
@@ -46,6 +48,24 @@ class LegRef:
 
 
 @dataclass(frozen=True)
+class HeldJoint:
+    """A joint the FSM does not drive, held at a fixed angle by its PD servo (arms down, back straight)."""
+
+    joint: str
+    target: float = 0.0  # [rad] the model's joint angle it is held at (the model's own convention)
+    kp: float = 0.0  # [N m/rad]
+    kd: float = 0.0  # [N m s/rad]
+
+
+@dataclass(frozen=True)
+class Start:
+    """Where a bound body starts: its root body's height, or standing on the ground (None: qpos0's)."""
+
+    height: float | None = None  # [m] the root body's origin above z = 0
+    on_ground: bool = False  # lowered (or raised) until its lowest geom touches z = 0
+
+
+@dataclass(frozen=True)
 class ModelBinding:
     """An MJCF file and the names that bind it to fsmtool's planar biped.
 
@@ -54,7 +74,7 @@ class ModelBinding:
     """
 
     mjcf: str
-    root: tuple[JointRef, JointRef, JointRef]  # forward slide, vertical slide, pitch hinge
+    root: tuple[JointRef, ...]  # forward slide, vertical slide, pitch hinge; () for a free root
     legs: tuple[LegRef, LegRef]  # left, right
     package: str | None = None
     base: str = "."  # folder the mjcf path is relative to (no package)
@@ -62,10 +82,17 @@ class ModelBinding:
     # a 3D root's lateral slide, yaw and roll hinges (SPATIAL_ROOT_PARTS); None: a planar biped
     spatial_root: tuple[JointRef, JointRef, JointRef] | None = None
     torso: str | None = None  # the body a scenario pushes as "torso"; None: the body the root joints move
+    # a free joint as the root (3D; ``root`` and ``spatial_root`` are then empty and None): its name
+    free_root: str | None = None
+    held: tuple[HeldJoint, ...] = ()  # the joints the FSM does not drive, held by their own PD servo
+    passive: tuple[str, ...] = ()  # the joints the FSM does not drive, left free (stated, never guessed)
+    start: Start | None = None  # None: the model's qpos0
+    # [rad] how far a hinge's or slide's axis may be from fsmtool's axis (CMU's tilted hinges)
+    axis_tolerance: float = DEFAULT_AXIS_TOLERANCE
 
     @property
     def spatial(self) -> bool:
-        return self.spatial_root is not None
+        return self.spatial_root is not None or self.free_root is not None
 
     @property
     def label(self) -> str:
