@@ -164,17 +164,31 @@ def angular_momentum(angles: np.ndarray, time: np.ndarray, biped) -> float:
     every = max(1, int(round(ANGMOM_EVERY / dt)))
     keep = np.flatnonzero(_window(time))[::every]
     squares = []
+    jointed = biped.channel_qpos >= 0  # a free root's trunk channels are its quaternion's
+    rates = np.gradient(angles, dt, axis=0) if biped.free_root is not None else None
     for i in keep:
         data.qpos[:] = model.qpos0
         data.qvel[:] = 0.0
-        data.qpos[biped.channel_qpos] = qpos[i]
-        data.qvel[biped.channel_dof] = qvel[i]
+        data.qpos[biped.channel_qpos[jointed]] = qpos[i, jointed]
+        data.qvel[biped.channel_dof[jointed]] = qvel[i, jointed]
+        if biped.free_root is not None:
+            _free_root_state(biped, data, angles, rates, i)
         mujoco.mj_kinematics(model, data)
         mujoco.mj_comPos(model, data)
         mujoco.mj_comVel(model, data)
         mujoco.mj_subtreeVel(model, data)
         squares.append(float(np.sum(data.subtree_angmom[biped.root_body] ** 2)))
     return float(math.sqrt(np.mean(squares))) if squares else 0.0
+
+
+def _free_root_state(biped, data, angles: np.ndarray, rates: np.ndarray, i: int) -> None:
+    """A free root's orientation and body-frame angular velocity at sample ``i`` of the trunk's angles."""
+    from fsmtool.body import free
+
+    trunk = [biped.channel_set.index(name) for name in free.TRUNK_COLUMN]  # yaw, pitch, roll
+    quat, omega, _ = biped.free_root
+    data.qpos[quat:quat + 4] = free.quaternion(*angles[i, trunk])[0]
+    data.qvel[omega:omega + 3] = free.body_rates(angles[i:i + 1, trunk], rates[i:i + 1, trunk])[0]
 
 
 def convention_angles(ts: dict, program) -> np.ndarray:

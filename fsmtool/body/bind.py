@@ -14,10 +14,11 @@ from fsmtool.body import assemble, free
 from fsmtool.body.biped import Biped
 from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
 from fsmtool.body.check import axis_sign, binding_problems, convention_axis, leg_actuators, world_axis
+from fsmtool.body.ground import start_qpos
 from fsmtool.body.indices import ctrl_range, held_joints, root_indices
 from fsmtool.body.locate import model_file
 from fsmtool.body.played import channel_set
-from fsmtool.body.stated import root_joint_name
+from fsmtool.body.stated import descends, root_joint_name
 from fsmtool.errors import ModelError
 from fsmtool.spec.model import (
     BUNDLED_FREE,
@@ -113,7 +114,7 @@ def _needs(model, binding: ModelBinding) -> assemble.Needs:
     body_name = lambda b: model.body(int(b)).name  # noqa: E731
     root = int(model.jnt_bodyid[joint(JointRef(root_joint_name(binding)))])
     feet = tuple(leg.foot or body_name(model.jnt_bodyid[joint(leg.ankle)]) for leg in binding.legs)
-    subtree = [b for b in range(1, model.nbody) if _descends(model, b, root)]
+    subtree = [b for b in range(1, model.nbody) if descends(model, b, root)]
     unnamed = [b for b in subtree if not body_name(b)]
     if unnamed:
         raise ModelError(f"body #{unnamed[0]} of the biped has no name; fsmtool names every body it watches")
@@ -121,13 +122,6 @@ def _needs(model, binding: ModelBinding) -> assemble.Needs:
     ankles = tuple(leg.ankle.joint for leg in binding.legs)
     return assemble.Needs(root=body_name(root), feet=feet, ankles=ankles, others=others)
 
-
-def _descends(model, body: int, ancestor: int) -> bool:
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = int(model.body_parentid[body])
-    return False
 
 
 def _sensor_adr(model, name: str) -> int:
@@ -186,6 +180,7 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
     feet = tuple(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f) for f in needs.feet)
     offsets = np.array([r.offset if r is not None else 0.0 for r in refs], float)
     height, lever, leg = _hip_geometry(model, root, ids[1:3], ids[5:7], signs[0], offsets[0])
+    held = held_joints(model, binding)
     return Biped(
         model=model, name=label, channel_set=channels,
         channel_qpos=np.array([model.jnt_qposadr[j] if j >= 0 else -1 for j in ids]),
@@ -204,7 +199,7 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
         foot_bodies=feet, root_body=root["body"],
         part_bodies=_parts(model, _torso(model, binding, root["body"]), ids, feet),
         angle_col=root.get("angle_col"), rate_col=root.get("rate_col"), free_root=root.get("free"),
-        held=held_joints(model, binding),
+        held=held, start_qpos=start_qpos(model, binding, root, held),
     )
 
 
@@ -272,4 +267,3 @@ def hip_lever_bound(biped: Biped, span: float) -> float:
         return 0.0
     theta = np.linspace(-span, span, 2001)
     return float(np.min(forward * np.sin(theta) + up * np.cos(theta))) - 1e-6
-

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fsmtool.body import free
 from fsmtool.body.channels import PLANAR, ChannelSet
 
 
@@ -78,6 +79,7 @@ class Biped:
     # a free root: (its quaternion's qpos index, its angular velocity's qvel index, the first derived column)
     free_root: tuple[int, int, int] | None = None
     held: Held = NO_HELD
+    start_qpos: np.ndarray | None = None  # (nq,) the state a run starts from (body/ground.py); None: qpos0
 
     def __post_init__(self) -> None:
         if self.angle_col is None:  # the six-joint or planar root: every channel is a joint
@@ -123,6 +125,37 @@ class Biped:
         forward, up = self.hip_lever
         return float(qpos_row[self.root_z] - self.root_z0 + self.hip_height
                      + forward * np.sin(pitch) + up * np.cos(pitch))
+
+    def pose_angles(self, qpos: np.ndarray) -> np.ndarray:
+        """(n, C) [rad] the channel angles of states ``qpos`` (n, nq), a free root's trunk from its
+        quaternion: what the observation rows of those states would read."""
+        joints = self.channel_qpos >= 0
+        out = np.zeros((len(qpos), len(self.channel_qpos)))
+        out[:, joints] = self.channel_sign[joints] * (qpos[:, self.channel_qpos[joints]]
+                                                      - self.channel_offset[joints])
+        if self.free_root is not None:
+            quat = self.free_root[0]
+            angles = free.euler(qpos[:, quat:quat + 4])
+            for name, k in free.TRUNK_COLUMN.items():
+                out[:, self.channel_set.index(name)] = angles[:, k]
+        return out
+
+    def set_pose(self, qpos: np.ndarray, pose: dict) -> None:
+        """Write channel angles ``pose`` (name -> [rad], a number or (n,)) into states ``qpos`` (n, nq) in
+        place; a free root's trunk angles (those not given kept) become its quaternion."""
+        trunk = {}
+        for name, value in pose.items():
+            c = self.channel_set.index(name)
+            if self.channel_qpos[c] >= 0:
+                qpos[:, self.channel_qpos[c]] = self.channel_offset[c] + self.channel_sign[c] * value
+            else:
+                trunk[name] = value
+        if trunk:
+            quat = self.free_root[0]
+            angles = free.euler(qpos[:, quat:quat + 4])
+            for name, value in trunk.items():
+                angles[:, free.TRUNK_COLUMN[name]] = value
+            qpos[:, quat:quat + 4] = free.quaternion(*angles.T)
 
     def torques(self, ctrl: np.ndarray) -> np.ndarray:
         """(n, L) [N m] convention torques of control values, after the actuators' clamp."""

@@ -47,6 +47,16 @@ def rates(angles: np.ndarray, omega: np.ndarray) -> np.ndarray:
     return np.stack([yaw_rate, -theta_rate, roll_rate], axis=1)
 
 
+def body_rates(angles: np.ndarray, rates_: np.ndarray) -> np.ndarray:
+    """(n, 3) [rad/s] the body-frame angular velocity of yaw, pitch, roll rates at the angles: rates'
+    inverse (the z-y'-x'' kinematic equations)."""
+    theta, roll = -angles[:, 1], angles[:, 2]
+    yaw_rate, theta_rate, roll_rate = rates_[:, 0], -rates_[:, 1], rates_[:, 2]
+    cr, sr, ct = np.cos(roll), np.sin(roll), np.cos(theta)
+    return np.stack([roll_rate - yaw_rate * np.sin(theta), theta_rate * cr + yaw_rate * ct * sr,
+                     -theta_rate * sr + yaw_rate * ct * cr], axis=1)
+
+
 def quaternion(yaw, pitch, roll) -> np.ndarray:
     """(n, 4) the quaternions (w, x, y, z) of yaw, pitch, roll [rad] (arrays or numbers): euler's inverse."""
     yaw, theta, roll = (np.atleast_1d(np.asarray(a, float)) / 2.0 for a in (yaw, -np.asarray(pitch), roll))

@@ -29,10 +29,11 @@ def biped_joints(model, binding: ModelBinding) -> list[int]:
     if jid < 0:
         return []
     root = int(model.jnt_bodyid[jid])
-    return [j for j in range(model.njnt) if _descends(model, int(model.jnt_bodyid[j]), root)]
+    return [j for j in range(model.njnt) if descends(model, int(model.jnt_bodyid[j]), root)]
 
 
-def _descends(model, body: int, ancestor: int) -> bool:
+def descends(model, body: int, ancestor: int) -> bool:
+    """True if ``body`` is ``ancestor`` or below it in the body tree."""
     while body > 0:
         if body == ancestor:
             return True

@@ -31,7 +31,12 @@ class StartNoise(Effect):
         sims.forward()
         rest = biped.ankle_z(sensordata).min(axis=1)  # [m] the lower ankle's height in the rest pose
         joints = biped.channel_qpos
-        qpos[:, joints] += rng.normal(0.0, self.std, (qpos.shape[0], len(joints)))
+        noise = rng.normal(0.0, self.std, (qpos.shape[0], len(joints)))
+        jointed = joints >= 0
+        qpos[:, joints[jointed]] += noise[:, jointed]
+        if not jointed.all():  # a free root's trunk angles: offset through its quaternion
+            angles, names = biped.pose_angles(qpos), biped.channel_set.names
+            biped.set_pose(qpos, {names[c]: angles[:, c] + noise[:, c] for c in np.flatnonzero(~jointed)})
         sims.forward()
         # Stand the perturbed pose on the ground: the lower ankle back at its rest height, so that no
         # foot starts sunk into the floor (a violent first contact) or hanging in the air.

@@ -91,6 +91,9 @@ class Setup:
         sims.reset()
         if userdata is not None:  # before the world's start: its forward() calls meet a marked simulation
             userdata(sims)
+        if biped.start_qpos is not None:  # the binding's start: on the ground, held joints at their targets
+            self.qpos[:] = biped.start_qpos
+            sims.forward()
         world.start(sims, options.seed)
         self.layout = layout = Layout.of(model, biped)
         self.obs = obs = layout.new_rows(n)

@@ -50,9 +50,10 @@ MAX_HELD_TARGET = MAX_JOINT_OFFSET  # [rad]
 MAX_STATED_JOINTS = 100  # held or passive joints of a binding: the model has at most 100 joints
 # A start height: a standing adult's pelvis is at 1 m; 5 m is a drop no biped model lands from upright.
 MAX_START_HEIGHT = 5.0  # [m]
-# A joint axis' tilt from fsmtool's axis: CMU's tilted hinges are within 0.5 degree; 0.2 rad (11 degrees)
-# is the most a hinge can be off and still be read as turning about fsmtool's axis (cos 0.2 = 0.98).
-MAX_AXIS_TOLERANCE = 0.2  # [rad]
+# A joint axis' tilt from fsmtool's axis: CMU's tilted hinges are within 0.5 degree, dm_control's humanoid's
+# ankle_x turns about (1, 0, 0.5), 0.47 rad from +x; 0.5 rad (29 degrees, cos 0.5 = 0.88) is the most a
+# hinge can be off and still be read as turning mostly about fsmtool's axis.
+MAX_AXIS_TOLERANCE = 0.5  # [rad]
 MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's walker is 2 kB; meshes are apart)
 
 # -- scenarios -------------------------------------------------------------------------------------------

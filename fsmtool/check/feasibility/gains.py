@@ -35,8 +35,7 @@ def check_gains(machine: Machine) -> list[Finding]:
     model, biped = body.model, body.biped
     names = biped.channel_set.names
     spatial = biped.channel_set.spatial
-    start = dict(zip(names, biped.channel_sign * (model.qpos0[biped.channel_qpos] - biped.channel_offset),
-                     strict=True))
+    start = dict(zip(names, biped.pose_angles(model.qpos0[None])[0], strict=True))
     initial = machine.state_index(machine.initial_state)
     moves = [(None, Phase(initial, machine.states[initial], machine.states[initial].stance))]
     moves += transitions(machine)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsmtool.body.ground import lowest_points
 from fsmtool.body.played import Phase, joint_pose, legs_of
 from fsmtool.check.feasibility.limits import Limits, figure
 from fsmtool.findings import Finding, error, locate
@@ -45,7 +46,6 @@ def check_spatial_poses(machine: Machine, limits: Limits) -> list[Finding]:
 # is laid flat by the key pose's rule, so its contacts are level to round-off; a tilted one touches on
 # its lowest edge or corner only.
 CONTACT_SLACK = 1e-3  # [m]
-_CIRCLE = 16  # points on a vertical cylinder's bottom disk
 
 
 def sole_points(biped, data, side: int) -> np.ndarray:
@@ -57,7 +57,7 @@ def sole_points(biped, data, side: int) -> np.ndarray:
     for g in np.flatnonzero(model.geom_bodyid == biped.foot_bodies[side]):
         if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0:
             continue  # a visual geom: it collides with nothing
-        points.append(_lowest(model, data, int(g)))
+        points.append(lowest_points(model, data, int(g)))
     if not points:
         import mujoco
 
@@ -69,52 +69,14 @@ def sole_points(biped, data, side: int) -> np.ndarray:
     return cloud[cloud[:, 2] <= cloud[:, 2].min() + CONTACT_SLACK]
 
 
-def _lowest(model, data, g: int) -> np.ndarray:
-    """(k, 3) [m] the lowest points of one geom in the world frame (down is -z)."""
-    import mujoco
-
-    kind, size = int(model.geom_type[g]), model.geom_size[g]
-    centre, rot = data.geom_xpos[g], data.geom_xmat[g].reshape(3, 3)
-    down = np.array([0.0, 0.0, -1.0])
-    types = mujoco.mjtGeom
-    if kind == types.mjGEOM_SPHERE:
-        return (centre + size[0] * down)[None]
-    if kind == types.mjGEOM_CAPSULE:  # the segment's ends, each sphere's lowest point: a line or a point
-        axis = rot[:, 2] * size[1]
-        return np.array([centre - axis, centre + axis]) + size[0] * down
-    if kind == types.mjGEOM_ELLIPSOID:  # the support point of an ellipsoid x' S^-2 x = 1 along -z
-        local = rot.T @ down
-        scaled = size**2 * local
-        return (centre + rot @ (scaled / np.sqrt(local @ scaled)))[None]
-    if kind == types.mjGEOM_CYLINDER:  # each end disk's lowest rim point (its whole rim when level)
-        axis, radial = rot[:, 2], down - (down @ rot[:, 2]) * rot[:, 2]
-        if np.linalg.norm(radial) < 1e-9:
-            angles = np.linspace(0.0, 2 * np.pi, _CIRCLE, endpoint=False)
-            rim = size[0] * (np.cos(angles)[:, None] * rot[:, 0] + np.sin(angles)[:, None] * rot[:, 1])
-            return np.concatenate([centre + s * size[1] * axis + rim for s in (-1, 1)])
-        radial = size[0] * radial / np.linalg.norm(radial)
-        return np.array([centre + s * size[1] * axis + radial for s in (-1, 1)])
-    if kind == types.mjGEOM_BOX:
-        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
-        return centre + (signs * size) @ rot.T
-    if kind == types.mjGEOM_MESH:  # MuJoCo collides a mesh by its convex hull, whose lowest points are
-        mesh = int(model.geom_dataid[g])
-        start, count = model.mesh_vertadr[mesh], model.mesh_vertnum[mesh]
-        return centre + model.mesh_vert[start:start + count].astype(float) @ rot.T
-    from fsmtool.errors import ModelError
-
-    name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
-    raise ModelError(f"foot geom {name!r} is a plane, height field or SDF: no sole to stand on")
-
-
 def posed_data(biped, pose: dict[str, float]):
     """MjData with the key pose set on the joints (root at the origin) and its kinematics computed."""
     import mujoco
 
     data = mujoco.MjData(biped.model)
-    for name, value in pose.items():
-        c = biped.channel_set.index(name)
-        data.qpos[biped.channel_qpos[c]] = biped.channel_offset[c] + biped.channel_sign[c] * value
+    qpos = data.qpos[None].copy()
+    biped.set_pose(qpos, pose)  # a free root's trunk angles as its quaternion
+    data.qpos[:] = qpos[0]
     mujoco.mj_kinematics(biped.model, data)
     mujoco.mj_comPos(biped.model, data)
     return data
