@@ -101,7 +101,7 @@ def test_compiled_gains_give_the_3d_law_with_foot_placement_in_both_planes():
             offset = control.balance_offset(cd[0, phase], cv[0, phase], com[axis], ankle[axis], com_v[axis])
             target[:, list(plane.hips)] += program.hip_world[phase] * offset
         angles = biped.angles(obs)
-        velocities = biped.velocities(obs[:, layout.qvel:])
+        velocities = biped.velocities(obs)
         expected = control.simbicon_torques(
             angles, velocities, target, params.kp[:, phase], params.kd[:, phase],
             program.hip_world[phase][None], program.hip_stance[phase][None],

@@ -204,7 +204,8 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
 
     obj = mujoco.mjtObj
     joints = names_of(model, obj.mjOBJ_JOINT, model.njnt)
-    out: list[tuple[str, str]] = physics_problems(model) + _dimension_problems(binding)
+    dimensions = _dimension_problems(binding)
+    out: list[tuple[str, str]] = physics_problems(model) + dimensions
     seen: dict[str, str] = {}
     for pointer, ref, part in joint_pointers(binding):
         where = pointer + "/joint"  # a joint given as a plain name is located at the name itself
@@ -231,7 +232,8 @@ def binding_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
             out.append((f"/model/legs/{side}/foot", message))
     from fsmtool.body.stated import stated_problems  # it uses this module's helpers
 
-    return out + stated_problems(model, binding)
+    # a leg without its 3D hinges is reported as such, not as three unstated joints
+    return out + stated_problems(model, binding, unstated=not dimensions)
 
 
 def leg_actuators(model, joint: int) -> list[int]:

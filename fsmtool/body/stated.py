@@ -47,9 +47,10 @@ def bound_names(binding: ModelBinding) -> set[str]:
     return {ref.joint for _, ref, _ in joint_pointers(binding)}
 
 
-def stated_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
-    """The held and passive joints checked (they exist, are stated once, a held one has its motor), and
-    every joint of the biped that is neither bound, held nor passive, as (JSON path, message)."""
+def stated_problems(model, binding: ModelBinding, unstated: bool = True) -> list[tuple[str, str]]:
+    """The held and passive joints checked (they exist, are stated once, a held one has its motor), and,
+    with ``unstated``, every joint of the biped that is neither bound, held nor passive, as (JSON path,
+    message)."""
     import mujoco
 
     from fsmtool.body.check import actuator_problem, closest, names_of
@@ -70,11 +71,13 @@ def stated_problems(model, binding: ModelBinding) -> list[tuple[str, str]]:
             if problem:
                 out.append((pointer, problem))
         seen.add(name)
-    unstated = [model.joint(j).name or f"#{j}" for j in biped_joints(model, binding)
-                if model.joint(j).name not in bound | seen]
-    if unstated:
-        others = f" (nor are {', '.join(quote(n) for n in unstated[1:])})" if len(unstated) > 1 else ""
-        out.append(("/model", f"joint {quote(unstated[0])} of the biped is neither bound, held nor passive"
+    # a bound name the model lacks is reported at it; the joint it meant would only be named again here
+    misspelt = any(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name) < 0 for name in bound)
+    left = [model.joint(j).name or f"#{j}" for j in biped_joints(model, binding)
+            if model.joint(j).name not in bound | seen] if unstated and not misspelt else []
+    if left:
+        others = f" (nor are {', '.join(quote(n) for n in left[1:])})" if len(left) > 1 else ""
+        out.append(("/model", f"joint {quote(left[0])} of the biped is neither bound, held nor passive"
                     f"{others}: the FSM drives only its channels, so state each other joint under "
                     "`held:` (a target and PD gains) or `passive:` (docs/models.md)"))
     return out
