@@ -13,7 +13,7 @@ from fsmtool import native
 from fsmtool.body import body_of
 from fsmtool.body.ground import lowest_height
 from fsmtool.body.stated import descends
-from fsmtool.load.machine import check_machine_file, load_machine
+from fsmtool.load.machine import check_machine_file, dump_machine, load_machine
 from fsmtool.sim.trial import simulate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,6 +42,16 @@ def test_the_dm_humanoid_binds_with_every_hinge_stated():
     biped = body_of(load_machine(HUMANOID)).biped
     assert biped.free_root is not None and len(biped.held.ctrl) == 9
     assert biped.channel_set.spatial and len(biped.drive_ctrl) == 12 + 9
+
+
+def test_a_humanoid_binding_is_written_back_as_read(tmp_path):
+    machine = load_machine(HUMANOID)
+    again = tmp_path / "again.yaml"
+    again.write_text(dump_machine(machine, str(tmp_path)))
+    assert load_machine(again).model == machine.model
+    binding = machine.model
+    assert binding.free_root == "root" and binding.start.on_ground and binding.axis_tolerance == 0.48
+    assert [h.joint for h in binding.held][:3] == ["abdomen_z", "abdomen_y", "abdomen_x"]
 
 
 def test_an_unstated_joint_is_a_located_error_naming_it_and_the_others(tmp_path):

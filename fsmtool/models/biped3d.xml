@@ -23,7 +23,8 @@
   angles yaw-pitch-roll, applied in that order) that the linear control law reads and gains multiply; a
   freejoint's quaternion is not linear in them. root_pitch turns about -y like every pitch hinge of
   fsmtool (positive leans back, conventions.md). The Euler chain is singular only at a pitch of +-90 deg,
-  far past a fall.
+  far past a fall. biped3d_free.xml is this body with one freejoint instead: fsmtool derives these three
+  angles from its quaternion at every control step (fsmtool/body/free.py).
 
   Signs per joint (MuJoCo: positive turns counter-clockwise about the axis):
     hip_s, knee_s, ankle_s   about -y: hip > 0 thigh forward, knee < 0 bent, ankle > 0 toe up (both sides)

@@ -83,6 +83,8 @@ class _Run:
         self.step_module = step
         token = float(np.random.default_rng().integers(1, 2**52))
         self.run = run = Setup(program, params, world, options, userdata=_marker(token))
+        if run.every_gain.shape[2] > step.MAX_TAU:  # a humanoid with many held joints: numpy drives them
+            raise Fallback
         self.state = native_tables.State(run)
         # the metrics keep their contact screens up to date as contacts are replayed; the C step has its own
         screens = run.metrics.n_screens
