@@ -109,6 +109,26 @@ def test_a_free_root_binding_validates_and_names_a_wrong_one():
     assert "must be a free joint; it is a slide" in dict(model_problems(six))["/model/root/free/joint"]
 
 
+def test_a_free_root_with_other_root_keys_is_a_located_schema_error(tmp_path):
+    import json
+
+    import yaml
+
+    from fsmtool.load.machine import check_machine_file
+
+    data = yaml.safe_load((ROOT / "machines" / "stand3d.yaml").read_text())
+    legs = {side: {k: f"{k}_{s}" for k in ("hip", "knee", "ankle", "hip_roll", "ankle_roll", "hip_yaw")}
+            for side, s in (("left", "l"), ("right", "r"))}
+    data["model"] = {"package": "fsmtool", "mjcf": "models/biped3d_free.xml", "legs": legs,
+                     "root": {"free": "root", "pitch": "root"}}
+    path = tmp_path / "both.yaml"
+    path.write_text(json.dumps(data))
+    _, findings = check_machine_file(path)
+    assert [(f.rule, f.location.json_path) for f in findings] == [("schema.max-properties", "/model/root")]
+    assert "has 2 keys (free, pitch); at most 1 is allowed: a free root is `{free: JOINT}` alone" in \
+        findings[0].message
+
+
 @pytest.mark.skipif(not native.status()[0], reason="the numpy step is forced or not built")
 @pytest.mark.physics
 def test_a_free_root_runs_alike_on_both_steps(monkeypatch):

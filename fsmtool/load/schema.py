@@ -272,6 +272,14 @@ def _value_finding(err, what: str, at: Location) -> Finding:
         unit = "items" if kind == "maxItems" else "characters"
         return error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
                      "schema.max-items" if kind == "maxItems" else "schema.max-length", at)
+    if kind in ("maxProperties", "minProperties") and isinstance(err.instance, dict):
+        n, keys = err.validator_value, ", ".join(str(k) for k in err.instance) or "none"
+        limit = f"at {'most' if kind == 'maxProperties' else 'least'} {n} {'is' if n == 1 else 'are'} allowed"
+        # a subschema that only bounds the count (a free root's) says in its description what is meant
+        hint = f": {err.schema['description']}" if "properties" not in err.schema and \
+            "description" in err.schema else ""
+        return error(f"{what} has {len(err.instance)} keys ({keys}); {limit}{hint}",
+                     "schema." + ("max" if kind == "maxProperties" else "min") + "-properties", at)
     rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
     text, value = err.message, repr(err.instance)
     if text.startswith(value):  # jsonschema's messages open with the value: quoted as every message does

@@ -191,9 +191,15 @@ def compile_gains(program: Program, params: BatchParams, biped: Biped, layout: L
         gains[:, :, layout.one] += stiffness @ (sign * biped.channel_offset)
     # Convention torques [N m] to the actuators' control values (gear, gain and axis sign).
     gains *= biped.ctrl_per_torque[None, :, None]
+    return _with_held(gains.reshape(n, p, n_tau, layout.width), biped, layout)
+
+
+def _with_held(gains: np.ndarray, biped: Biped, layout: Layout) -> np.ndarray:
+    """(n, P, L + H, width) aligned: the leg channels' rows ``gains``, then the held joints' servos."""
+    n, p, n_tau, width = gains.shape
     held = len(biped.held.ctrl)
-    out = aligned_zeros((n, p, n_tau + held, layout.width))
-    out[:, :, :n_tau] = gains.reshape(n, p, n_tau, layout.width)
+    out = aligned_zeros((n, p, n_tau + held, width))
+    out[:, :, :n_tau] = gains
     if held:
         out[:, :, n_tau:] = held_gains(biped, layout)
     return out
