@@ -11,7 +11,8 @@ from fsmtool.cli.main import main
 def test_models_lists_each_bundled_mjcf_with_a_path_that_exists(capsys):
     assert main(["models", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert [(r["name"], r["kind"]) for r in rows] == [("biped2d", "planar"), ("biped3d", "3d")]
+    assert [(r["name"], r["kind"]) for r in rows] == [("biped2d", "planar"), ("biped3d", "3d"),
+                                                      ("biped3d_free", "3d")]
     path = Path(rows[0]["path"])
     assert path.is_file() and path.suffix == ".xml"
     import mujoco
