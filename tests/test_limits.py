@@ -37,6 +37,8 @@ NUMBERS = {
         "/properties/model/properties/held/items/properties/kp": KP,
         "/properties/model/properties/held/items/properties/kd": KD,
         "/properties/model/properties/start/properties/height": (0, L.MAX_START_HEIGHT),
+        "/properties/model/properties/start/properties/pose/items/properties/angle":
+            (-L.MAX_HELD_TARGET, L.MAX_HELD_TARGET),
         "/properties/model/properties/axis_tolerance": (0, L.MAX_AXIS_TOLERANCE),
     },
     "composite": {
@@ -80,6 +82,7 @@ LISTS = {
     ("scenario", "/properties/terrain"): L.MAX_TERRAIN,
     ("machine", "/properties/model/properties/passive"): L.MAX_STATED_JOINTS,
     ("machine", "/properties/model/properties/held"): L.MAX_STATED_JOINTS,
+    ("machine", "/properties/model/properties/start/properties/pose"): L.MAX_STATED_JOINTS,
 }
 
 

@@ -165,12 +165,26 @@ def test_a_held_joint_is_servoed_alike_on_both_steps(monkeypatch, tmp_path):
     assert passive.metrics["simulated_s"] > 0.0  # a passive arm binds and runs (it swings freely)
 
 
-def test_a_start_height_places_the_root_body(tmp_path):
+def test_a_start_height_and_pose_place_the_body(tmp_path):
     import mujoco
 
-    spec = load_machine(_armed_stand(tmp_path, {"passive": ["shoulder"], "start": {"height": 1.1}}))
+    start = {"height": 1.1, "pose": [{"joint": "shoulder", "angle": 0.3}, {"joint": "knee_l", "angle": -0.2}]}
+    spec = load_machine(_armed_stand(tmp_path, {"passive": ["shoulder"], "start": start}))
     body = body_of(spec)
     data = mujoco.MjData(body.model)
-    data.qpos[:] = body.biped.start_qpos
+    data.qpos[:] = qpos = body.biped.start_qpos
     mujoco.mj_kinematics(body.model, data)
     assert data.xpos[body.biped.root_body][2] == pytest.approx(1.1, abs=1e-12)
+    model = body.model
+    assert [qpos[model.jnt_qposadr[model.joint(n).id]] for n in ("shoulder", "knee_l")] == [0.3, -0.2]
+
+
+def test_a_start_is_checked(tmp_path):
+    path = _armed_stand(tmp_path, {"passive": ["shoulder"], "start": {"height": 1.0, "on_ground": True}})
+    _, findings = check_machine_file(path)
+    assert [(f.rule, f.location.json_path, f.message) for f in findings] == [
+        ("schema.not", "/model/start", "'model.start': give `height` or `on_ground`, not both")]
+    pose = {"on_ground": True, "pose": [{"joint": "sholder", "angle": 0.1}]}
+    errors = _errors(_armed_stand(tmp_path, {"passive": ["shoulder"], "start": pose}))
+    assert [where for where, _ in errors] == ["/model/start/pose/0/joint"]
+    assert errors[0][1].startswith("joint 'sholder' not in model; did you mean 'shoulder',")

@@ -13,6 +13,7 @@ from fsmtool.errors import ModelError
 from fsmtool.findings import quote
 
 _CIRCLE = 16  # points on a vertical cylinder's bottom disk
+_ONE_DOF = (2, 3)  # mjtJoint: slide, hinge
 
 
 def lowest_points(model, data, g: int) -> np.ndarray:
@@ -60,9 +61,33 @@ def lowest_height(model, data, bodies: set[int]) -> float:
     return float(min(lowest_points(model, data, g)[:, 2].min() for g in geoms))
 
 
+def start_problems(model, binding, biped_joints: list[int]) -> list[tuple[str, str]]:
+    """The start pose's joints checked: each a hinge or slide of the biped (``biped_joints``: their ids)."""
+    import mujoco
+
+    out = []
+    for k, (name, angle) in enumerate(binding.start.pose if binding.start is not None else ()):
+        jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        where = f"/model/start/pose/{k}/joint"
+        if jid < 0:
+            from fsmtool.body.check import closest, names_of
+
+            names = names_of(model, mujoco.mjtObj.mjOBJ_JOINT, model.njnt)
+            out.append((where, f"joint {quote(name)} not in model; {closest(name, names, 'joints')}"))
+        elif jid not in biped_joints:
+            out.append((where, f"start pose joint {quote(name)} is not a joint of the biped"))
+        elif int(model.jnt_type[jid]) not in _ONE_DOF:
+            out.append((where, f"start pose joint {quote(name)} is a free or ball joint; a pose sets hinges "
+                        "and slides"))
+        elif not np.isfinite(angle):
+            out.append((where, f"start pose angle {angle} of joint {quote(name)} is not finite"))
+    return out
+
+
 def start_qpos(model, binding, root: dict, held) -> np.ndarray | None:
-    """The state a run starts from: qpos0 with the held joints at their targets and the root moved by the
-    binding's `start:` (its body's origin at `height`, or its lowest geom on z = 0); None: qpos0 itself.
+    """The state a run starts from: qpos0 with the held joints at their targets, the start pose's joints
+    at their angles and the root moved by the binding's `start:` (its body's origin at `height`, or its
+    lowest geom on z = 0); None: qpos0 itself.
 
     ``root`` is indices.root_indices' (the root body and its vertical slide or free joint's z), ``held``
     the Biped's Held.
@@ -75,6 +100,10 @@ def start_qpos(model, binding, root: dict, held) -> np.ndarray | None:
     qpos = model.qpos0.copy()
     qpos[held.qpos] = held.target
     if start is None:
+        return qpos
+    for name, angle in start.pose:  # after the held targets: a stated start angle wins
+        qpos[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)]] = angle
+    if start.height is None and not start.on_ground:
         return qpos
     data = mujoco.MjData(model)
     data.qpos[:] = qpos

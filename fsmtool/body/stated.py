@@ -80,7 +80,9 @@ def stated_problems(model, binding: ModelBinding, unstated: bool = True) -> list
         out.append(("/model", f"joint {quote(left[0])} of the biped is neither bound, held nor passive"
                     f"{others}: the FSM drives only its channels, so state each other joint under "
                     "`held:` (a target and PD gains) or `passive:` (docs/models.md)"))
-    return out
+    from fsmtool.body.ground import start_problems  # it uses descends, from here
+
+    return out + start_problems(model, binding, biped_joints(model, binding))
 
 
 def _held_problem(model, jid: int, held) -> str | None:

@@ -71,7 +71,9 @@ def _stated(raw: dict) -> dict:
     start = raw.get("start")
     if start:
         height = start.get("height")
-        out["start"] = Start(None if height is None else float(height), bool(start.get("on_ground", False)))
+        pose = tuple((p["joint"], float(p["angle"])) for p in start.get("pose", []))
+        out["start"] = Start(None if height is None else float(height), bool(start.get("on_ground", False)),
+                             pose)
     if "axis_tolerance" in raw:
         out["axis_tolerance"] = float(raw["axis_tolerance"])
     return out
@@ -137,7 +139,11 @@ def _stated_data(model: ModelBinding) -> dict:
     if model.passive:
         out["passive"] = list(model.passive)
     if model.start is not None:
-        out["start"] = {"on_ground": True} if model.start.on_ground else {"height": model.start.height}
+        start = model.start
+        out["start"] = {"on_ground": True} if start.on_ground else \
+            {"height": start.height} if start.height is not None else {}
+        if start.pose:
+            out["start"]["pose"] = [{"joint": joint, "angle": angle} for joint, angle in start.pose]
     if model.axis_tolerance != DEFAULT_AXIS_TOLERANCE:
         out["axis_tolerance"] = model.axis_tolerance
     return out

@@ -265,6 +265,8 @@ def _value_finding(err, what: str, at: Location) -> Finding:
         words = _PATTERN_WORDS.get(err.validator_value)
         wanted = f"be {words}" if words else f"match the pattern {quote(err.validator_value)}"
         return error(f"{what} must {wanted}; got {show(err.instance)}", "schema.pattern", at)
+    if kind == "not" and "description" in err.validator_value:  # a combination the schema rules out
+        return error(f"{what}: {err.validator_value['description']}", "schema.not", at)
     if kind in ("oneOf", "anyOf"):  # jsonschema's own message quotes the whole value, unshortened
         return error(f"{what} is none of the forms it may take; got {show(err.instance)}",
                      "schema." + ("one-of" if kind == "oneOf" else "any-of"), at)

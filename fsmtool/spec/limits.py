@@ -45,7 +45,8 @@ MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot
 MIN_TIMESTEP = 0.0001  # [s] 0.1 ms: finer buys nothing for a biped and costs 5x the bundled model's time
 MAX_TIMESTEP = 0.01  # [s] 10 ms: coarser and contacts and PD servos go unstable
 MAX_JOINT_OFFSET = 6.3  # [rad] a joint's zero-pose offset: just over a full turn (2 pi)
-# A held joint's target is a model joint angle: bounded like an offset, a full turn either way.
+# A held joint's target (and a start pose's angle) is a model joint angle: bounded like an offset, a full
+# turn either way.
 MAX_HELD_TARGET = MAX_JOINT_OFFSET  # [rad]
 MAX_STATED_JOINTS = 100  # held or passive joints of a binding: the model has at most 100 joints
 # A start height: a standing adult's pelvis is at 1 m; 5 m is a drop no biped model lands from upright.

@@ -59,10 +59,11 @@ class HeldJoint:
 
 @dataclass(frozen=True)
 class Start:
-    """Where a bound body starts: its root body's height, or standing on the ground (None: qpos0's)."""
+    """Where a bound body starts: its joints' angles, and its root body's height or standing on the ground."""
 
     height: float | None = None  # [m] the root body's origin above z = 0
     on_ground: bool = False  # lowered (or raised) until its lowest geom touches z = 0
+    pose: tuple[tuple[str, float], ...] = ()  # (joint, [rad] the model's own angle) set first
 
 
 @dataclass(frozen=True)
