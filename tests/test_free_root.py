@@ -156,3 +156,22 @@ def test_walk3d_on_a_free_root_walks_30_s_as_on_six_joints():
     assert not six["fell"] and not on_free["fell"] and on_free["simulated_s"] == 30.0
     assert abs(on_free["mean_speed_mps"] / six["mean_speed_mps"] - 1.0) < WALK_SPEED_SHARE
     assert abs(on_free["lateral_distance_m"] - six["lateral_distance_m"]) < WALK_DRIFT
+
+
+@pytest.mark.parametrize("mode", ["l", "r"])
+def test_the_3d_planted_model_is_the_same_on_both_roots(mode):
+    """The transition checks' one-foot-planted dynamics: the same leg torques, swing sole and torso pitch
+    of a motion on the free root as on the six joints (the free root's qvel from its angles' rates)."""
+    pytest.importorskip("casadi")
+    from fsmtool.check.feasibility.engine import engine_for
+
+    six, on_free = (engine_for(name).planted(mode) for name in ("biped3d", "biped3d_free"))
+    assert six.names == on_free.names
+    rng = np.random.default_rng(22)
+    n = len(six.names)
+    for _ in range(5):
+        r, v, a = rng.uniform(-0.3, 0.3, n), rng.uniform(-2, 2, n), rng.uniform(-20, 20, n)
+        np.testing.assert_allclose(np.array(on_free.inverse(r, v, a)), np.array(six.inverse(r, v, a)),
+                                   rtol=1e-9, atol=1e-8)
+        np.testing.assert_allclose(np.array(on_free.swing_sole(r)), np.array(six.swing_sole(r)), atol=1e-12)
+        assert float(on_free.torso(r)) == pytest.approx(float(six.torso(r)), abs=1e-12)

@@ -55,6 +55,50 @@ def _root_joints(mujoco, model, root: int):
     return slides, hinges
 
 
+def _jointed_root(ca, mujoco, model, biped, q, r, v, shift, r_root):
+    """(qpos, qvel, torso pitch) of a six-joint root carrying the pelvis by ``shift`` from its body
+    position and turning it by ``r_root``, as functions of the reduced coordinates ``r`` and rates ``v``."""
+    slides, hinges = _root_joints(mujoco, model, biped.root_body)
+    full = ca.SX(q)
+    for adr, k, sign in slides:
+        full[adr] = model.qpos0[adr] + sign * shift[k]
+    angles = _euler(ca, r_root, [h[1] for h in hinges])
+    for (adr, _, sign), angle in zip(hinges, angles, strict=True):
+        full[adr] = model.qpos0[adr] + sign * angle
+    return full, ca.jacobian(full, r) @ v, full[int(biped.channel_qpos[0])]
+
+
+def _free_root(ca, model, biped, q, r, v, p_root, r_root, channels):
+    """(qpos, qvel, torso pitch) of a free root at ``p_root`` turned by ``r_root``: its quaternion from
+    the yaw-pitch-roll angles (fsmtool/body/free.py's convention), its qvel the world linear velocity and
+    the body-frame angular velocity of those angles' rates."""
+    quat_at, omega_at, _ = biped.free_root
+    if not np.allclose(model.qpos0[quat_at:quat_at + 4], [1.0, 0.0, 0.0, 0.0]):
+        raise ModelError("the free root's qpos0 is turned; the 3D transition checks need it level")
+    yaw, theta, roll = _euler(ca, r_root, [2, 1, 0])  # R = Rz(yaw) Ry(theta) Rx(roll), theta = -pitch
+    full = ca.SX(q)
+    full[quat_at - 3:quat_at] = p_root
+    full[quat_at:quat_at + 4] = _quaternion(ca, yaw, theta, roll)
+    qd = ca.SX.zeros(model.nv)
+    for k, c in enumerate(channels):
+        qd[int(biped.channel_dof[c])] = biped.channel_sign[c] * v[k]
+    qd[omega_at - 3:omega_at] = ca.jacobian(p_root, r) @ v
+    yaw_rate, theta_rate, roll_rate = (ca.jacobian(x, r) @ v for x in (yaw, theta, roll))
+    cr, sr, ct = ca.cos(roll), ca.sin(roll), ca.cos(theta)
+    qd[omega_at:omega_at + 3] = ca.vertcat(roll_rate - yaw_rate * ca.sin(theta),
+                                           theta_rate * cr + yaw_rate * ct * sr,
+                                           -theta_rate * sr + yaw_rate * ct * cr)
+    return full, qd, -theta
+
+
+def _quaternion(ca, yaw, theta, roll):
+    """The quaternion (w, x, y, z) of Rz(yaw) Ry(theta) Rx(roll), symbolically (free.quaternion's)."""
+    cy, sy, cp, sp = ca.cos(yaw / 2), ca.sin(yaw / 2), ca.cos(theta / 2), ca.sin(theta / 2)
+    cr, sr = ca.cos(roll / 2), ca.sin(roll / 2)
+    return ca.vertcat(cy * cp * cr + sy * sp * sr, cy * cp * sr - sy * sp * cr,
+                      cy * sp * cr + sy * cp * sr, sy * cp * cr - cy * sp * sr)
+
+
 def _ranges(model, biped, channels) -> tuple[np.ndarray, np.ndarray]:
     lower, upper = [], []
     for c in channels:
@@ -91,7 +135,6 @@ def build_planted3d(body, rigid, mode: str) -> Planted:
     channels = list(biped.channel_set.legs)
     names = tuple(biped.channel_set.names[c] for c in channels)
     side = 0 if mode == "l" else 1
-    slides, hinges = _root_joints(mujoco, model, biped.root_body)
     soles = _local_soles(biped)
     r, v, a = (ca.SX.sym(x, len(channels)) for x in "rva")
     q = ca.SX(ca.DM(model.qpos0))
@@ -106,14 +149,11 @@ def build_planted3d(body, rigid, mode: str) -> Planted:
     height = -float(np.min(soles[side][:, 2]))  # the foot's origin this high puts its sole on z = 0
     r_root = r_rf.T  # the planted foot level and along +x: R_root R_rf = I
     p_root = ca.DM([0.0, 0.0, height]) - r_root @ p_rf
-    full = ca.SX(q)
-    for adr, k, sign in slides:
-        full[adr] = model.qpos0[adr] + sign * (p_root[k] - root_pos[k])
-    angles = _euler(ca, r_root, [h[1] for h in hinges])
-    for (adr, _, sign), angle in zip(hinges, angles, strict=True):
-        full[adr] = model.qpos0[adr] + sign * angle
-    jac = ca.jacobian(full, r)
-    qd = jac @ v
+    if biped.free_root is None:
+        full, qd, pitch = _jointed_root(ca, mujoco, model, biped, q, r, v, p_root - root_pos, r_root)
+    else:
+        full, qd, pitch = _free_root(ca, model, biped, q, r, v, p_root, r_root, channels)
+    jac = ca.jacobian(qd, v)  # the generalised velocity is linear in the reduced one
     qdd = jac @ a + ca.jacobian(qd, r) @ v
     generalised = rigid.mass_matrix(full) @ qdd + rigid.bias(full, qd) + ca.DM(model.dof_damping) * qd
     tau = jac.T @ generalised  # the planted foot's reaction does no virtual work along the leg joints
@@ -128,7 +168,6 @@ def build_planted3d(body, rigid, mode: str) -> Planted:
     free = tuple(k for k, name in enumerate(names) if name in stance)
     ankles = tuple(k for k, name in enumerate(names) if name in (f"ankle_{mode}", f"ankle_roll_{mode}"))
     lower, upper = _ranges(model, biped, channels)
-    pitch = int(biped.channel_qpos[0])
     return Planted(
         mode=mode, names=names, qpos=tuple((int(biped.channel_qpos[c]),) for c in channels),
         lower=lower, upper=upper, torque=torque, free_torque=free, ankles=ankles,
@@ -137,5 +176,5 @@ def build_planted3d(body, rigid, mode: str) -> Planted:
         inverse=ca.Function("inverse", [r, v, a], [tau]),
         swing_sole=ca.Function("swing_sole", [r], [sole]),
         com=ca.Function("com", [r], [rigid.com(full)]),
-        torso=ca.Function("torso", [r], [full[pitch]]),
+        torso=ca.Function("torso", [r], [pitch]),
     )
