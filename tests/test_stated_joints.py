@@ -74,6 +74,18 @@ def test_held_and_passive_names_are_checked(tmp_path):
     assert "joint 'left_elbw' not in model; did you mean 'left_elbow'" in errors["/model/passive/1"]
 
 
+def test_a_held_servo_the_timestep_cannot_carry_is_warned_at_its_gain(tmp_path):
+    def stiff(data):
+        data["model"]["held"][3]["kd"] = 80  # the right arm about its shoulder: 0.136 kg m^2
+    from fsmtool.check.feasibility import check_machine_feasibility
+
+    findings = check_machine_feasibility(load_machine(_variant(tmp_path, stiff)))
+    unstable = [f for f in findings if f.rule == "feasibility.gain-unstable"]
+    assert [f.location.json_path for f in unstable] == ["/model/held/3/kd"]
+    assert unstable[0].message.startswith("held kd 80 N m s/rad, kp 50 N m/rad on 'right_shoulder1' "
+                                          "(inertia 0.136 kg m^2 with its armature, at the start pose)")
+
+
 def test_an_axis_off_by_more_than_the_tolerance_says_which_and_by_how_much(tmp_path):
     def strict(data):
         del data["model"]["axis_tolerance"]

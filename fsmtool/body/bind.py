@@ -123,7 +123,6 @@ def _needs(model, binding: ModelBinding) -> assemble.Needs:
     return assemble.Needs(root=body_name(root), feet=feet, ankles=ankles, others=others)
 
 
-
 def _sensor_adr(model, name: str) -> int:
     import mujoco
 

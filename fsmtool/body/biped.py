@@ -40,8 +40,9 @@ class Biped:
     model: object  # mujoco.MjModel
     name: str
     # C channels (7 planar, 15 in 3D: channel_set.names) of which L are leg channels (6 or 12)
-    channel_qpos: np.ndarray  # (C,) qpos index of each channel (trunk channels: the root hinges; -1 on a
-    channel_dof: np.ndarray  # (C,) qvel index of each channel                           free root's)
+    # (C,) qpos and qvel index of each channel (trunk channels: the root hinges; -1 for a free root's)
+    channel_qpos: np.ndarray
+    channel_dof: np.ndarray
     channel_sign: np.ndarray  # (C,) +1 or -1: convention angle = sign * (qpos - offset)
     channel_offset: np.ndarray  # (C,) [rad] the model's angle in the convention's zero pose
     leg_ctrl: np.ndarray  # (L,) actuator index driving each leg channel

@@ -10,7 +10,7 @@ import numpy as np
 
 from fsmtool.body.played import Phase, joint_pose, role_channels, transitions
 from fsmtool.check.feasibility.limits import figure
-from fsmtool.findings import Finding, locate, warning
+from fsmtool.findings import Finding, locate, quote, warning
 from fsmtool.spec.machine import TRUNK_ROLES, Machine, role_kind
 
 # A PD torque is computed from the state before each step and held over it. Semi-implicit Euler
@@ -49,7 +49,8 @@ def check_gains(machine: Machine) -> list[Finding]:
             if gains is None:
                 continue
             gains, pointers = gains
-            score, found, by_kd = _stability(model, dst, role, joint, gains, inertia)
+            score, found, by_kd = _stability(model, f"state {dst.label}: {role}", joint, gains, inertia,
+                                             "at the key pose")
             if found is not None:
                 _keep(worst, pointers["kd" if by_kd else "kp"], "feasibility.gain-unstable", score, machine,
                       found)
@@ -66,7 +67,34 @@ def check_gains(machine: Machine) -> list[Finding]:
                            f"{figure(SATURATION_FACTOR * limit / step)} N m/rad stays within "
                            f"{SATURATION_FACTOR:g} times)")
                 _keep(worst, pointers["kp"], "feasibility.gain-saturation", ask / limit, machine, message)
+    _held_servos(body, machine, worst)
     return [finding for _, finding in sorted(worst.values(), key=lambda item: _order(item[1]))]
+
+
+def _held_servos(body, machine: Machine, worst: dict) -> None:
+    """The binding's held joints' servos held to the same stability bound, at the start pose (where they
+    are held throughout), each warned at its held entry's kd or kp."""
+    import mujoco
+
+    from fsmtool.spec.machine import Gains
+
+    model, held = body.model, body.biped.held
+    if not len(held.ctrl):
+        return
+    data = mujoco.MjData(model)
+    data.qpos[:] = body.biped.start_qpos
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_comPos(model, data)  # the bodies' inertias in the frame mj_crb composes them in
+    mujoco.mj_crb(model, data)
+    full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, full)
+    for k, entry in enumerate(machine.model.held):
+        dof = int(held.dof[k])
+        score, found, by_kd = _stability(model, "held", quote(entry.joint), Gains(entry.kp, entry.kd),
+                                         float(full[dof, dof]), "at the start pose")
+        if found is not None:
+            _keep(worst, f"/model/held/{k}/{'kd' if by_kd else 'kp'}", "feasibility.gain-unstable", score,
+                  machine, found)
 
 
 def _order(finding: Finding):
@@ -80,8 +108,9 @@ def _keep(worst: dict, pointer: str, rule: str, score: float, machine: Machine, 
         worst[(pointer, rule)] = (score, warning(message, rule, locate(machine.source, pointer)))
 
 
-def _stability(model, dst: Phase, role: str, joint: str, gains, inertia: float):
-    """(how far past the bound, the message or None, whether kd is the larger term) of one servo."""
+def _stability(model, who: str, joint: str, gains, inertia: float, where: str):
+    """(how far past the bound, the message or None, whether kd is the larger term) of one servo: ``who``
+    (a state's role, a held joint) on ``joint``, its ``inertia`` [kg m^2] measured ``where``."""
     dt = float(model.opt.timestep)
     damping = gains.kd * dt / inertia
     euler = int(model.opt.integrator) != _RK4
@@ -92,8 +121,8 @@ def _stability(model, dst: Phase, role: str, joint: str, gains, inertia: float):
     which = "Euler" if euler else "RK4"
     rule = "kd dt / I + kp dt^2 / (2 I)" if euler else "kd dt / I"
     kd_max = max(STABILITY_BOUND - stiffness, 0.0) * inertia / dt
-    message = (f"state {dst.label}: {role} kd {gains.kd:g} N m s/rad, kp {gains.kp:g} N m/rad on {joint} "
-               f"(inertia {inertia:.3g} kg m^2 with its armature, at the key pose) at the "
+    message = (f"{who} kd {gains.kd:g} N m s/rad, kp {gains.kp:g} N m/rad on {joint} "
+               f"(inertia {inertia:.3g} kg m^2 with its armature, {where}) at the "
                f"{dt * 1000:g} ms timestep: kd dt / I = {damping:.3g}, {rule} = {ratio:.3g} beyond the "
                f"{which} integrator's stability bound {STABILITY_BOUND:g}; the servo chatters (kd below "
                f"{kd_max:.3g} N m s/rad, or a shorter timestep)")
