@@ -175,3 +175,96 @@ def test_the_3d_planted_model_is_the_same_on_both_roots(mode):
                                    rtol=1e-9, atol=1e-8)
         np.testing.assert_allclose(np.array(on_free.swing_sole(r)), np.array(six.swing_sole(r)), atol=1e-12)
         assert float(on_free.torso(r)) == pytest.approx(float(six.torso(r)), abs=1e-12)
+
+
+HALF = "0.7071067811865476"  # sqrt(1/2): the quaternion of a quarter turn about x
+
+
+def _y_up_root(path: Path) -> Path:
+    """biped3d_free with its pelvis frame turned 90 degrees about x (y up, as CMU's root) and everything
+    in it turned back: the same body in the world, its free joint resting at quat (0.707, 0.707, 0, 0).
+    Written as text: a quarter turn maps (x, y, z) to (x, z, -y) exactly, and MjSpec.to_xml would round
+    the quaternions to 1e-8, enough to lift a foot off the floor."""
+    lines, out, inside = (MODELS / "biped3d_free.xml").read_text().splitlines(), [], 0
+    turn_back = lambda v: f"{v[0]} {v[2]} {-v[1] if v[1] else 0.0}"  # noqa: E731  Rx(-90 deg)
+    for line in lines:
+        if '<body name="pelvis"' in line:
+            inside = 1
+            out.append(line.replace('pos="0 0 0.9275"', f'pos="0 0 0.9275" quat="{HALF} {HALF} 0 0"'))
+            continue
+        direct = inside and line.startswith("      <") and not line.startswith("       ")
+        if direct and ("<camera" in line or "xyaxes" in line):
+            continue  # its view would need turning too; fsmtool adds its own camera
+        if direct and line.strip().startswith(("<inertial", "<geom", "<body")):
+            pos = re.search(r'pos="([^"]*)"', line)
+            if pos:
+                values = [float(x) for x in pos.group(1).split()]
+                line = line.replace(pos.group(0), f'pos="{turn_back(values)}" quat="{HALF} -{HALF} 0 0"', 1)
+        if line.startswith("    </body>"):
+            inside = 0
+        out.append(line)
+    path.write_text("\n".join(out) + "\n")
+    return path
+
+
+@pytest.mark.physics
+def test_a_free_root_reads_its_angles_from_its_rest_orientation(monkeypatch, tmp_path):
+    """A root frame that is not the world's at rest (CMU's is y up) reads the angles of the body, not of
+    its frame: the same as biped3d_free's on the same pose, and walk3d runs alike on both steps."""
+    _y_up_root(tmp_path / "y_up.xml")
+    legs = {side: {k: f"{k}_{s}" for k in ("hip", "knee", "ankle", "hip_roll", "ankle_roll", "hip_yaw")}
+            for side, s in (("left", "l"), ("right", "r"))}
+    from fsmtool.load.model import build_model_ref
+
+    binding = build_model_ref({"mjcf": "y_up.xml", "torso": "torso", "root": {"free": "root"}, "legs": legs},
+                              None, 1.0)
+    binding = replace(binding, base=str(tmp_path))
+    assert model_problems(binding) == []
+    y_up, plain = load_body(binding), load_body("biped3d_free")
+    assert np.allclose(y_up.biped.free_rest, [math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0])
+    rng = np.random.default_rng(5)
+    half = math.sqrt(0.5)
+    for _ in range(20):
+        qpos, qvel = plain.model.qpos0.copy(), rng.normal(0.0, 2.0, plain.model.nv)
+        qpos[3:7] = free.quaternion(*rng.uniform(-1.0, 1.0, 3))[0]
+        turned = qpos.copy()
+        turned[3:7] = free.compose(qpos[None, 3:7], np.array([half, half, 0.0, 0.0]))[0]
+        turned_v = qvel.copy()
+        turned_v[3:6] = free.matrix(np.array([half, half, 0.0, 0.0])).T @ qvel[3:6]  # the frame's turn undone
+        a, b = _rows(plain, qpos, qvel), _rows(y_up, turned, turned_v)
+        assert np.allclose(y_up.biped.angles(b), plain.biped.angles(a), atol=1e-12)
+        assert np.allclose(y_up.biped.velocities(b), plain.biped.velocities(a), atol=1e-12)
+    spec = load_file(ROOT / "machines" / "walk3d.yaml")
+    runs = {}
+    for env in ("0", "1"):
+        monkeypatch.setenv(native.ENV, env)
+        runs[env] = simulate(replace(spec, model=binding), duration=3.0).metrics
+    reference = simulate(replace(spec, model="biped3d_free"), duration=3.0).metrics
+    assert not runs["0"]["fell"]
+    assert runs["0"]["distance_m"] == pytest.approx(runs["1"]["distance_m"], abs=1e-9)
+    assert runs["0"]["distance_m"] == pytest.approx(reference["distance_m"], abs=1e-6)
+
+
+def test_a_turn_faces_a_model_built_along_y_to_x(tmp_path):
+    """A model built facing -y (its pelvis turned -90 degrees about z), turned back by the binding's
+    `turn`, binds and stands as biped3d_free does; a turn on a jointed root is refused at /model/turn."""
+    pelvis = '<body name="pelvis" pos="0 0 0.9275"'
+    text = (MODELS / "biped3d_free.xml").read_text().replace(pelvis, f'{pelvis} quat="{HALF} 0 0 -{HALF}"')
+    (tmp_path / "along_y.xml").write_text(text)
+    legs = {side: {k: f"{k}_{s}" for k in ("hip", "knee", "ankle", "hip_roll", "ankle_roll", "hip_yaw")}
+            for side, s in (("left", "l"), ("right", "r"))}
+    from fsmtool.load.model import build_model_ref
+
+    raw = {"mjcf": "along_y.xml", "torso": "torso", "root": {"free": "root"}, "legs": legs}
+    facing_y = replace(build_model_ref(raw, None, 1.0), base=str(tmp_path))
+    assert "hip joint 'hip_l' turns about [-1.0, 0.0, 0.0]" in dict(model_problems(facing_y))[
+        "/model/legs/left/hip/joint"]
+    turned = replace(facing_y, turn=math.pi / 2)
+    assert model_problems(turned) == []
+    stand = load_file(ROOT / "machines" / "stand3d.yaml")
+    on_turned = simulate(replace(stand, model=turned), duration=2.0).metrics
+    plain = simulate(replace(stand, model="biped3d_free"), duration=2.0).metrics
+    assert not on_turned["fell"]
+    assert on_turned["distance_m"] == pytest.approx(plain["distance_m"], abs=1e-6)
+    jointed = replace(load_body("biped3d").binding, mjcf="models/biped3d.xml", package="fsmtool", turn=0.5)
+    assert "turn turns a free root's body at load" in dict(model_problems(jointed))["/model/turn"]

@@ -40,6 +40,7 @@ NUMBERS = {
         "/properties/model/properties/start/properties/pose/items/properties/angle":
             (-L.MAX_HELD_TARGET, L.MAX_HELD_TARGET),
         "/properties/model/properties/axis_tolerance": (0, L.MAX_AXIS_TOLERANCE),
+        "/properties/model/properties/turn": (-L.MAX_TURN_DEG, L.MAX_TURN_DEG),
     },
     "composite": {
         "/properties/schedule/items/properties/until": TIME,

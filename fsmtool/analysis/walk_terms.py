@@ -187,8 +187,11 @@ def _free_root_state(biped, data, angles: np.ndarray, rates: np.ndarray, i: int)
 
     trunk = [biped.channel_set.index(name) for name in free.TRUNK_COLUMN]  # yaw, pitch, roll
     quat, omega, _ = biped.free_root
-    data.qpos[quat:quat + 4] = free.quaternion(*angles[i, trunk])[0]
-    data.qvel[omega:omega + 3] = free.body_rates(angles[i:i + 1, trunk], rates[i:i + 1, trunk])[0]
+    rest = np.asarray(biped.free_rest)
+    data.qpos[quat:quat + 4] = free.compose(free.quaternion(*angles[i, trunk]), rest)[0]
+    # the rates' angular velocity is in the rest-turned frame: the body's own is R_rest^T of it
+    data.qvel[omega:omega + 3] = free.body_rates(angles[i:i + 1, trunk], rates[i:i + 1, trunk])[0] \
+        @ free.matrix(rest)
 
 
 def convention_angles(ts: dict, program) -> np.ndarray:

@@ -86,6 +86,26 @@ def ensure_view(spec, root: str) -> str:
     return name
 
 
+def apply_turn(spec, binding) -> None:
+    """Turn a free root's body by the binding's ``turn`` [rad] about +z (nothing without one, or when
+    the binding's checks will report the joint): a model built facing another way then faces +x."""
+    import mujoco
+    import numpy as np
+
+    if not binding.turn or binding.free_root is None:
+        return
+    joint = spec.joint(binding.free_root)
+    if joint is None:
+        return
+    body = joint.parent
+    turn = np.array([np.cos(binding.turn / 2), 0.0, 0.0, np.sin(binding.turn / 2)])
+    quat = np.zeros(4)
+    mujoco.mju_mulQuat(quat, turn, np.asarray(body.quat, float))
+    pos = np.zeros(3)
+    mujoco.mju_rotVecQuat(pos, np.asarray(body.pos, float), turn)
+    body.quat, body.pos = quat, pos  # about the world's z axis through its origin: the frame turns too
+
+
 def apply_physics(spec, physics: Physics) -> None:
     """Set the machine's overrides on ``spec``; the schema's bounds hold here too (specs built in code)."""
     import mujoco

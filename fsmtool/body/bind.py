@@ -79,6 +79,7 @@ class Body:
     def _base_spec(self):
         spec = assemble.load_spec(str(self.path))
         assemble.apply_physics(spec, self.physics)
+        assemble.apply_turn(spec, self.binding)
         return spec
 
     def spec(self):
@@ -198,6 +199,7 @@ def bind_biped(model, binding: ModelBinding, needs: assemble.Needs, label: str) 
         foot_bodies=feet, root_body=root["body"],
         part_bodies=_parts(model, _torso(model, binding, root["body"]), ids, feet),
         angle_col=root.get("angle_col"), rate_col=root.get("rate_col"), free_root=root.get("free"),
+        free_rest=root.get("rest", (1.0, 0.0, 0.0, 0.0)),
         held=held, start_qpos=start_qpos(model, binding, root, held),
     )
 
@@ -230,9 +232,10 @@ def _hip_geometry(model, root: dict, hips: list[int], ankles: list[int], sign: f
     # the lever is taken with the torso upright: undo qpos0's pitch, in the convention
     if pitch >= 0:
         theta = float(sign * (model.qpos0[model.jnt_qposadr[pitch]] - offset))
-    else:
+    else:  # 0 but for rounding: a free root's angles are read from its qpos0 orientation
         quat = root["free"][0]
-        theta = float(free.euler(model.qpos0[None, quat:quat + 4])[0, 1])
+        at_rest = free.relative(model.qpos0[None, quat:quat + 4], np.array(root["rest"]))
+        theta = float(free.euler(at_rest)[0, 1])
     dx, dz = float(hip[0] - axis[0]), float(hip[2] - axis[2])
     c, s = np.cos(theta), np.sin(theta)
     lever = (dx * c + dz * s, -dx * s + dz * c) if theta else (dx, dz)

@@ -79,6 +79,9 @@ class Biped:
     rate_col: np.ndarray | None = None
     # a free root: (its quaternion's qpos index, its angular velocity's qvel index, the first derived column)
     free_root: tuple[int, int, int] | None = None
+    # its rest orientation (w, x, y, z): its qpos0, the binding's turn included; the trunk angles are read
+    # from it (free.relative)
+    free_rest: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
     held: Held = NO_HELD
     start_qpos: np.ndarray | None = None  # (nq,) the state a run starts from (body/ground.py); None: qpos0
 
@@ -136,7 +139,7 @@ class Biped:
                                                       - self.channel_offset[joints])
         if self.free_root is not None:
             quat = self.free_root[0]
-            angles = free.euler(qpos[:, quat:quat + 4])
+            angles = free.euler(free.relative(qpos[:, quat:quat + 4], np.asarray(self.free_rest)))
             for name, k in free.TRUNK_COLUMN.items():
                 out[:, self.channel_set.index(name)] = angles[:, k]
         return out
@@ -152,11 +155,11 @@ class Biped:
             else:
                 trunk[name] = value
         if trunk:
-            quat = self.free_root[0]
-            angles = free.euler(qpos[:, quat:quat + 4])
+            quat, rest = self.free_root[0], np.asarray(self.free_rest)
+            angles = free.euler(free.relative(qpos[:, quat:quat + 4], rest))
             for name, value in trunk.items():
                 angles[:, free.TRUNK_COLUMN[name]] = value
-            qpos[:, quat:quat + 4] = free.quaternion(*angles.T)
+            qpos[:, quat:quat + 4] = free.compose(free.quaternion(*angles.T), rest)
 
     def torques(self, ctrl: np.ndarray) -> np.ndarray:
         """(n, L) [N m] convention torques of control values, after the actuators' clamp."""

@@ -11,7 +11,7 @@ import difflib
 import numpy as np
 
 from fsmtool.findings import quote
-from fsmtool.spec.limits import MAX_JOINT_OFFSET, MAX_TIMESTEP, MIN_TIMESTEP
+from fsmtool.spec.limits import MAX_JOINT_OFFSET, MAX_TIMESTEP, MAX_TURN, MIN_TIMESTEP
 from fsmtool.spec.model import (
     DEFAULT_AXIS_TOLERANCE,
     LEG_PARTS,
@@ -147,8 +147,15 @@ def _kind(kind: int) -> str:
 
 
 def _dimension_problems(binding: ModelBinding) -> list[tuple[str, str]]:
-    """A 3D root with a planar leg, or a 3D leg on a planar root: the binding is one or the other."""
+    """A 3D root with a planar leg, or a 3D leg on a planar root: the binding is one or the other; a turn
+    is a free root's."""
     out = []
+    if binding.turn and binding.free_root is None:
+        out.append(("/model/turn", "turn turns a free root's body at load; this root is jointed, whose "
+                    "slides must lie along +x, +y, +z as the model has them"))
+    elif not abs(binding.turn) <= MAX_TURN:
+        out.append(("/model/turn", f"turn {binding.turn:g} rad is beyond +-{MAX_TURN:.4g} rad (half a turn; "
+                    "for degrees say units: degrees)"))
     for side, leg in zip(SIDE_NAMES, binding.legs, strict=True):
         if binding.spatial and not leg.spatial_joints():
             out.append((f"/model/legs/{side}", f"the {side} leg has no hip_roll, ankle_roll, hip_yaw, but "

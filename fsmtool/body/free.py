@@ -4,7 +4,9 @@ The six-joint root (biped3d) turns the pelvis by root_yaw about +z, then root_pi
 then root_roll about the twice-turned +x: R = Rz(yaw) R_-y(pitch) Rx(roll), intrinsic z-y'-x'' Euler
 angles with pitch positive leaning back. A free joint holds the same orientation as a quaternion
 (w, x, y, z) and its angular velocity in the body frame; this module turns them into those three angles
-and their rates, so that the trunk channels of a free root read what the six hinges would read. The
+and their rates, so that the trunk channels of a free root read what the six hinges would read. They are
+taken from the root's rest orientation (its qpos0, after the binding's `turn`): a model whose root
+frame is not the world's at rest (CMU's is y-up) reads 0 standing as it was built. The
 native step (fsmtool/native/step.c, free_root_angles) computes the same formulas in the same order.
 """
 
@@ -13,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 DERIVED = 6  # observation columns a free root adds: yaw, pitch, roll [rad], then their rates [rad/s]
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])  # a rest orientation upright and facing +x
 TRUNK_COLUMN = {"heading": 0, "torso": 1, "torso_roll": 2}  # trunk channel -> its derived column
 TWO_PI = 2.0 * np.pi
 
@@ -66,10 +69,39 @@ def quaternion(yaw, pitch, roll) -> np.ndarray:
                      cy * sp * cr + sy * cp * sr, sy * cp * cr - cy * sp * sr], axis=1)
 
 
-def derive(obs: np.ndarray, quat: int, omega: int, column: int) -> None:
+def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(n, 4) the quaternion products a b of (n, 4) quaternions ``a`` and one quaternion ``b`` (4,)."""
+    w, x, y, z = b
+    return np.stack([a[:, 0] * w - a[:, 1] * x - a[:, 2] * y - a[:, 3] * z,
+                     a[:, 0] * x + a[:, 1] * w + a[:, 2] * z - a[:, 3] * y,
+                     a[:, 0] * y - a[:, 1] * z + a[:, 2] * w + a[:, 3] * x,
+                     a[:, 0] * z + a[:, 1] * y - a[:, 2] * x + a[:, 3] * w], axis=1)
+
+
+def relative(quat: np.ndarray, rest: np.ndarray) -> np.ndarray:
+    """(n, 4) the rotation from the rest orientation ``rest`` (4,) to ``quat`` (n, 4), in the world frame:
+    q conj(rest), R R_rest^T. The identity rest (biped3d_free, dm_control's humanoid) leaves q as it is."""
+    return _product(quat, np.array([rest[0], -rest[1], -rest[2], -rest[3]]))  # conj: a unit's inverse
+
+
+def compose(relative_quat: np.ndarray, rest: np.ndarray) -> np.ndarray:
+    """(n, 4) the orientation ``relative_quat`` (n, 4) away from ``rest``: relative's inverse, q rest."""
+    return _product(relative_quat, np.asarray(rest, float))
+
+
+def matrix(quat: np.ndarray) -> np.ndarray:
+    """(3, 3) the rotation matrix of a unit quaternion (4,)."""
+    w, x, y, z = quat
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def derive(obs: np.ndarray, quat: int, omega: int, column: int, rest: np.ndarray) -> None:
     """Write a free root's angles and rates into the observation rows ``obs`` (n, width) at ``column``,
-    from its quaternion at column ``quat`` and its body-frame angular velocity at column ``omega``; the
-    yaw is unwrapped against the one the rows hold."""
-    angles = euler(obs[:, quat:quat + 4], obs[:, column])
+    from its quaternion at column ``quat`` and its body-frame angular velocity at column ``omega``, both
+    taken from its rest orientation ``rest`` (4,): the angles of q conj(rest), the rates of R_rest w
+    (the angular velocity in the rest-turned body frame); the yaw is unwrapped against the rows' last."""
+    angles = euler(relative(obs[:, quat:quat + 4], rest), obs[:, column])
     obs[:, column:column + 3] = angles
-    obs[:, column + 3:column + 6] = rates(angles, obs[:, omega:omega + 3])
+    obs[:, column + 3:column + 6] = rates(angles, obs[:, omega:omega + 3] @ matrix(rest).T)

@@ -33,8 +33,10 @@ def root_indices(model, binding: ModelBinding, ids: list[int], channels) -> dict
         else:
             angle_col[c] = column + free.TRUNK_COLUMN[channels.names[c]]
             rate_col[c] = angle_col[c] + 3
+    rest = model.qpos0[qpos + 3:qpos + 7] / np.linalg.norm(model.qpos0[qpos + 3:qpos + 7])
     return {"x": qpos, "x_dof": dof, "y": qpos + 1, "z": qpos + 2, "body": int(model.jnt_bodyid[jid]),
-            "pitch": -1, "angle_col": angle_col, "rate_col": rate_col, "free": (qpos + 3, dof + 3, column)}
+            "pitch": -1, "angle_col": angle_col, "rate_col": rate_col, "free": (qpos + 3, dof + 3, column),
+            "rest": tuple(float(v) for v in rest)}
 
 
 def held_joints(model, binding: ModelBinding) -> Held:

@@ -32,6 +32,7 @@ def model_problems(model: ModelRef, physics: Physics | None = None) -> list[tupl
     try:
         spec = assemble.load_spec(str(path))
         assemble.apply_physics(spec, physics)
+        assemble.apply_turn(spec, model)
         compiled = assemble.compile_spec(spec, str(path))
     except ModelError as exc:
         return [("/model/mjcf", str(exc))]

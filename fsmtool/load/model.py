@@ -56,10 +56,10 @@ def build_model_ref(raw, source: SourceMap | None, scale: float) -> ModelRef:
         else "."
     return ModelBinding(mjcf=raw["mjcf"], root=root, legs=legs, package=raw.get("package"), base=base,
                         name=raw.get("name"), spatial_root=spatial if spatial and len(spatial) == 3 else None,
-                        torso=raw.get("torso"), free_root=free, **_stated(raw))
+                        torso=raw.get("torso"), free_root=free, **_stated(raw, scale))
 
 
-def _stated(raw: dict) -> dict:
+def _stated(raw: dict, scale: float) -> dict:
     """The binding's held and passive joints, its start and its axis tolerance, as ModelBinding fields."""
     out: dict = {}
     held = raw.get("held") or []
@@ -76,6 +76,8 @@ def _stated(raw: dict) -> dict:
                              pose)
     if "axis_tolerance" in raw:
         out["axis_tolerance"] = float(raw["axis_tolerance"])
+    if "turn" in raw:  # an angle: in the file's units like a hinge's offset
+        out["turn"] = float(raw["turn"]) * scale
     return out
 
 
@@ -146,6 +148,8 @@ def _stated_data(model: ModelBinding) -> dict:
             out["start"]["pose"] = [{"joint": joint, "angle": angle} for joint, angle in start.pose]
     if model.axis_tolerance != DEFAULT_AXIS_TOLERANCE:
         out["axis_tolerance"] = model.axis_tolerance
+    if model.turn:
+        out["turn"] = model.turn
     return out
 
 

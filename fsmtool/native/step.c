@@ -47,14 +47,14 @@ enum {
   A_SEG_END, A_SEG_IMMEDIATE, A_SEG_FIRST, A_SEG_DRAMP, A_SEG_GRAMP, A_RULES, A_RULE_BOUNDS, A_LEG_CTRL,
   A_CTRL_LOW, A_CTRL_HIGH, A_FOOT_COL, A_EFFORT_COL, A_NONFOOT_COL, A_ANKLE_Z_COL, A_ISTATE, A_DSTATE,
   A_PREVSENS, A_OBS, A_LOG, A_LOG_COM, A_LOG_COUNT, A_FALL_STATE, A_GET_STATE, A_GAIN_COLS, A_GAIN_NCOLS,
-  A_RULE_COLS, A_RULE_NCOLS, A_REC_OBS, A_REC_TAU, A_REC_PHASE, A_REC_BLEND, A_COUNT
+  A_RULE_COLS, A_RULE_NCOLS, A_REC_OBS, A_REC_TAU, A_REC_PHASE, A_REC_BLEND, A_FREE_REST, A_COUNT
 };
 static const char* POINTER_NAMES[] = {
   "gains", "durations", "successor", "segment", "touch_foot", "timed", "never", "cycle_end", "ramped",
   "seg_end", "seg_immediate", "seg_first", "seg_duration_ramp", "seg_gain_ramp", "rules", "rule_bounds",
   "leg_ctrl", "ctrl_low", "ctrl_high", "foot_col", "effort_col", "nonfoot_col", "ankle_z_col", "istate",
   "dstate", "prevsens", "obs", "log", "log_com", "log_count", "fall_state", "get_state", "gain_cols",
-  "gain_ncols", "rule_cols", "rule_ncols", "rec_obs", "rec_tau", "rec_phase", "rec_blend"};
+  "gain_ncols", "rule_cols", "rule_ncols", "rec_obs", "rec_tau", "rec_phase", "rec_blend", "free_rest"};
 
 /* Columns of the per-simulation state rows. Every row a simulation writes at each control step (these,
  * prevsens, obs) fills whole 64-byte cache lines of its own: the batch's threads run neighbouring
@@ -183,13 +183,23 @@ static void log_event(const Context* c, int64_t step, int64_t i, int64_t kind, i
 }
 
 /* A free root's yaw, pitch, roll and their rates into the row's derived columns, from its quaternion and
- * body-frame angular velocity: fsmtool/body/free.py's formulas in its order (the yaw unwrapped against the
- * row's last one). */
+ * body-frame angular velocity taken from its rest orientation (free_rest: the rest quaternion's conjugate
+ * (w, x, y, z), then its rotation matrix row by row): fsmtool/body/free.py's formulas in its order (the
+ * yaw unwrapped against the row's last one). */
 static void free_root_angles(const Context* c, double* obs) {
-  const double* q = obs + c->s[S_FREE_QUAT];
-  const double* om = obs + c->s[S_FREE_OMEGA];
+  const double* a = obs + c->s[S_FREE_QUAT];
+  const double* w_body = obs + c->s[S_FREE_OMEGA];
+  const double* r = F64(A_FREE_REST);
+  const double* m = r + 4;
   double* out = obs + c->s[S_FREE_COL];
   const double two_pi = 2.0 * M_PI;
+  double q[4] = {a[0] * r[0] - a[1] * r[1] - a[2] * r[2] - a[3] * r[3],
+                 a[0] * r[1] + a[1] * r[0] + a[2] * r[3] - a[3] * r[2],
+                 a[0] * r[2] - a[1] * r[3] + a[2] * r[0] + a[3] * r[1],
+                 a[0] * r[3] + a[1] * r[2] - a[2] * r[1] + a[3] * r[0]};
+  double om[3];
+  for (int k = 0; k < 3; k++) /* the angular velocity in the rest-turned body frame: R_rest w */
+    om[k] = w_body[0] * m[3 * k] + w_body[1] * m[3 * k + 1] + w_body[2] * m[3 * k + 2];
   double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
   double r00 = 1.0 - 2.0 * (y * y + z * z), r10 = 2.0 * (x * y + w * z), r20 = 2.0 * (x * z - w * y);
@@ -494,7 +504,8 @@ static PyObject* configure(PyObject* self, PyObject* args) {
   memcpy(c.a, pv.buf, sizeof c.a);
   PyBuffer_Release(&sv), PyBuffer_Release(&rv), PyBuffer_Release(&pv);
   for (int k = 0; k < A_COUNT; k++) {
-    int optional = k >= A_REC_OBS && !c.s[S_RECORD];
+    int optional = (k >= A_REC_OBS && k <= A_REC_BLEND && !c.s[S_RECORD])
+                   || (k == A_FREE_REST && c.s[S_FREE_QUAT] < 0);
     if (!c.a[k] && !optional && !(k == A_NONFOOT_COL && c.s[S_NNONFOOT] == 0)) {
       PyErr_Format(PyExc_ValueError, "table %s is missing", POINTER_NAMES[k]);
       return NULL;

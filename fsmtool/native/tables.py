@@ -211,6 +211,7 @@ def _pointers(run, state: State) -> dict:
         "gain_cols": gain_cols, "gain_ncols": gain_ncols, "rule_cols": rule_cols, "rule_ncols": rule_ncols,
         "rec_obs": np.zeros((*shape, layout.width)), "rec_tau": np.zeros((*shape, n_tau)),
         "rec_phase": np.zeros(shape, np.int64), "rec_blend": np.zeros(shape),
+        "free_rest": _free_rest(biped),
     }
     if not record:
         for key in ("rec_obs", "rec_tau", "rec_phase", "rec_blend"):
@@ -235,6 +236,16 @@ def _scalars(run, state: State, signature: int, nforward: int, roll: int | None)
         "n_tau": run.every_gain.shape[2], "roll_qpos": biped.angle_col[roll] if roll is not None else -1,
         "n_effort": state.n_effort, **_free_columns(biped, layout),
     }
+
+
+def _free_rest(biped) -> np.ndarray | None:
+    """A free root's rest orientation as step.c reads it: its conjugate quaternion, then its matrix."""
+    if biped.free_root is None:
+        return None
+    from fsmtool.body import free
+
+    rest = np.asarray(biped.free_rest)
+    return _f64(np.concatenate([rest * [1.0, -1.0, -1.0, -1.0], free.matrix(rest).ravel()]))
 
 
 def _free_columns(biped, layout) -> dict:

@@ -111,7 +111,8 @@ class Layout:
         if biped.free_root is None:
             return None
         quat, omega, column = biped.free_root
-        return lambda: free.derive(obs, quat, self.qvel + omega, column)
+        rest = np.asarray(biped.free_rest)
+        return lambda: free.derive(obs, quat, self.qvel + omega, column, rest)
 
     def new_rows(self, n: int) -> np.ndarray:
         """(n, width) observation buffer with the constant column set."""

@@ -55,6 +55,10 @@ MAX_START_HEIGHT = 5.0  # [m]
 # ankle_x turns about (1, 0, 0.5), 0.47 rad from +x; 0.5 rad (29 degrees, cos 0.5 = 0.88) is the most a
 # hinge can be off and still be read as turning mostly about fsmtool's axis.
 MAX_AXIS_TOLERANCE = 0.5  # [rad]
+# A free root's turn about +z at load: half a turn either way reaches every heading. Stated in degrees
+# like the key-pose angles; a radians file is held to pi by the binding's checks.
+MAX_TURN_DEG = 180.0  # [deg]
+MAX_TURN = math.radians(MAX_TURN_DEG)  # [rad]
 MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's walker is 2 kB; meshes are apart)
 
 # -- scenarios -------------------------------------------------------------------------------------------

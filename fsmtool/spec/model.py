@@ -90,6 +90,8 @@ class ModelBinding:
     start: Start | None = None  # None: the model's qpos0
     # [rad] how far a hinge's or slide's axis may be from fsmtool's axis (CMU's tilted hinges)
     axis_tolerance: float = DEFAULT_AXIS_TOLERANCE
+    # [rad] a free root's body turned about +z when the model is loaded (a model built facing along y)
+    turn: float = 0.0
 
     @property
     def spatial(self) -> bool:
