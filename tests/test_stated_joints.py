@@ -200,3 +200,27 @@ def test_a_start_is_checked(tmp_path):
     errors = _errors(_armed_stand(tmp_path, {"passive": ["shoulder"], "start": pose}))
     assert [where for where, _ in errors] == ["/model/start/pose/0/joint"]
     assert errors[0][1].startswith("joint 'sholder' not in model; did you mean 'shoulder',")
+
+
+def test_cmu_turned_to_face_x_binds_but_for_its_ankle_roll(tmp_path):
+    """dm_control's CMU humanoid faces -y with its root frame y up (euler="90 0 0"): turned 90 degrees it
+    faces +x and every leg hinge binds within 0.5 rad but the ankle roll, which CMU has not (its foot's rz
+    hinge turns about the shin's long axis)."""
+    import mujoco
+
+    from fsmtool.body.locate import package_root
+
+    path = package_root("dm_control") / "suite" / "humanoid_CMU.xml"
+    names = [mujoco.MjModel.from_xml_path(str(path)).joint(j).name for j in range(1, 57)]
+    parts = {"hip": "femurrx", "knee": "tibiarx", "ankle": "footrx", "hip_roll": "femurrz",
+             "ankle_roll": "footrz", "hip_yaw": "femurry", "foot": "foot"}
+    legs = {side: {part: s + joint for part, joint in parts.items()} for side, s in (("left", "l"), ("right", "r"))}
+    bound = {joint for leg in legs.values() for part, joint in leg.items() if part != "foot"}
+    model = {"package": "dm_control", "mjcf": "suite/humanoid_CMU.xml", "root": {"free": "root"},
+             "turn": 1.5707963267948966, "axis_tolerance": 0.5, "legs": legs,
+             "passive": [n for n in names if n not in bound]}
+    path = _variant(tmp_path, lambda data: data.update(model=model), ROOT / "machines" / "stand3d.yaml")
+    errors = _errors(path)
+    assert [where for where, _ in errors] == ["/model/legs/left/ankle_roll/joint",
+                                              "/model/legs/right/ankle_roll/joint"]
+    assert "90 degrees (1.57 rad) off it" in errors[0][1]

@@ -98,6 +98,13 @@ def apply_turn(spec, binding) -> None:
     if joint is None:
         return
     body = joint.parent
+    if body.alt.type != mujoco.mjtOrientation.mjORIENTATION_QUAT:  # euler, axisangle, ...: as compiled
+        try:
+            compiled = spec.compile()
+        except ValueError:
+            return  # a model that does not compile: compile_spec reports it
+        body.alt.type = mujoco.mjtOrientation.mjORIENTATION_QUAT
+        body.quat = np.array(compiled.body_quat[body.id])
     turn = np.array([np.cos(binding.turn / 2), 0.0, 0.0, np.sin(binding.turn / 2)])
     quat = np.zeros(4)
     mujoco.mju_mulQuat(quat, turn, np.asarray(body.quat, float))
