@@ -214,7 +214,8 @@ def test_cmu_turned_to_face_x_binds_but_for_its_ankle_roll(tmp_path):
     names = [mujoco.MjModel.from_xml_path(str(path)).joint(j).name for j in range(1, 57)]
     parts = {"hip": "femurrx", "knee": "tibiarx", "ankle": "footrx", "hip_roll": "femurrz",
              "ankle_roll": "footrz", "hip_yaw": "femurry", "foot": "foot"}
-    legs = {side: {part: s + joint for part, joint in parts.items()} for side, s in (("left", "l"), ("right", "r"))}
+    sides = (("left", "l"), ("right", "r"))
+    legs = {side: {part: s + joint for part, joint in parts.items()} for side, s in sides}
     bound = {joint for leg in legs.values() for part, joint in leg.items() if part != "foot"}
     model = {"package": "dm_control", "mjcf": "suite/humanoid_CMU.xml", "root": {"free": "root"},
              "turn": 1.5707963267948966, "axis_tolerance": 0.5, "legs": legs,
