@@ -34,6 +34,15 @@ NUMBERS = {
         "/definitions/state/properties/targets/properties/*": (-L.MAX_ANGLE_DEG, L.MAX_ANGLE_DEG),
         "/properties/physics/properties/timestep": (L.MIN_TIMESTEP, L.MAX_TIMESTEP),
         "/definitions/jointRef/properties/offset": (-L.MAX_JOINT_OFFSET, L.MAX_JOINT_OFFSET),
+        "/properties/model/properties/held/items/properties/target":
+            (-L.MAX_HELD_TARGET, L.MAX_HELD_TARGET),
+        "/properties/model/properties/held/items/properties/kp": KP,
+        "/properties/model/properties/held/items/properties/kd": KD,
+        "/properties/model/properties/start/properties/height": (0, L.MAX_START_HEIGHT),
+        "/properties/model/properties/start/properties/pose/items/properties/angle":
+            (-L.MAX_HELD_TARGET, L.MAX_HELD_TARGET),
+        "/properties/model/properties/axis_tolerance": (0, L.MAX_AXIS_TOLERANCE),
+        "/properties/model/properties/turn": (-L.MAX_TURN_DEG, L.MAX_TURN_DEG),
     },
     "composite": {
         "/properties/schedule/items/properties/until": TIME,
@@ -104,6 +113,9 @@ LISTS = {
     ("search", "/properties/parameters"): L.MAX_PARAMETERS,
     ("search", "/properties/scenarios/properties/training"): L.MAX_SCENARIOS,
     ("search", "/properties/scenarios/properties/heldout"): L.MAX_SCENARIOS,
+    ("machine", "/properties/model/properties/passive"): L.MAX_STATED_JOINTS,
+    ("machine", "/properties/model/properties/held"): L.MAX_STATED_JOINTS,
+    ("machine", "/properties/model/properties/start/properties/pose"): L.MAX_STATED_JOINTS,
 }
 
 

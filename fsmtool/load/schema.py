@@ -184,7 +184,7 @@ def _listed(schema: dict, allowed: list[str], data) -> list[str]:
 
     model = data.get("model") if isinstance(data, dict) else None
     root = model.get("root") if isinstance(model, dict) else None
-    spatial_root = isinstance(root, dict) and "lateral" in root
+    spatial_root = isinstance(root, dict) and ("lateral" in root or "free" in root)
     if (isinstance(model, str) and model in BUNDLED_SPATIAL) or spatial_root:
         return allowed
     props = schema.get("properties", {})
@@ -265,6 +265,8 @@ def _value_finding(err, what: str, at: Location) -> Finding:
         words = _PATTERN_WORDS.get(err.validator_value)
         wanted = f"be {words}" if words else f"match the pattern {quote(err.validator_value)}"
         return error(f"{what} must {wanted}; got {show(err.instance)}", "schema.pattern", at)
+    if kind == "not" and "description" in err.validator_value:  # a combination the schema rules out
+        return error(f"{what}: {err.validator_value['description']}", "schema.not", at)
     if kind in ("oneOf", "anyOf"):  # jsonschema's own message quotes the whole value, unshortened
         return error(f"{what} is none of the forms it may take; got {show(err.instance)}",
                      "schema." + ("one-of" if kind == "oneOf" else "any-of"), at)
@@ -272,6 +274,14 @@ def _value_finding(err, what: str, at: Location) -> Finding:
         unit = "items" if kind == "maxItems" else "characters"
         return error(f"{what} has {len(err.instance)} {unit}; at most {err.validator_value} are allowed",
                      "schema.max-items" if kind == "maxItems" else "schema.max-length", at)
+    if kind in ("maxProperties", "minProperties") and isinstance(err.instance, dict):
+        n, keys = err.validator_value, ", ".join(str(k) for k in err.instance) or "none"
+        limit = f"at {'most' if kind == 'maxProperties' else 'least'} {n} {'is' if n == 1 else 'are'} allowed"
+        # a subschema that only bounds the count (a free root's) says in its description what is meant
+        hint = f": {err.schema['description']}" if "properties" not in err.schema and \
+            "description" in err.schema else ""
+        return error(f"{what} has {len(err.instance)} keys ({keys}); {limit}{hint}",
+                     "schema." + ("max" if kind == "maxProperties" else "min") + "-properties", at)
     rule = "schema." + re.sub(r"(?<!^)(?=[A-Z])", "-", kind).lower()
     text, value = err.message, repr(err.instance)
     if text.startswith(value):  # jsonschema's messages open with the value: quoted as every message does

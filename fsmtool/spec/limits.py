@@ -48,6 +48,20 @@ MAX_SUPPORT_MARGIN = 0.5  # [m] more than the biped's leg length beyond the foot
 MIN_TIMESTEP = 0.0001  # [s] 0.1 ms: finer buys nothing for a biped and costs 5x the bundled model's time
 MAX_TIMESTEP = 0.01  # [s] 10 ms: coarser and contacts and PD servos go unstable
 MAX_JOINT_OFFSET = 6.3  # [rad] a joint's zero-pose offset: just over a full turn (2 pi)
+# A held joint's target (and a start pose's angle) is a model joint angle: bounded like an offset, a full
+# turn either way.
+MAX_HELD_TARGET = MAX_JOINT_OFFSET  # [rad]
+MAX_STATED_JOINTS = 100  # held or passive joints of a binding: the model has at most 100 joints
+# A start height: a standing adult's pelvis is at 1 m; 5 m is a drop no biped model lands from upright.
+MAX_START_HEIGHT = 5.0  # [m]
+# A joint axis' tilt from fsmtool's axis: CMU's tilted hinges are within 0.5 degree, dm_control's humanoid's
+# ankle_x turns about (1, 0, 0.5), 0.47 rad from +x; 0.5 rad (29 degrees, cos 0.5 = 0.88) is the most a
+# hinge can be off and still be read as turning mostly about fsmtool's axis.
+MAX_AXIS_TOLERANCE = 0.5  # [rad]
+# A free root's turn about +z at load: half a turn either way reaches every heading. Stated in degrees
+# like the key-pose angles; a radians file is held to pi by the binding's checks.
+MAX_TURN_DEG = 180.0  # [deg]
+MAX_TURN = math.radians(MAX_TURN_DEG)  # [rad]
 MAX_MJCF_BYTES = 16 * 1024 * 1024  # [bytes] a bound MJCF file (dm_control's walker is 2 kB; meshes are apart)
 
 # -- scenarios -------------------------------------------------------------------------------------------
