@@ -114,7 +114,7 @@ def test_a_free_root_with_other_root_keys_is_a_located_schema_error(tmp_path):
 
     import yaml
 
-    from fsmtool.load.machine import check_machine_file
+    from fsmtool.cli.checked import check_file as check_machine_file
 
     data = yaml.safe_load((ROOT / "machines" / "stand3d.yaml").read_text())
     legs = {side: {k: f"{k}_{s}" for k in ("hip", "knee", "ankle", "hip_roll", "ankle_roll", "hip_yaw")}

@@ -12,8 +12,9 @@ import yaml
 from fsmtool import native
 from fsmtool.body import body_of
 from fsmtool.body.ground import lowest_height
-from fsmtool.body.stated import descends
-from fsmtool.load.machine import check_machine_file, dump_machine, load_machine
+from fsmtool.body.joints import descends
+from fsmtool.cli.checked import check_file as check_machine_file
+from fsmtool.load.machine import dump_machine, load_machine
 from fsmtool.sim.trial import simulate
 
 ROOT = Path(__file__).resolve().parents[1]

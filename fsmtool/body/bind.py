@@ -13,12 +13,13 @@ import numpy as np
 from fsmtool.body import assemble, free
 from fsmtool.body.biped import Biped
 from fsmtool.body.channels import BODY_PARTS, LEG_KINDS
-from fsmtool.body.check import axis_sign, binding_problems, convention_axis, leg_actuators, world_axis
+from fsmtool.body.check import axis_sign, binding_problems, convention_axis, world_axis
 from fsmtool.body.ground import start_qpos
 from fsmtool.body.indices import ctrl_range, held_joints, root_indices
+from fsmtool.body.joints import descends, leg_actuators
 from fsmtool.body.locate import model_file
 from fsmtool.body.played import channel_set
-from fsmtool.body.stated import descends, root_joint_name
+from fsmtool.body.stated import root_joint_name
 from fsmtool.errors import ModelError
 from fsmtool.spec.model import (
     BUNDLED_FREE,

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fsmtool.body.stated import descends
+from fsmtool.body.joints import descends
 from fsmtool.errors import ModelError
 from fsmtool.findings import quote
 
@@ -70,7 +70,7 @@ def start_problems(model, binding, biped_joints: list[int]) -> list[tuple[str, s
         jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
         where = f"/model/start/pose/{k}/joint"
         if jid < 0:
-            from fsmtool.body.check import closest, names_of
+            from fsmtool.body.joints import closest, names_of
 
             names = names_of(model, mujoco.mjtObj.mjOBJ_JOINT, model.njnt)
             out.append((where, f"joint {quote(name)} not in model; {closest(name, names, 'joints')}"))

@@ -6,7 +6,7 @@ import numpy as np
 
 from fsmtool.body import free
 from fsmtool.body.biped import NO_HELD, Held
-from fsmtool.body.check import leg_actuators
+from fsmtool.body.joints import leg_actuators
 from fsmtool.spec.model import ModelBinding
 
 

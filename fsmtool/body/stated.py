@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from fsmtool.body.joints import descends
 from fsmtool.findings import quote
 from fsmtool.spec.limits import MAX_HELD_TARGET
 from fsmtool.spec.model import ModelBinding
@@ -32,17 +33,8 @@ def biped_joints(model, binding: ModelBinding) -> list[int]:
     return [j for j in range(model.njnt) if descends(model, int(model.jnt_bodyid[j]), root)]
 
 
-def descends(model, body: int, ancestor: int) -> bool:
-    """True if ``body`` is ``ancestor`` or below it in the body tree."""
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = int(model.body_parentid[body])
-    return False
-
-
 def bound_names(binding: ModelBinding) -> set[str]:
-    from fsmtool.body.check import joint_pointers
+    from fsmtool.body.joints import joint_pointers
 
     return {ref.joint for _, ref, _ in joint_pointers(binding)}
 
@@ -53,7 +45,7 @@ def stated_problems(model, binding: ModelBinding, unstated: bool = True) -> list
     message)."""
     import mujoco
 
-    from fsmtool.body.check import actuator_problem, closest, names_of
+    from fsmtool.body.joints import actuator_problem, closest, names_of
 
     joints = names_of(model, mujoco.mjtObj.mjOBJ_JOINT, model.njnt)
     bound, out, seen = bound_names(binding), [], set()
@@ -80,7 +72,7 @@ def stated_problems(model, binding: ModelBinding, unstated: bool = True) -> list
         out.append(("/model", f"joint {quote(left[0])} of the biped is neither bound, held nor passive"
                     f"{others}: the FSM drives only its channels, so state each other joint under "
                     "`held:` (a target and PD gains) or `passive:` (docs/models.md)"))
-    from fsmtool.body.ground import start_problems  # it uses descends, from here
+    from fsmtool.body.ground import start_problems
 
     return out + start_problems(model, binding, biped_joints(model, binding))
 
