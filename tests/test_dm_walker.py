@@ -127,7 +127,7 @@ def test_simulate_with_a_scenario_writes_the_report(tmp_path):
     assert [p["force_n"] for p in metrics["perturbations"]] == [60.0, -60.0]
     assert not metrics["fell"] and metrics["distance_m"] > 2.0
     html = (out / "report.html").read_text()
-    assert "dm-shoves" in html and "push +60 N" in html
+    assert "dm-shoves" in html and "push 60 N forward" in html
 
 
 @pytest.mark.slow

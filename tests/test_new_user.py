@@ -186,3 +186,29 @@ def test_the_readme_set_up_keeps_its_two_commands_and_ci_runs_the_test_one():
     assert tests in ci.splitlines()
     set_up = readme.split("## Set-up", 1)[1].split("\n## ", 1)[0]
     assert "python3 -m venv .venv && . .venv/bin/activate" in set_up and "| the test suite" in set_up
+
+
+def test_simulate_prints_the_unit_warnings_validate_prints(tmp_path, capsys):
+    path = _edited(tmp_path, WALK, "duration: 0.3", "duration: 300")
+    assert main(["validate", "--no-feasibility", str(path)]) == 0
+    warned = [line for line in capsys.readouterr().out.splitlines() if ": warning: " in line]
+    assert warned and all("[semantics.unit]" in line for line in warned)
+    rc = main(["simulate", str(path), "--duration", "0.2", "--no-report", "--no-feasibility",
+               "--out", str(tmp_path / "out")])
+    out, err = capsys.readouterr()
+    assert rc == 0 and err.splitlines() == warned  # the same lines, located the same, on stderr
+    assert "warning" not in out
+
+
+def test_new_replaces_the_templates_description_with_one_of_its_own(tmp_path):
+    from fsmtool.load import load_file
+
+    out = tmp_path / "mine.yaml"
+    assert main(["new", "mine", "--from", "walk3d", "--out", str(out)]) == 0
+    text, template = out.read_text(encoding="utf-8"), load_file(ROOT / "machines" / "walk3d.yaml")
+    machine = load_file(out)
+    assert machine.description.startswith("mine: started from fsmtool's walk3d by `fsmtool new`")
+    assert template.description not in text and template.description[:40] not in text
+    assert "on the 3D biped: the planar walk" not in text  # the template's opening comments are gone
+    assert [s.targets for s in machine.states] == [s.targets for s in template.states]
+    assert main(["validate", "--no-feasibility", str(out)]) == 0

@@ -12,6 +12,7 @@ import pytest
 from fsmtool.body import load_body
 from fsmtool.errors import MachineError
 from fsmtool.load import load_file
+from fsmtool.perturb import event_words
 from fsmtool.load.kinds import load_data
 from fsmtool.load.yamlsafe import parse_yaml
 from fsmtool.report.scene import arrow_ends
@@ -170,11 +171,19 @@ def test_the_arrow_points_the_way_of_the_push():
         [a.tolist() for a in arrow_ends(np.ones(3), 300.0, 0.0)] == [[0.5, 1.0, 1.0], [1.0, 1.0, 1.0]]
 
 
-def test_the_report_names_the_direction_only_when_not_forward():
+def test_the_report_says_where_a_push_pushes():
     event = {"kind": "push", "index": 1, "t": 3.0, "force_n": 150.0, "duration_s": 0.2, "body": "torso",
              "up_2s_later": True}
-    assert "push +150 N for 0.2 s" in perturbations_section([event])
-    assert "push +150 N left for 0.2 s" in perturbations_section([{**event, "angle_deg": 90.0}])
+    page = perturbations_section([event])
+    assert "push 150 N forward for 0.2 s" in page and "still up 2 s later" in page
+    assert "push 150 N to the left for 0.2 s" in perturbations_section([{**event, "angle_deg": 90.0}])
+    # a negative force along 'left' pushes to the right, at its size
+    assert "push 150 N to the right for 0.2 s" in perturbations_section(
+        [{**event, "force_n": -150.0, "angle_deg": 90.0}])
+    assert "push 150 N backward" in perturbations_section([{**event, "force_n": -150.0}])
+    assert event_words({**event, "angle_deg": 30.0}, short=True) == "push 150 N at 30 deg (left of forward)"
+    assert event_words({**event, "force_n": -150.0, "angle_deg": 30.0}, short=True) == \
+        "push 150 N at -150 deg (right of forward)"
 
 
 def test_the_shipped_side_scenarios_push_sideways_for_a_3d_walker():

@@ -94,7 +94,7 @@ def test_the_html_shows_every_plot_and_the_video_by_relative_links(report):
     assert links and all(not re.match(r"^([a-z]+:|/)", link) for link in links), links
     assert all((out / link).exists() or link in ("metrics.json",) for link in links)
     assert "<link" not in text and "<script" not in text  # self-contained
-    assert "one-push" in text and "push +300 N" in text
+    assert "one-push" in text and "push 300 N forward" in text
 
 
 def test_the_time_series_file_holds_what_docs_promise(report):

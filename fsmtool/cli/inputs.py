@@ -22,16 +22,27 @@ def check_input(text: str, role: str = "file") -> None:
         raise UsageError(f"{role} {quote(text, 200)} {problem.message}")
 
 
-def read_spec(text: str, accepted: tuple[type, ...], role: str = "file"):
+def read_spec(text: str, accepted: tuple[type, ...], role: str = "file", warn: bool = False):
     """The checked spec of file ``text``, one of ``accepted``; UsageError when missing or of another kind.
 
-    Invalid files raise MachineError with every finding (the CLI prints them all).
+    Invalid files raise MachineError with every finding (the CLI prints them all); with ``warn`` the
+    warnings `fsmtool validate` prints (a duration that looks like milliseconds ...) go to stderr, as
+    validate words them, and the file is still used.
     """
-    from fsmtool.cli.checked import checked_spec
+    import sys
+
+    from fsmtool.cli.checked import check_file
+    from fsmtool.findings import Severity
+    from fsmtool.load.loaded import usable
 
     path = Path(text)
     check_input(text, role)
-    spec = checked_spec(path)
+    spec, findings = check_file(path)
+    spec = usable(spec, findings)
+    if warn:
+        for finding in findings:
+            if finding.severity is Severity.WARNING:
+                print(finding.render(), file=sys.stderr)
     if not isinstance(spec, accepted):
         wanted = " or ".join(_KIND_WORDS.get(t.__name__, t.__name__) for t in accepted)
         found = _KIND_WORDS.get(type(spec).__name__, type(spec).__name__)
@@ -39,15 +50,16 @@ def read_spec(text: str, accepted: tuple[type, ...], role: str = "file"):
     return spec
 
 
-def read_runnable(text: str):
-    """The Machine or Composite of file ``text`` (what simulate and view run)."""
+def read_runnable(text: str, warn: bool = False):
+    """The Machine or Composite of file ``text`` (what simulate and view run); ``warn``: its warnings on
+    stderr (read_spec)."""
     from fsmtool.spec import Composite, Machine
 
-    return read_spec(text, (Machine, Composite))
+    return read_spec(text, (Machine, Composite), warn=warn)
 
 
-def read_scenario(text: str):
+def read_scenario(text: str, warn: bool = False):
     """The Scenario of file ``text``; UsageError when it is missing or another kind of file."""
     from fsmtool.spec.scenario import Scenario
 
-    return read_spec(text, (Scenario,), role="scenario file")
+    return read_spec(text, (Scenario,), role="scenario file", warn=warn)

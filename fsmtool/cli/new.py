@@ -44,7 +44,9 @@ def add_parser(parser) -> None:
 
 
 def machine_text(name: str, label: str, template: Path, out: Path) -> str:
-    """The template's text with the name, the `$schema` line for ``out`` and where it comes from."""
+    """The template's text with the name, the `$schema` line for ``out`` and where it comes from; the
+    template's own description (its opening comments and `description:`, which tell how *it* was tuned)
+    is replaced by one that asks for the new machine's."""
     from fsmtool.load.scalars import resolve_plain
     from fsmtool.load.yamlsafe import parse_yaml
 
@@ -56,6 +58,16 @@ def machine_text(name: str, label: str, template: Path, out: Path) -> str:
     lines = text.split("\n")
     # a name YAML would read as a number or a boolean ('123', 'true') is quoted; names need no escaping
     lines[position.line - 1] = f"name: {name}" if isinstance(resolve_plain(name), str) else f"name: '{name}'"
+    tops = sorted(p.line for k, p in source.keys.items() if k.count("/") == 1)  # top-level keys' lines
+    described = source.keys.get("/description")
+    if described is not None:  # its value runs to the next top-level key
+        end = next((line for line in tops if line > described.line), len(lines) + 1)
+        lines[described.line - 1:end - 1] = [
+            "description: >-", f"  {name}: started from fsmtool's {label} by `fsmtool new`; say here what "
+            "this gait does", "  and where its numbers come from."]
+    first = min(tops) - 1  # the template's opening comments, above its first key, go
+    lines = [line for i, line in enumerate(lines) if i >= first or not line.startswith("#")
+             or SCHEMA_LINE.match(line)]
     text = "\n".join(lines)
     header = (f"{schema_line(out)}\n"
               f"# {name}: written by `fsmtool new` from fsmtool's {label}; edit its key poses,\n"

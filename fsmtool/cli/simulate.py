@@ -60,10 +60,10 @@ def run(args) -> int:
     reference = _reference(args.reference)
     if reference is not None and args.no_report:
         raise UsageError("--reference scores the report's gait analysis; it cannot go with --no-report")
-    spec = read_runnable(args.file)
+    spec = read_runnable(args.file, warn=True)  # validate's warnings (units ...), as validate prints them
     if args.feasibility:
         warn_feasibility(spec, "simulate")
-    scenario = read_scenario(args.scenario) if args.scenario is not None else None
+    scenario = read_scenario(args.scenario, warn=True) if args.scenario is not None else None
     from fsmtool.report.bundle import REPORT_FILES
 
     out = Path(args.out) if args.out else default_out(spec.name)

@@ -59,11 +59,29 @@ def fits(scenario: Scenario, model: str, planar: bool) -> list[Finding]:
 
 
 def words(event: dict, short: bool = False) -> str:
-    """A push event as the summary (``short``) or the report says it."""
-    towards = f" {direction_words(event['angle_deg'])}" if "angle_deg" in event else ""
+    """A push event as the summary (``short``) or the report says it: its size and the way it pushes (a
+    negative force along 'left' pushes to the right), e.g. 'push 150 N to the right'."""
+    force = event.get("force_n")
+    angle = event.get("angle_deg", 0.0)
+    if _number(force, "g", "") != "-" and force < 0:  # the opposite way, at the force's size
+        force, angle = -force, angle + 180.0
+    towards = f" {way(angle)}" if _number(angle, "g", "") != "-" else ""
     if short:
-        return f"push {_number(event.get('force_n'), '+.0f', ' N')}{towards}"
-    return f"push {event['force_n']:+.0f} N{towards} for {event['duration_s']} s on {event['body']}"
+        return f"push {_number(force, '.0f', ' N')}{towards}"
+    return f"push {_number(force, '.0f', ' N')}{towards} for {event['duration_s']} s on {event['body']}"
+
+
+# how each named direction reads after "push 150 N"
+_WAYS = {"forward": "forward", "left": "to the left", "backward": "backward", "right": "to the right"}
+
+
+def way(angle: float) -> str:
+    """Where a push along ``angle`` [deg] (0 forward, 90 left) pushes: 'to the left', 'at 30 deg'."""
+    named = direction_words(angle)
+    if named in _WAYS:
+        return _WAYS[named]
+    turned = (angle + 180.0) % 360.0 - 180.0  # (-180, 180]: left of forward is positive
+    return f"at {turned:g} deg ({'left' if turned > 0 else 'right'} of forward)"
 
 
 def _number(value, form: str, unit: str) -> str:

@@ -29,16 +29,28 @@ SUMMARY_KEYS = (
     ("mean_speed_mps", "mean speed", "m/s"),
     ("lateral_distance_m", "sideways (left +)", "m"), ("lateral_speed_mps", "mean sideways speed", "m/s"),
     ("heading_drift_deg", "heading drift (left +)", "deg"),
-    ("steps", "foot strikes", ""), ("flight_fraction", "flight fraction", ""),
+    ("steps", "foot strikes", ""), ("flight_fraction", "time in flight", "%"),
     ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"), ("timestep_s", "physics timestep", "s"),
     ("physics_steps", "physics steps", ""), ("wall_s", "wall time", "s"),
 )
 
 
-def _value(value) -> str:
+PERCENT = {"flight_fraction"}  # fractions [-] the page shows in percent
+
+
+def _value(value, key: str = "") -> str:
+    if key in PERCENT and isinstance(value, int | float):
+        return percent(value)
     if isinstance(value, float):
         return f"{value:.4g}"
     return esc(value)
+
+
+def percent(fraction: float) -> str:
+    """A fraction [-] in percent to one decimal, a trace above zero as '< 0.1' (never 1.667e-03)."""
+    if 0 < fraction < 0.0005:
+        return "< 0.1"
+    return f"{100 * fraction:.1f}"
 
 
 def outcome(metrics: dict) -> str:
@@ -62,7 +74,7 @@ def summary(metrics: dict) -> str:
     rows = [f"<tr><th>outcome</th><td>{status}</td></tr>"]
     for key, label, unit in SUMMARY_KEYS:
         if metrics.get(key) is not None:
-            rows.append(f"<tr><th>{label}</th><td>{_value(metrics[key])} {unit}</td></tr>")
+            rows.append(f"<tr><th>{label}</th><td>{_value(metrics[key], key)} {unit}</td></tr>")
     return "<table>" + "".join(rows) + "</table>"
 
 

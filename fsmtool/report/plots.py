@@ -135,6 +135,15 @@ def canvas(ts: dict, labels: list[str], phases, *, events=None, fall=None, end=N
                   [palette[k] for k in keys], list(events or []), fall, right * (1 + PAD))
 
 
+def name_axes(ax, name: str, unit: str, note: str = "") -> None:
+    """A channel's name (and ``note``) inside the top left of its axes, its unit as the y label: a
+    name beside the axis, over three lines, was clipped at the figure's edge ("nip_l") on a 3D body's
+    twelve stacked rows."""
+    ax.set_ylabel(unit)
+    ax.text(0.004, 1 - 1.5 * STRIP, f"{name}{note}", transform=ax.transAxes, ha="left", va="top",
+            fontsize="small", bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 1})
+
+
 def _figure(height: float, rows: int):
     from matplotlib.figure import Figure
 
@@ -149,9 +158,8 @@ def joints_figure(c: Canvas, ts: dict, channels) -> object:
         c.dress(ax, label_fall=i == 0)
         ax.plot(c.t, ts["angle"][c.keep, i], color="black", lw=1, label="angle")
         ax.plot(c.t, ts["target"][c.keep, i], color="tab:blue", lw=1, ls="--", label="target")
-        frame = " (world)" if name == "torso" else ""
-        ax.set_ylabel(f"{name}{frame}\n[rad]")
-    axes[0].legend(loc="upper left", fontsize="small")
+        name_axes(ax, name, "[rad]", " (world)" if name == "torso" else "")
+    axes[0].legend(loc="upper right", fontsize="small")
     axes[-1].set_xlabel("time [s]")
     c.legend(fig)
     fig.subplots_adjust(top=0.92, bottom=0.05, **MARGINS)
@@ -210,8 +218,8 @@ def torques_figure(c: Canvas, ts: dict, channels, torque_low, torque_high, at_li
         for limit in (torque_low[i], torque_high[i]):
             if np.isfinite(limit):
                 ax.axhline(limit, color="crimson", lw=1, ls=":")
-        share = f"\n{100 * at_limit[name]:.0f}% at limit" if at_limit and name in at_limit else ""
-        ax.set_ylabel(f"{name}\n[N m]{share}")
+        share = f": {100 * at_limit[name]:.0f}% at limit" if at_limit and name in at_limit else ""
+        name_axes(ax, name, "[N m]", share)
     axes[-1].set_xlabel("time [s]")
     c.legend(fig)
     fig.subplots_adjust(top=0.9, bottom=0.06, **MARGINS)

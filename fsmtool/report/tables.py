@@ -78,7 +78,7 @@ def torque_section(metrics: dict) -> str:
 
 def perturbations_section(events: list[dict] | None) -> str:
     """Each perturbation event (in the words of its kind, fsmtool/perturb) and whether the biped was still
-    up 2 s later."""
+    up 2 s after it."""
     if not events:
         return ""
     rows = []
@@ -87,7 +87,7 @@ def perturbations_section(events: list[dict] | None) -> str:
         up = {True: '<span class="ok">yes</span>', False: '<span class="fell">no</span>',
               None: "run ended first"}[e["up_2s_later"]]
         rows.append([f"{e['t']:.2f}", what, up])
-    return "<h2>Perturbations</h2>" + table(["time [s]", "what", "up 2 s later"], rows)
+    return "<h2>Perturbations</h2>" + table(["time [s]", "what", "still up 2 s later"], rows)
 
 
 
