@@ -333,3 +333,40 @@ def test_compare_reads_a_3d_run_with_more_channels(tmp_path):
     out = tmp_path / "cmp"
     out.mkdir()
     assert {p.name for p in write_compare(items, out)} >= {"compare.html", "compare-cycles.svg"}
+
+
+def test_distance_has_no_leader_between_runs_of_different_lengths(tmp_path):
+    # the same speed over 12 s and 8 s: the longer one went further only because it ran longer
+    long, short = _folder(tmp_path / "long", "long", 1.0, 100.0, 12.0), _folder(tmp_path / "short", "short",
+                                                                              1.0, 100.0, 8.0)
+    out = tmp_path / "cmp"
+    out.mkdir()
+    write_compare(entries([read_run(long), read_run(short)]), out)
+    page = (out / "compare.html").read_text()
+    assert "Farthest" not in page and 'class="best"' not in _row(page, "distance")
+    assert "No run is called farthest: they were simulated for different times (long 12 s, short 8 s)" in page
+    same = (_folder(tmp_path / "a", "a", 1.2, 100.0), _folder(tmp_path / "b", "b", 0.8, 100.0))
+    (tmp_path / "cmp2").mkdir()
+    write_compare(entries([read_run(p) for p in same]), tmp_path / "cmp2")
+    assert "Farthest (distance): <b>a</b>" in (tmp_path / "cmp2" / "compare.html").read_text()
+
+
+def test_a_run_is_drawn_apart_from_the_human_walking_bands(tmp_path):
+    from fsmtool.report.overlay import cycles_plot
+
+    walk = _folder(tmp_path / "walk", "walk", 1.0, 100.0)
+    running = tmp_path / "running"  # stance 0.35 of the cycle, legs half a cycle apart: flight, a run
+    ts, tables = recording(duration=8.0, speed=3.0, stance=0.35)
+    running.mkdir()
+    write_timeseries(running / "timeseries.npz", {**ts, **tables}, ["run"], channel_labels())
+    write_json(running / "metrics.json", {"machine": "run", "kind": "machine", "model": "biped2d",
+                                          "fell": False, "duration_s": 8.0, "simulated_s": 8.0,
+                                          "distance_m": 24.0, "mean_speed_mps": 3.0,
+                                          "sum_abs_joint_velocity": 100.0})
+    write_json(running / MANIFEST, manifest("simulate", "run", ["metrics.json", "timeseries.npz"]))
+    items = entries([read_run(walk), read_run(running)])
+    both = cycles_plot(items, tmp_path / "both.svg").read_text()
+    assert "the runs, which no human walking band fits" in both
+    assert both.count("human mean") == 1  # the walks' panel only (its legend)
+    alone = cycles_plot(items[1:], tmp_path / "run.svg").read_text()
+    assert "human mean" not in alone and "human +-1 SD" not in alone

@@ -157,3 +157,20 @@ def test_resume_refuses_another_scenario(tmp_path, capsys):
     assert [s["label"] for s in result["scenarios"]["training"]] == [str(scenario)]
     assert main(base + ["--resume"]) == 2
     assert f"--scenario {scenario} (this run: not given)" in capsys.readouterr().err
+
+
+def test_a_finished_search_prints_its_outcome_not_its_whole_result(tmp_path, capsys):
+    out = tmp_path / "opt"
+    assert main(["optimize", str(ROOT / "machines" / "stand.yaml"), "--generations", "1", "--population",
+                 "2", "--duration", "0.3", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out.splitlines()
+    result = json.loads((out / "result.json").read_text())
+    base, best = result["baseline"]["training"]["cost"], result["best"]["training"]["cost"]
+    assert printed[0] == (f"best cost {best:.4g} against the baseline's {base:.4g} "
+                          f"({100 * (best - base) / abs(base):+.1f} %) after {result['evaluations']} "
+                          "evaluations")
+    changes = [line.strip() for line in printed[1:-2]]
+    assert changes == [f"{c['parameter']}: {c['before']:.5g} -> {c['after']:.5g}" for c in result["changes"]]
+    assert printed[-2:] == [f"  best machine: {out / 'best.yaml'}",
+                            f"  result: {out / 'result.json'}, report: {out / 'report.html'}"]
+    assert not any(line.lstrip().startswith(("{", "}", '"')) for line in printed)  # no JSON dump

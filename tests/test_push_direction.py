@@ -12,9 +12,9 @@ import pytest
 from fsmtool.body import load_body
 from fsmtool.errors import MachineError
 from fsmtool.load import load_file
-from fsmtool.perturb import event_words
 from fsmtool.load.kinds import load_data
 from fsmtool.load.yamlsafe import parse_yaml
+from fsmtool.perturb import event_words
 from fsmtool.report.scene import arrow_ends
 from fsmtool.report.tables import perturbations_section
 from fsmtool.sim.world import World

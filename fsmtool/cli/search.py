@@ -3,7 +3,6 @@ through the engine, checkpointed after every generation, with every output writt
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 from dataclasses import replace
@@ -146,9 +145,29 @@ def _loop(args, runner, out: Path, made: tuple, machine_file, run) -> int:
         write_report(out / "report.html", result)
         write_json(out / MANIFEST, manifest("optimize", search.name, SEARCH_FILES,
                                             generations=run.search.generation))
-    print(json.dumps({k: result[k] for k in ("baseline", "best", "changes", "evaluations")}, indent=2))
-    print(f"best machine: {out / 'best.yaml'}", file=sys.stderr)
+    print(outcome(result, out))
     return 0
+
+
+def outcome(result: dict, out: Path) -> str:
+    """What a finished search prints: the best cost against the baseline's, the parameters it changed and
+    where its files are (result.json holds the whole result; printing it buried these lines)."""
+    from fsmtool.cli.summary import figure
+    from fsmtool.findings import printable
+
+    base, best = result["baseline"]["training"]["cost"], result["best"]["training"]["cost"]
+    change = figure(100 * (best - base) / abs(base), "+.1f", " %") if base else "-"
+    lines = [f"best cost {figure(best, '.4g')} against the baseline's {figure(base, '.4g')} ({change}) after "
+             f"{result['evaluations']} evaluations"]
+    held = (result["best"].get("heldout") or {}).get("cost")
+    if held is not None:
+        lines.append(f"  held out: {figure(held, '.4g')} (baseline "
+                     f"{figure((result['baseline'].get('heldout') or {}).get('cost'), '.4g')})")
+    lines += [f"  {c['parameter']}: {figure(c['before'], '.5g')} -> {figure(c['after'], '.5g')}"
+              for c in result["changes"]]
+    lines += [f"  best machine: {out / 'best.yaml'}", f"  result: {out / 'result.json'}, report: "
+              f"{out / 'report.html'}"]
+    return "\n".join(printable(line) for line in lines)  # parameter paths and the folder are the user's
 
 
 def _result(runner, run, flags) -> dict:

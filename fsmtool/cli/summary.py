@@ -85,7 +85,8 @@ def _event_line(event: dict) -> str:
     later."""
     from fsmtool.perturb import event_words
 
-    up = {True: "still up 2 s later", False: "DOWN within 2 s", None: "run ended within 2 s"}[event["up_2s_later"]]
+    up = {True: "still up 2 s later", False: "DOWN within 2 s",
+          None: "run ended within 2 s"}[event["up_2s_later"]]
     what = event_words(event, short=True)
     return f"  {figure(event.get('t'), '6.2f')} s  {what:<24} {up}"
 

@@ -10,24 +10,19 @@ from pathlib import Path
 import numpy as np
 
 from fsmtool.analysis.folder import RunFolder
-from fsmtool.analysis.gait import PERCENT, GaitAnalysis, analyse, figures
-from fsmtool.analysis.normative import CLINICAL_NAME, SAGITTAL, clinical, reference_used
+from fsmtool.analysis.gait import GaitAnalysis, analyse, figures
+from fsmtool.analysis.normative import SAGITTAL, reference_used
 from fsmtool.analysis.series import gait_series
-from fsmtool.body.channels import LEG_KINDS
 from fsmtool.findings import printable
-from fsmtool.report.cycles import ZOOM_WINDOW, draw_human
 from fsmtool.report.files import atomic, write_json
 from fsmtool.report.html import STYLE
-from fsmtool.report.svg import Chart
-from fsmtool.report.tables import esc
+from fsmtool.report.overlay import cycles_plot, time_plot
+from fsmtool.report.tables import esc, number
 
 COMPARE_FILES = ("compare.html", "compare.json", "compare-cycles.svg", "compare-time.svg")
 # what a compare folder held before its plots were SVG: such a folder is still an earlier compare's
 EARLIER_FILES = ("compare-cycles.png", "compare-time.png")
 MAX_RUNS = 8  # runs on one page: each needs a colour one can tell apart
-# matplotlib's tab10, the runs' colours in order
-TAB10 = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-         "#bcbd22", "#17becf")
 EXTRA_STYLE = """.best{background:#e3f3e3;font-weight:bold}.most{background:#fbe6cf;font-weight:bold}
 .tag{font-size:0.8em;font-weight:normal;color:#555}.headline li{margin:0.3em 0}"""
 # (key, label, unit, format, what the largest value is called, the class marking it)
@@ -69,8 +64,8 @@ class Entry:
 
 def _number(value) -> float | None:
     """A finite float, or None (what a table cell shows as "-")."""
-    return float(value) if isinstance(value, int | float) and not isinstance(value, bool) \
-        and math.isfinite(value) else None
+    finite = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+    return float(value) if finite else None
 
 
 def _ratio(top: float | None, bottom: float | None) -> float | None:
@@ -134,7 +129,21 @@ def entries(runs: list[RunFolder]) -> list[Entry]:
     return out
 
 
+# figures that add up over the time simulated: a run's lead in them means nothing unless every run was
+# simulated for the same time (a 30 s walk is not "farthest" against a 20 s one)
+OVER_TIME = ("distance_m",)
+SAME_TIME = 0.01  # [-] simulated times within this share of each other count as the same
+
+
+def same_time(items: list[Entry]) -> bool:
+    """Whether every run was simulated for the same time (within SAME_TIME)."""
+    times = [e.figures.get("simulated_s") for e in items]
+    return None not in times and max(times) - min(times) <= SAME_TIME * max(times)
+
+
 def _leader(items: list[Entry], key: str) -> int | None:
+    if key in OVER_TIME and not same_time(items):
+        return None
     values = [e.figures.get(key) for e in items]
     known = [(v, i) for i, v in enumerate(values) if v is not None]
     if len(known) < 2 or len({v for v, _ in known}) < 2:
@@ -155,6 +164,10 @@ def headline(items: list[Entry]) -> list[str]:
         best = items[lead].figures[key]
         lines.append(f"{word.capitalize()} ({label}): <b>{esc(items[lead].label)}</b>, "
                      f"{format(best, fmt)}{unit} against {esc(', '.join(others))}")
+    if not same_time(items):
+        times = ", ".join(f"{e.label} {number(e.figures.get('simulated_s'))} s" for e in items)
+        lines.append(f"No run is called farthest: they were simulated for different times ({esc(times)}); "
+                     "mean speed compares them")
     for e in items:
         if e.figures["fell"]:
             lines.append(f'<span class="fell">{esc(e.label)} fell at {e.figures["simulated_s"]:.2f} '
@@ -190,63 +203,6 @@ def table(items: list[Entry]) -> str:
         shown_unit = f" [{unit}]" if unit and unit != "%" else ""
         rows.append(f"<tr><th>{esc(label)}{shown_unit}{tag}</th>{cells}</tr>")
     return "<table>" + "".join(rows) + "</table>"
-
-
-def _colours(n: int) -> list[str]:
-    return [TAB10[i % len(TAB10)] for i in range(n)]
-
-
-def cycles_plot(items: list[Entry], path: Path) -> Path:
-    """Each run's (and segment's) mean hip, knee and ankle curve +-1 SD over the cycle, on the human bands."""
-    scored = [figures(g, e.analysis.reference) for e in items for g in e.analysis.segments if g.cycles]
-    ref = next((r for r in map(reference_used, scored) if r is not None), None)  # the first run's
-    human = f"grey: human walking ({ref.key}, {ref.title})" if ref else "no human reference"
-    chart = Chart(1000, f"mean joint curves +-1 SD over the gait cycle; {human}")
-    for k, variable in enumerate(SAGITTAL):
-        last = k == len(SAGITTAL) - 1
-        ax = chart.add(250, xlim=(0.0, 100.0), ylabel=f"{CLINICAL_NAME[variable]}\n[deg]",
-                       xlabel="% of the gait cycle (touch-down to touch-down of the same foot; both legs "
-                              "pooled)" if last else "")
-        draw_human(ax, variable, ref)  # behind the runs' curves
-        for e, colour in zip(items, _colours(len(items)), strict=True):
-            for g in (g for g in e.analysis.segments if g.cycles):
-                curves = g.clinical_cycles()[variable]
-                mean, sd = curves.mean(axis=0), curves.std(axis=0)
-                name = e.label if len(e.analysis.segments) == 1 else f"{e.label}: {g.machine}"
-                score = figures(g, e.analysis.reference).get("naturalness")
-                ax.band(PERCENT, mean - sd, mean + sd, colour, opacity=0.2)
-                ax.line(PERCENT, mean, colour, width=2,
-                        label=f"{name} ({len(g.cycles)} cycles, naturalness "
-                              f"{'-' if score is None else format(score, '.2f')})" if k == 0 else None)
-        if k:
-            ax.legend.clear()  # one legend, on the first joint
-    return _save(chart, path)
-
-
-def time_plot(items: list[Entry], path: Path, window: float = ZOOM_WINDOW) -> Path:
-    """Forward speed and height of the centre of mass over each whole run, then the left leg's joints over
-    each run's last ``window`` seconds."""
-    chart = Chart(1000)
-    speed = chart.add(170, ylabel="COM forward\nspeed [m/s]")
-    height = chart.add(170, ylabel="COM height [m]", xlabel="time [s]")
-    joints = [chart.add(150, ylabel=f"left {CLINICAL_NAME[kind]}\n[deg]",
-                        xlabel=f"time before the end of each run [s] (its last {window:g} s)"
-                        if k == len(LEG_KINDS) - 1 else "") for k, kind in enumerate(LEG_KINDS)]
-    for e, colour in zip(items, _colours(len(items)), strict=True):
-        time = np.asarray(e.arrays["time"], float)
-        speed.line(time, e.arrays["com_vel"][:, 0], colour, label=e.label)
-        height.line(time, e.arrays["com"][:, 2], colour)
-        series = gait_series(e.arrays, e.arrays)
-        last = time >= time[-1] - window
-        for k, kind in enumerate(LEG_KINDS):
-            joints[k].line(time[last] - time[-1], clinical(kind, series.angle[last, k, 0]), colour)
-    return _save(chart, path)
-
-
-def _save(chart: Chart, path: Path) -> Path:
-    with atomic(path) as tmp:
-        tmp.write_text(chart.svg(), encoding="utf-8")
-    return path
 
 
 def write_compare(items: list[Entry], out: Path) -> list[Path]:

@@ -217,7 +217,19 @@ def gait_section(gait: dict, files: list[str]) -> str:
         rows = "".join(f"<tr><th>{label}</th><td>{value}</td></tr>" for label, value in _figure_rows(f))
         parts.append(f"<table>{rows}</table>{_human_rows(f)}")
     for name in files:
-        caption = ("The last seconds: joints against their targets, feet on the ground" if name == ZOOM else
-                   "Joints over the gait cycle against human walking (grey: the reference above, +-1 SD)")
+        caption = html.escape(_caption(name, gait))
         parts.append(f'<h3>{caption}</h3><img src="{name}" alt="{caption}">')
     return "".join(parts)
+
+
+def _caption(name: str, gait: dict) -> str:
+    """A figure's heading: each segment's cycle figure named by its segment, the human band said only
+    where one is drawn (a walk), so no two headings read the same."""
+    if name == ZOOM:
+        return "The last seconds: joints against their targets, feet on the ground"
+    k = CYCLE_FILES.index(name)
+    figures = gait["segments"][k - 1] if k and "segments" in gait else gait
+    whose = f"Segment {k} ({figures.get('machine', '?')}): joints" if k else "Joints"
+    if figures.get("human"):
+        return f"{whose} over the gait cycle against human walking (grey: the reference above, +-1 SD)"
+    return f"{whose} over the gait cycle (a {figures.get('kind') or 'gait'}: no human band drawn)"

@@ -40,7 +40,7 @@ PERCENT = {"flight_fraction"}  # fractions [-] the page shows in percent
 
 def _value(value, key: str = "") -> str:
     if key in PERCENT and isinstance(value, int | float):
-        return percent(value)
+        return esc(percent(value))
     if isinstance(value, float):
         return f"{value:.4g}"
     return esc(value)
