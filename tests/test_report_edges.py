@@ -75,3 +75,34 @@ def test_each_figure_of_a_composite_has_its_own_heading():
     assert len(headings) == len(set(headings))
     assert "Segment 1 (walk): joints over the gait cycle against human walking" in page
     assert "Segment 2 (run): joints over the gait cycle (a run: no human band drawn)" in page
+
+
+def test_a_3d_run_gets_its_sideways_position_and_heading_over_time(tmp_path):
+    from fsmtool.body.channels import CHANNELS
+    from fsmtool.report.html import plots_section
+    from fsmtool.report.plots import PLOTS, sideways_figure, write_plots
+
+    channels = SPATIAL.names
+    ts = _ts(channels)
+    ts["com"] = np.stack([ts["time"], 0.3 * np.sin(ts["time"]), np.full_like(ts["time"], 1.0)], axis=1)
+    ts["com_vel"], ts["contact"] = np.zeros_like(ts["com"]), np.zeros((ts["time"].size, 2), bool)
+    push = {"kind": "push", "t": 1.0, "force_n": -150.0, "angle_deg": 90.0, "duration_s": 0.1,
+            "body": "torso"}
+    fig = sideways_figure(canvas(ts, ["lift", "reach"], None, events=[push]), ts, channels)
+    side, heading = fig.axes
+    curves = lambda ax: [line for line in ax.lines if len(line.get_xdata()) > 2]  # noqa: E731
+    assert np.array_equal(curves(side)[0].get_ydata(), ts["com"][:, 1])  # the COM's y [m], left +
+    heading_rad = ts["angle"][:, channels.index("heading")]
+    assert np.allclose(curves(heading)[0].get_ydata(), np.degrees(heading_rad))  # [deg]
+    assert [t.get_text().strip() for t in side.texts] == ["150 N to the right"]  # where the push pushes
+    assert any(list(line.get_xdata()) == [1.0, 1.0] for line in side.lines)  # its dashed line
+    low, high = -np.full(12, 300.0), np.full(12, 300.0)
+    written = write_plots(ts, ["lift", "reach"], tmp_path, channels=channels, torque_low=low,
+                          torque_high=high, events=[push])
+    assert "sideways.png" in [p.name for p in written] and (tmp_path / "sideways.png").is_file()
+    assert PLOTS["sideways.png"].startswith("3D: ") and "<h3>3D: " in plots_section(["sideways.png"])
+    planar = {**ts, "angle": ts["angle"][:, :7], "target": ts["target"][:, :7], "torque": ts["torque"][:, :6]}
+    (tmp_path / "planar").mkdir()
+    flat = write_plots(planar, ["lift", "reach"], tmp_path / "planar", channels=CHANNELS,
+                       torque_low=low[:6], torque_high=high[:6])
+    assert "sideways.png" not in [p.name for p in flat]  # a planar body cannot move sideways

@@ -32,6 +32,8 @@ PLOTS = {
     "torso.png": "Torso pitch",
     "contacts.png": "Foot contacts",
     "torques.png": "Joint torques against the actuator limits",
+    "sideways.png": "3D: the centre of mass's sideways position and the heading over time (dashed: "
+                    "perturbations, each push labelled with where it pushes)",
 }
 
 
@@ -226,6 +228,33 @@ def torques_figure(c: Canvas, ts: dict, channels, torque_low, torque_high, at_li
     return fig
 
 
+def sideways_figure(c: Canvas, ts: dict, channels) -> object:
+    """A 3D run's sideways COM position (left +) and heading over time, each push marked by where it
+    pushes: a side push and the excursion it causes, which the sagittal plots cannot show."""
+    from fsmtool.perturb import event_words
+
+    fig, (side_ax, heading_ax) = _figure(6, 2)
+    c.dress(side_ax, label_fall=True)
+    c.dress(heading_ax)
+    side_ax.plot(c.t, ts["com"][c.keep, 1], color="black", lw=1)
+    side_ax.set_ylabel("COM sideways\n(left +) [m]")
+    heading = np.degrees(ts["angle"][c.keep, channels.index("heading")])
+    heading_ax.plot(c.t, heading, color="black", lw=1, label="heading")
+    heading_ax.plot(c.t, np.degrees(ts["target"][c.keep, channels.index("heading")]), color="tab:blue",
+                    lw=1, ls="--", label="target")
+    heading_ax.set_ylabel("heading (left +)\n[deg]")
+    heading_ax.legend(loc="upper right", fontsize="small")
+    heading_ax.set_xlabel("time [s]")
+    for event in c.events:  # where each push pushes, beside its line
+        if event.get("kind") == "push":
+            side_ax.text(event["t"], 0.04, " " + event_words(event, short=True).removeprefix("push "),
+                         transform=side_ax.get_xaxis_transform(), rotation=90, va="bottom",
+                         fontsize="x-small", color="crimson")
+    c.legend(fig)
+    fig.subplots_adjust(top=0.84, bottom=0.1, **MARGINS)
+    return fig
+
+
 def write_plots(ts: dict, labels: list[str], out: Path, *, channels: tuple[str, ...], torque_low,
                 torque_high, phases=None, events=None, fall=None, end=None, at_limit=None) -> list[Path]:
     """Write every plot of the recorded time series ``ts`` into ``out``; returns the files written.
@@ -234,6 +263,8 @@ def write_plots(ts: dict, labels: list[str], out: Path, *, channels: tuple[str, 
     the fall's mark, ``end`` [s] the time simulated, ``at_limit`` the share of time at the torque limit.
     """
     c = canvas(ts, labels, phases, events=events, fall=fall, end=end)
-    figures = (joints_figure(c, ts, channels), com_figure(c, ts), torso_figure(c, ts), contacts_figure(c, ts),
-               torques_figure(c, ts, channels, torque_low, torque_high, at_limit))  # in PLOTS' order
-    return [_save(fig, out / name) for name, fig in zip(PLOTS, figures, strict=True)]
+    figures = [joints_figure(c, ts, channels), com_figure(c, ts), torso_figure(c, ts), contacts_figure(c, ts),
+               torques_figure(c, ts, channels, torque_low, torque_high, at_limit)]  # in PLOTS' order
+    if "heading" in channels:  # a 3D body: it moves sideways and turns
+        figures.append(sideways_figure(c, ts, channels))
+    return [_save(fig, out / name) for name, fig in zip(PLOTS, figures, strict=False)]
