@@ -8,6 +8,7 @@ from pathlib import Path
 from fsmtool.errors import UsageError
 
 VIDEO_FPS = 30  # [1/s] frames kept for --video
+CAMERAS = ("side", "front", "top", "follow")  # fsmtool.report.scene.CAMERAS (a test keeps them one list)
 
 
 def add_parser(parser) -> None:
@@ -24,6 +25,9 @@ def add_parser(parser) -> None:
                         help="scenario YAML: terrain, friction, pushes, balls (see docs/scenarios.md)")
     parser.add_argument("--video", action="store_true",
                         help="also render report.mp4 and report.gif offscreen (camera following the biped)")
+    parser.add_argument("--camera", choices=CAMERAS, metavar="|".join(CAMERAS),
+                        help="the video's camera: side (default: from the right, following the biped), front "
+                        "(from ahead), top (from above), follow (behind, turning with the biped's heading)")
     parser.add_argument("--video-size", metavar="WxH",
                         help="size of report.mp4 in pixels, even numbers (default 480x360; the GIF is half)")
     parser.add_argument("--no-report", action="store_true",
@@ -50,6 +54,8 @@ def run(args) -> int:
     size = video_size(args.video_size) if args.video_size is not None else None
     if size is not None and not args.video:
         raise UsageError("--video-size sets the video's size; it needs --video")
+    if getattr(args, "camera", None) is not None and not args.video:
+        raise UsageError(f"--camera {args.camera} chooses the video's camera; it needs --video")
     if args.video:
         if args.no_report:
             raise UsageError("--video makes a report; it cannot go with --no-report")
@@ -124,7 +130,7 @@ def _write(args, result, staging: Path, size=None, reference: str | None = None)
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
             written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
-                                    reference=reference)
+                                    reference=reference, camera=getattr(args, "camera", None) or "side")
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))

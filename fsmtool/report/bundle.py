@@ -24,7 +24,7 @@ RAW_STATE = ("qpos", "qvel")
 
 
 def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None,
-                 reference: str | None = None) -> list[Path]:
+                 reference: str | None = None, camera: str = "side") -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.trial.SimulationRun (and, for a video, one run with a
@@ -32,7 +32,7 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
     written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
     ``reference``: the human reference to score the gait against (fsmtool.analysis.reference.choose: a
-    family or a key; None: the default).
+    family or a key; None: the default); ``camera``: the video's (fsmtool.report.scene.CAMERAS).
     """
     program, metrics, ts = run.program, run.metrics, run.timeseries
     labels = state_labels(program)
@@ -52,7 +52,7 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
                               analysis, metrics["gait"], out)
         lab = pool.submit(write_lab, ts, run.biped, analysis, metrics["gait"], metrics.get("mean_speed_mps"),
                           out)
-        written = _write_main(run, out, labels, recorded, video, progress, video_size)
+        written = _write_main(run, out, labels, recorded, video and camera, progress, video_size)
         extras = pending.result()
         lab_gait, lab_files = lab.result()
     mp4, gif = ("report.mp4", "report.gif") if video else (None, None)
@@ -68,8 +68,8 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     return written
 
 
-def _write_main(run, out: Path, labels, recorded: dict, video: bool, progress, video_size) -> list[Path]:
-    """timeseries.npz, the time plots and with ``video`` report.mp4/.gif."""
+def _write_main(run, out: Path, labels, recorded: dict, video, progress, video_size) -> list[Path]:
+    """timeseries.npz, the time plots and with ``video`` (the camera's name) report.mp4/.gif."""
     program, metrics, ts = run.program, run.metrics, run.timeseries
     written = [write_timeseries(out / "timeseries.npz", recorded, labels, program.channels)]
     plots = write_plots(ts, labels, out, channels=program.channels, torque_low=run.biped.torque_low,
@@ -81,7 +81,7 @@ def _write_main(run, out: Path, labels, recorded: dict, video: bool, progress, v
         from fsmtool.report.video import write_run_video
 
         write_run_video(run, labels, out / "report.mp4", out / "report.gif", size=video_size,
-                        progress=progress)
+                        progress=progress, camera=video)
         written += [out / "report.mp4", out / "report.gif"]
     return written
 

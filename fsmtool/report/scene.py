@@ -17,6 +17,13 @@ ARROW_M_PER_N = 1 / 600  # [m/N] arrow length per newton of push: a 300 N push i
 ARROW_LENGTH = (0.2, 1.5)  # [m] shortest and longest arrow, so that any push is visible and on screen
 ARROW_WIDTH = 0.06  # [m]
 ARROW_RGBA = (0.85, 0.1, 0.1, 1.0)
+# The video's cameras: side is the model's camera (the body layer's, tracking the centre of mass from the
+# right of the walking direction: fsmtool/body/assemble.py); the others are free cameras aimed at the
+# centre of mass each frame, as (azimuth [deg], elevation [deg], distance [m]); follow turns with the
+# biped's heading, behind it, so a side push is seen across the frame and not end-on.
+CAMERAS = ("side", "front", "top", "follow")
+DEFAULT_CAMERA = "side"
+FREE_VIEWS = {"front": (180.0, -10.0, 4.0), "top": (90.0, -89.0, 5.0), "follow": (0.0, -15.0, 3.5)}
 
 
 def leg_bodies(model, biped) -> dict[str, list[int]]:
@@ -72,3 +79,34 @@ def add_push_arrows(scene, data, pushes) -> int:
         scene.ngeom += 1
         drawn += 1
     return drawn
+
+
+def camera_of(name: str, model_camera: str, root_body: int):
+    """What ``mujoco.Renderer.update_scene`` takes as the camera for each frame: the model's camera
+    ``model_camera`` for side, else ``aim(data)`` giving a free camera on the centre of mass of the tree
+    under ``root_body``; UsageError naming the choices for another ``name``."""
+    import math
+
+    import mujoco
+
+    from fsmtool.errors import UsageError
+
+    if name == "side":
+        return model_camera
+    if name not in FREE_VIEWS:
+        raise UsageError(f"--camera {name!r}: no such camera; choose one of {', '.join(CAMERAS)}")
+    azimuth, elevation, distance = FREE_VIEWS[name]
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    camera.elevation, camera.distance = elevation, distance
+
+    def aim(data):
+        camera.lookat[:] = data.subtree_com[root_body]
+        turn = 0.0
+        if name == "follow":  # the root body's heading: its x axis projected on the ground
+            frame = data.xmat[root_body]
+            turn = math.degrees(math.atan2(frame[3], frame[0]))
+        camera.azimuth = azimuth + turn
+        return camera
+
+    return aim

@@ -126,11 +126,13 @@ def _label(image: np.ndarray, text: str, alert: str | None = None) -> np.ndarray
     return np.asarray(picture)
 
 
-def render_frames(model, states: np.ndarray, labels: list, *, camera: str, width: int = WIDTH,
+def render_frames(model, states: np.ndarray, labels: list, *, camera, width: int = WIDTH,
                   height: int = HEIGHT, decorate=None):
     """Yield one labelled RGB frame (height, width, 3) per row of ``states`` (qpos of ``model``).
 
-    A label is a text or a (text, alert) pair; ``decorate(i, scene, data)`` may add geoms to frame i's scene.
+    ``camera``: a camera's name in ``model``, or ``camera(data)`` giving each frame's (fsmtool.report.scene
+    camera_of). A label is a text or a (text, alert) pair; ``decorate(i, scene, data)`` may add geoms to
+    frame i's scene.
     """
     import mujoco
 
@@ -141,7 +143,7 @@ def render_frames(model, states: np.ndarray, labels: list, *, camera: str, width
             text, alert = (label, None) if isinstance(label, str) else label
             data.qpos[:] = qpos
             mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=camera)
+            renderer.update_scene(data, camera=camera(data) if callable(camera) else camera)
             if decorate is not None:
                 decorate(i, renderer.scene, data)
             yield _label(renderer.render(), text, alert)
@@ -150,7 +152,7 @@ def render_frames(model, states: np.ndarray, labels: list, *, camera: str, width
 
 
 def write_video(model, states: np.ndarray, labels: list, mp4: Path, gif: Path | None = None,
-                *, camera: str, fps: int = FPS, progress=None, size: tuple[int, int] = (WIDTH, HEIGHT),
+                *, camera, fps: int = FPS, progress=None, size: tuple[int, int] = (WIDTH, HEIGHT),
                 decorate=None) -> int:
     """Render ``states`` to ``mp4`` (and a 10 fps half-size ``gif``), each written whole or not at all.
 
@@ -210,10 +212,11 @@ def check_size(width: int, height: int) -> None:
 
 
 def write_run_video(run, labels: list[str], mp4: Path, gif: Path | None, *, size=(WIDTH, HEIGHT),
-                    progress=None) -> int:
+                    progress=None, camera: str = "side") -> int:
     """The video of a recorded ``run`` kept with a frame rate: legs coloured, pushes as arrows, the fall
-    labelled, the second after a fall included (fsmtool.sim.observers.Film.play_after_fall)."""
-    from fsmtool.report.scene import add_push_arrows, render_model
+    labelled, the second after a fall included (fsmtool.sim.observers.Film.play_after_fall), seen by
+    ``camera`` (fsmtool.report.scene.CAMERAS)."""
+    from fsmtool.report.scene import add_push_arrows, camera_of, render_model
 
     check_size(*size)
     world, film, metrics = run.world, run.film, run.metrics
@@ -225,5 +228,6 @@ def write_run_video(run, labels: list[str], mp4: Path, gif: Path | None, *, size
         add_push_arrows(scene, data, world.pushes_at(times[i]))
 
     model = render_model(world.model, run.biped, *size)
-    return write_video(model, np.asarray(film.frames), text, mp4, gif, camera=world.camera,
+    view = camera_of(camera, world.camera, int(run.biped.root_body))
+    return write_video(model, np.asarray(film.frames), text, mp4, gif, camera=view,
                        progress=progress, size=size, decorate=decorate)
