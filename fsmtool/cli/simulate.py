@@ -30,6 +30,10 @@ def add_parser(parser) -> None:
                         "(from ahead), top (from above), follow (behind, turning with the biped's heading)")
     parser.add_argument("--video-size", metavar="WxH",
                         help="size of report.mp4 in pixels, even numbers (default 480x360; the GIF is half)")
+    parser.add_argument("--export", metavar="FORMATS",
+                        help="also write the motion for other tools, comma-separated: gltf (motion.gltf: the "
+                        "body's meshes animated), bvh (motion.bvh: a joint-angle skeleton), mot (motion.mot: "
+                        "OpenSim's joint angles in degrees); see docs/report.md")
     parser.add_argument("--no-report", action="store_true",
                         help="write metrics.json only: no time series, plots or report.html")
     parser.add_argument("--progress", action="store_true",
@@ -63,6 +67,7 @@ def run(args) -> int:
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
+    formats = _formats(args)
     reference = _reference(args.reference)
     if reference is not None and args.no_report:
         raise UsageError("--reference scores the report's gait analysis; it cannot go with --no-report")
@@ -78,6 +83,10 @@ def run(args) -> int:
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
             written = _write(args, result, folder.staging, size, reference or spec.analysis.reference)
+            if formats:
+                from fsmtool.report.export import write_exports
+
+                written += [p.name for p in write_exports(result, folder.staging, formats, spec.name)]
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
         folder.discard()
@@ -103,6 +112,18 @@ def _simulate(args, spec, scenario, duration, control_dt):
     finally:
         bar.close()
     return result
+
+
+def _formats(args) -> tuple[str, ...]:
+    """The formats of --export (none without it); a usage error for an unknown one or --no-report."""
+    text = getattr(args, "export", None)
+    if text is None:
+        return ()
+    if args.no_report:
+        raise UsageError("--export writes the recorded motion; it cannot go with --no-report")
+    from fsmtool.report.export import export_formats
+
+    return export_formats(text)
 
 
 def _reference(name: str | None) -> str | None:

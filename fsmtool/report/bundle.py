@@ -9,6 +9,7 @@ from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.lab import lab_gait, merge, reference_of
 from fsmtool.analysis.series import phase_tables, run_series
 from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
+from fsmtool.report.export import EXPORT_FILES
 from fsmtool.report.html import write_html
 from fsmtool.report.kinetics import LAB_FILES, lab_figures, lab_section
 from fsmtool.report.plots import PLOTS, state_labels, write_plots
@@ -18,7 +19,7 @@ from fsmtool.report.timeseries import write_csv, write_timeseries
 # output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py), an earlier
 # version's gait figures (PNG then) included.
 REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
-                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES)
+                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES, *EXPORT_FILES.values())
 # recorded for the inverse dynamics (fsmtool/analysis/lab.py), not kept in timeseries.npz
 RAW_STATE = ("qpos", "qvel")
 
