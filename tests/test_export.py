@@ -23,7 +23,8 @@ TO_MUJOCO = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # gl
 MM, TENTH_DEG = 1e-3, 0.1
 
 
-@pytest.fixture(scope="module", params=["walk.yaml", "walk3d.yaml"])
+# planar, 3D, and a gymnasium model whose joints sit away from their bodies' origins
+@pytest.fixture(scope="module", params=["walk.yaml", "walk3d.yaml", "walker2d/walk.yaml"])
 def exported(request, tmp_path_factory):
     """A 1.2 s run exported in every format, with the run (its model, recorded qpos)."""
     out = tmp_path_factory.mktemp("export")
@@ -34,19 +35,22 @@ def exported(request, tmp_path_factory):
 
 
 def _truth(run, times):
-    """The recorded qpos at ``times`` [s] and the model's bodies and geoms placed by MuJoCo from it."""
+    """The recorded qpos at ``times`` [s] and the model's bodies, geoms and joint anchors placed by MuJoCo
+    from it."""
     model, ts = run.world.model, run.timeseries
     dt = float(ts["time"][1] - ts["time"][0])
     rows = np.rint(np.asarray(times) / dt).astype(int)
     qpos = np.asarray(ts["qpos"])[rows]
-    data, xpos, xquat, geoms = mujoco.MjData(model), [], [], []
+    data, xpos, xquat, geoms, anchors = mujoco.MjData(model), [], [], [], []
     for q in qpos:
         data.qpos[:] = q
         mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)  # the joints' world anchors
         xpos.append(data.xpos.copy())
         xquat.append(data.xquat.copy())
         geoms.append(data.geom_xpos.copy())
-    return qpos, np.array(xpos), np.array(xquat), np.array(geoms)
+        anchors.append(data.xanchor.copy())
+    return qpos, np.array(xpos), np.array(xquat), np.array(geoms), np.array(anchors)
 
 
 def _accessor(gltf, index: int) -> np.ndarray:
@@ -72,7 +76,7 @@ def test_gltf_places_every_body_and_geom_where_mujoco_did(exported):
     (animation,) = gltf.animations
     times = _accessor(gltf, animation.samplers[0].input)
     assert np.allclose(np.diff(times), 1.0 / EXPORT_FPS, atol=1e-6)  # a fixed rate
-    qpos, xpos, xquat, geom_xpos = _truth(run, times)
+    qpos, xpos, xquat, geom_xpos, _ = _truth(run, times)
     model = run.world.model
     moved = {}
     for channel in animation.channels:
@@ -105,13 +109,36 @@ def _zyx(z: float, y: float, x: float) -> np.ndarray:
     return yaw @ pitch @ np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
 
 
+def _bvh_places(mocap, frames: int) -> dict[str, np.ndarray]:
+    """(F, 3) [m] every BVH joint's world position by the file's own kinematics: offsets, then channels."""
+    turns = {"X": lambda a: _zyx(0, 0, a), "Y": lambda a: _zyx(0, a, 0), "Z": lambda a: _zyx(a, 0, 0)}
+    names, out, frames_of = mocap.get_joints_names(), {}, {}
+    for name in names:
+        channels = mocap.joint_channels(name)
+        values = np.radians(np.array(mocap.frames_joint_channels(name, channels), float)) if channels else \
+            np.zeros((frames, 0))
+        parent = mocap.joint_parent(name)
+        if parent is None:  # the root: its position channels, then its rotations
+            origin, turn = np.degrees(values[:, :3]), np.eye(3)[None].repeat(frames, 0)
+            channels, values = channels[3:], values[:, 3:]
+        else:
+            p_origin, p_turn = frames_of[parent.name]
+            origin = p_origin + np.einsum("fij,j->fi", p_turn, np.array(mocap.joint_offset(name), float))
+            turn = p_turn.copy()
+        for c, channel in enumerate(channels):
+            turn = np.array([t @ turns[channel[0]](a) for t, a in zip(turn, values[:, c], strict=True)])
+        frames_of[name] = (origin, turn)
+        out[name] = origin
+    return out
+
+
 def test_bvh_channels_are_the_joint_angles_of_the_run(exported):
     out, run = exported
     mocap = bvh.Bvh((out / "motion.bvh").read_text())
     model = run.world.model
     times = np.arange(mocap.nframes) * mocap.frame_time
     assert mocap.frame_time == pytest.approx(1.0 / EXPORT_FPS)
-    qpos, xpos, _, _ = _truth(run, times)
+    qpos, xpos, xquats, _, anchors = _truth(run, times)
     bodies = biped_bodies(model, int(run.biped.root_body))
     root = model.body(bodies[0]).name
     assert mocap.get_joints_names()[0] == root and len(mocap.get_joints_names()) == len(bodies)
@@ -119,14 +146,17 @@ def test_bvh_channels_are_the_joint_angles_of_the_run(exported):
     assert np.abs(position - xpos[:, bodies[0]]).max() < MM
     euler = np.radians(np.array(mocap.frames_joint_channels(root, ["Zrotation", "Yrotation", "Xrotation"]),
                                 float))
-    for (z, y, x), quat in zip(euler, _truth(run, times)[2][:, bodies[0]], strict=True):
+    for (z, y, x), quat in zip(euler, xquats[:, bodies[0]], strict=True):
         turn = np.zeros(9)
         mujoco.mju_quat2Mat(turn, quat)
         assert np.abs(_zyx(z, y, x) - turn.reshape(3, 3)).max() < 1e-4  # the root's orientation
+    placed = _bvh_places(mocap, len(times))
     checked = 0
     for body in bodies[1:]:
         name = model.body(body).name
-        assert mocap.joint_offset(name) == pytest.approx(tuple(model.body_pos[body]), abs=1e-6)
+        first = model.body_jntadr[body]  # the BVH joint stands where the body's hinges turn (or its origin)
+        where = anchors[:, first] if model.body_jntnum[body] else xpos[:, body]
+        assert np.abs(placed[name] - where).max() < MM, name
         for j in range(model.body_jntadr[body], model.body_jntadr[body] + model.body_jntnum[body]):
             k = int(np.argmax(np.abs(model.jnt_axis[j])))
             values = np.array(mocap.frames_joint_channels(name, ["XYZ"[k] + "rotation"]), float)[:, 0]
@@ -177,6 +207,7 @@ def test_what_bvh_cannot_say_is_refused_naming_the_joint_and_its_axis():
     mujoco.mj_kinematics(model, data)
     motion = Motion(model, (1, 2), np.zeros(1), data.qpos[None].copy(), data.xpos[None, 1:].copy(),
                     data.xquat[None, 1:].copy())
-    with pytest.raises(ModelError, match=r"joint 'tilted' turns about \(0, 0.6, 0.8\) .*about x, y or z"):
+    refused = r"joint 'tilted' turns about \(0, 0.6, 0.8\) in its body; a BVH channel turns about x"
+    with pytest.raises(ModelError, match=refused):
         bvh_text(motion)
     assert token("hip\tl{\n") == "hip_l__"  # a name cannot break a BVH or .mot line

@@ -1,8 +1,9 @@
 """motion.bvh: the biped as a BVH joint-angle skeleton, its hierarchy the model's body tree.
 
 The root carries its world position and orientation (Z, Y, X Euler angles); every other body is a joint
-at its offset from its parent with one rotation channel per hinge, in the order MuJoCo composes them, so
-a channel's value is the hinge's angle (its sign flipped for an axis along -x, -y or -z). Lengths are
+where its hinges turn, at its offset from its parent's, with one rotation channel per hinge in the order
+MuJoCo composes them, so a channel's value is the hinge's angle (its sign flipped for an axis along -x,
+-y or -z). Lengths are
 metres and the axes MuJoCo's (z up, x forward), as in the model.
 """
 
@@ -37,11 +38,20 @@ def channel(model, joint: int) -> tuple[str, float]:
                          "below the root; a BVH joint below the root only rotates (a hinge)")
     axis = np.asarray(model.jnt_axis[joint], float)
     k = int(np.argmax(np.abs(axis)))
-    if not np.isclose(abs(axis[k]), 1.0) or np.any(np.asarray(model.jnt_pos[joint]) != 0):
-        raise ModelError(f"export bvh: joint {name} turns about {_triple(axis)} at "
-                         f"{_triple(model.jnt_pos[joint])} in its body; a BVH channel turns about x, y or z "
-                         "at the body's origin (0, 0, 0)")
+    if not np.isclose(abs(axis[k]), 1.0):
+        raise ModelError(f"export bvh: joint {name} turns about {_triple(axis)} in its body; a BVH channel "
+                         "turns about x (1, 0, 0), y (0, 1, 0) or z (0, 0, 1)")
     return f"{AXES[k]}rotation", float(np.sign(axis[k]))
+
+
+def anchor(model, body: int, joints: list[int]) -> np.ndarray:
+    """[m] where ``body``'s hinges turn, in its frame: the BVH joint stands there (a MuJoCo joint may sit
+    away from its body's origin, as dm_control's and gymnasium's do); ModelError when they differ."""
+    points = {tuple(float(v) for v in model.jnt_pos[j]) for j in joints} or {(0.0, 0.0, 0.0)}
+    if len(points) > 1:
+        raise ModelError(f"export bvh: body {quote(model.body(body).name)}'s joints turn about different "
+                         f"points {', '.join(map(_triple, sorted(points)))}; a BVH joint turns about one")
+    return np.array(points.pop())
 
 
 def _triple(values) -> str:
@@ -81,8 +91,11 @@ def bvh_text(motion: Motion) -> str:
         if body == bodies[0]:
             lines.extend([f"ROOT {_name(model, body)}", "{", "  OFFSET 0.000000 0.000000 0.000000",
                           "  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation"])
-        else:
-            offset = " ".join(f"{v:.6f}" for v in model.body_pos[body])
+        else:  # from the parent's joint to this body's: its place in the parent, plus where its joint is
+            parent = int(model.body_parentid[body])
+            base = anchor(model, parent, motion.joints(parent)) if parent != bodies[0] else np.zeros(3)
+            offset = model.body_pos[body] + anchor(model, body, motion.joints(body)) - base
+            offset = " ".join(f"{v:.6f}" for v in offset)
             names = []
             for j in motion.joints(body):
                 name, sign = channel(model, j)
