@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import mujoco
@@ -192,6 +193,10 @@ def test_export_is_asked_by_name_and_needs_the_report(tmp_path, capsys):
                  "--out", str(tmp_path / "c")]) == 0
     assert (tmp_path / "c" / "motion.mot").is_file() and (tmp_path / "c" / "motion.bvh").is_file()
     assert not (tmp_path / "c" / "motion.gltf").exists()
+    page = (tmp_path / "c" / "report.html").read_text()
+    assert '<a href="motion.mot">' in page and '<a href="motion.bvh">' in page  # the page links them
+    manifest = json.loads((tmp_path / "c" / "fsmtool-run.json").read_text())
+    assert {"motion.mot", "motion.bvh"} <= set(manifest["files"])
 
 
 def test_what_bvh_cannot_say_is_refused_naming_the_joint_and_its_axis():

@@ -82,11 +82,8 @@ def run(args) -> int:
     try:
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging, size, reference or spec.analysis.reference)
-            if formats:
-                from fsmtool.report.export import write_exports
-
-                written += [p.name for p in write_exports(result, folder.staging, formats, spec.name)]
+            written = _write(args, result, folder.staging, size, reference or spec.analysis.reference,
+                             formats)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
         folder.discard()
@@ -139,7 +136,7 @@ def _reference(name: str | None) -> str | None:
     return name
 
 
-def _write(args, result, staging: Path, size=None, reference: str | None = None) -> list[str]:
+def _write(args, result, staging: Path, size=None, reference: str | None = None, export=()) -> list[str]:
     """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
@@ -151,7 +148,8 @@ def _write(args, result, staging: Path, size=None, reference: str | None = None)
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
             written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
-                                    reference=reference, camera=getattr(args, "camera", None) or "side")
+                                    reference=reference, camera=getattr(args, "camera", None) or "side",
+                                    export=export)
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))

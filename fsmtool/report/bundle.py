@@ -9,7 +9,7 @@ from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.lab import lab_gait, merge, reference_of
 from fsmtool.analysis.series import phase_tables, run_series
 from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
-from fsmtool.report.export import EXPORT_FILES
+from fsmtool.report.export import EXPORT_FILES, write_exports
 from fsmtool.report.html import write_html
 from fsmtool.report.kinetics import LAB_FILES, lab_figures, lab_section
 from fsmtool.report.plots import PLOTS, state_labels, write_plots
@@ -25,7 +25,7 @@ RAW_STATE = ("qpos", "qvel")
 
 
 def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None,
-                 reference: str | None = None, camera: str = "side") -> list[Path]:
+                 reference: str | None = None, camera: str = "side", export=()) -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.trial.SimulationRun (and, for a video, one run with a
@@ -33,7 +33,9 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
     written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
     ``reference``: the human reference to score the gait against (fsmtool.analysis.reference.choose: a
-    family or a key; None: the default); ``camera``: the video's (fsmtool.report.scene.CAMERAS).
+    family or a key; None: the default); ``camera``: the video's (fsmtool.report.scene.CAMERAS);
+    ``export``: the formats the motion is also written in (fsmtool.report.export.EXPORT_FILES), linked
+    from the page.
     """
     program, metrics, ts = run.program, run.metrics, run.timeseries
     labels = state_labels(program)
@@ -64,8 +66,11 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
         merge(metrics["gait"], lab_gait)
     sections = [gait_section(metrics["gait"], [p.name for p in gait_files]),
                 lab_section(metrics["gait"], [p.name for p in lab_files])]
+    motion = write_exports(run, out, export, metrics["machine"]) if export else []
     written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
-                              program=program, video_size=video_size, extra=sections))
+                              program=program, video_size=video_size, extra=sections,
+                              files=[p.name for p in motion]))
+    written[-1:-1] = motion
     return written
 
 

@@ -98,23 +98,24 @@ def plots_section(plots: list[str]) -> str:
     return "\n".join(parts)
 
 
-def files_section() -> str:
-    return ('<p>Files: <a href="metrics.json">metrics.json</a>, <a href="timeseries.npz">timeseries.npz</a>, '
-            '<a href="timeseries.csv">timeseries.csv</a></p>')
+def files_section(more=()) -> str:
+    """Links to the data files, and to ``more`` (names in the folder: the motion --export wrote)."""
+    names = ("metrics.json", "timeseries.npz", "timeseries.csv", *more)
+    return "<p>Files: " + ", ".join(f'<a href="{esc(n)}">{esc(n)}</a>' for n in names) + "</p>"
 
 
 def sections(metrics: dict, plots: list[str], video=None, gif=None, *, program=None, video_size=None,
-             extra=()) -> list[str]:
-    """The page's sections in order; ``extra`` (HTML) goes after the plots."""
+             extra=(), files=()) -> list[str]:
+    """The page's sections in order; ``extra`` (HTML) goes after the plots, ``files`` are linked last."""
     return [outcome(metrics), summary(metrics), tables.fall_section(metrics),
             tables.segments_section(metrics), tables.perturbations_section(metrics.get("perturbations")),
             tables.torque_section(metrics),
             video_section(video, gif, video_size), plots_section(plots), *extra,
-            tables.timeline_section(metrics, program), files_section()]
+            tables.timeline_section(metrics, program), files_section(files)]
 
 
 def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = None,
-               gif: str | None = None, *, program=None, video_size=None, extra=()) -> Path:
+               gif: str | None = None, *, program=None, video_size=None, extra=(), files=()) -> Path:
     """Write report.html beside its files; ``plots``, ``video`` and ``gif`` are names in the same folder.
 
     ``program`` (the run's) gives the timeline the plots' state colours; ``extra``: further sections.
@@ -123,7 +124,7 @@ def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = 
     parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{esc(title)}"
              f"</title><style>{STYLE}</style></head><body>", f"<h1>{esc(title)}</h1>",
              *(s for s in sections(metrics, plots, video, gif, program=program, video_size=video_size,
-                                   extra=extra) if s)]
+                                   extra=extra, files=files) if s)]
     parts.append("</body></html>\n")
     with atomic(path) as tmp:
         tmp.write_text("\n".join(parts), encoding="utf-8")
