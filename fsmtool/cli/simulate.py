@@ -8,6 +8,7 @@ from pathlib import Path
 from fsmtool.errors import UsageError
 
 VIDEO_FPS = 30  # [1/s] frames kept for --video
+CAMERAS = ("side", "front", "top", "follow")  # fsmtool.report.scene.CAMERAS (a test keeps them one list)
 
 
 def add_parser(parser) -> None:
@@ -24,8 +25,15 @@ def add_parser(parser) -> None:
                         help="scenario YAML: terrain, friction, pushes, balls (see docs/scenarios.md)")
     parser.add_argument("--video", action="store_true",
                         help="also render report.mp4 and report.gif offscreen (camera following the biped)")
+    parser.add_argument("--camera", choices=CAMERAS, metavar="|".join(CAMERAS),
+                        help="the video's camera: side (default: from the right, following the biped), front "
+                        "(from ahead), top (from above), follow (behind, turning with the biped's heading)")
     parser.add_argument("--video-size", metavar="WxH",
                         help="size of report.mp4 in pixels, even numbers (default 480x360; the GIF is half)")
+    parser.add_argument("--export", metavar="FORMATS",
+                        help="also write the motion for other tools, comma-separated: gltf (motion.gltf: the "
+                        "body's meshes animated), bvh (motion.bvh: a joint-angle skeleton), mot (motion.mot: "
+                        "OpenSim's joint angles in degrees); see docs/report.md")
     parser.add_argument("--no-report", action="store_true",
                         help="write metrics.json only: no time series, plots or report.html")
     parser.add_argument("--progress", action="store_true",
@@ -50,6 +58,8 @@ def run(args) -> int:
     size = video_size(args.video_size) if args.video_size is not None else None
     if size is not None and not args.video:
         raise UsageError("--video-size sets the video's size; it needs --video")
+    if getattr(args, "camera", None) is not None and not args.video:
+        raise UsageError(f"--camera {args.camera} chooses the video's camera; it needs --video")
     if args.video:
         if args.no_report:
             raise UsageError("--video makes a report; it cannot go with --no-report")
@@ -57,13 +67,14 @@ def run(args) -> int:
 
         choose_gl()  # before anything imports mujoco: MuJoCo reads MUJOCO_GL once, at import
         check_renderer()  # fail now, not after a long run
+    formats = _formats(args)
     reference = _reference(args.reference)
     if reference is not None and args.no_report:
         raise UsageError("--reference scores the report's gait analysis; it cannot go with --no-report")
-    spec = read_runnable(args.file)
+    spec = read_runnable(args.file, warn=True)  # validate's warnings (units ...), as validate prints them
     if args.feasibility:
         warn_feasibility(spec, "simulate")
-    scenario = read_scenario(args.scenario) if args.scenario is not None else None
+    scenario = read_scenario(args.scenario, warn=True) if args.scenario is not None else None
     from fsmtool.report.bundle import REPORT_FILES
 
     out = Path(args.out) if args.out else default_out(spec.name)
@@ -71,7 +82,8 @@ def run(args) -> int:
     try:
         result = _simulate(args, spec, scenario, duration, control_dt)
         with write_errors(out):
-            written = _write(args, result, folder.staging, size, reference or spec.analysis.reference)
+            written = _write(args, result, folder.staging, size, reference or spec.analysis.reference,
+                             formats)
             folder.commit(manifest("simulate", spec.name, written, seed=args.seed))
     finally:
         folder.discard()
@@ -99,6 +111,18 @@ def _simulate(args, spec, scenario, duration, control_dt):
     return result
 
 
+def _formats(args) -> tuple[str, ...]:
+    """The formats of --export (none without it); a usage error for an unknown one or --no-report."""
+    text = getattr(args, "export", None)
+    if text is None:
+        return ()
+    if args.no_report:
+        raise UsageError("--export writes the recorded motion; it cannot go with --no-report")
+    from fsmtool.report.export import export_formats
+
+    return export_formats(text)
+
+
 def _reference(name: str | None) -> str | None:
     """--reference checked against the shipped human references (a usage error names the choices)."""
     if name is None:
@@ -112,7 +136,7 @@ def _reference(name: str | None) -> str | None:
     return name
 
 
-def _write(args, result, staging: Path, size=None, reference: str | None = None) -> list[str]:
+def _write(args, result, staging: Path, size=None, reference: str | None = None, export=()) -> list[str]:
     """Write metrics.json and (unless --no-report) the report into ``staging``; the names written."""
     from fsmtool.cli.progress import ProgressBar
     from fsmtool.report.files import write_json
@@ -124,7 +148,8 @@ def _write(args, result, staging: Path, size=None, reference: str | None = None)
         frames = ProgressBar("rendering", always=args.progress, unit="frames")
         try:
             written += write_report(result, staging, video=args.video, progress=frames, video_size=size,
-                                    reference=reference)
+                                    reference=reference, camera=getattr(args, "camera", None) or "side",
+                                    export=export)
         finally:
             frames.close()
     written.insert(0, write_json(staging / "metrics.json", result.metrics))

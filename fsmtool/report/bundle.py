@@ -9,6 +9,7 @@ from fsmtool.analysis.gait import analyse
 from fsmtool.analysis.lab import lab_gait, merge, reference_of
 from fsmtool.analysis.series import phase_tables, run_series
 from fsmtool.report.cycles import EARLIER_GAIT_FILES, GAIT_FILES, gait_figures, gait_section
+from fsmtool.report.export import EXPORT_FILES, write_exports
 from fsmtool.report.html import write_html
 from fsmtool.report.kinetics import LAB_FILES, lab_figures, lab_section
 from fsmtool.report.plots import PLOTS, state_labels, write_plots
@@ -18,13 +19,13 @@ from fsmtool.report.timeseries import write_csv, write_timeseries
 # output folder is known to hold nothing but fsmtool's output (fsmtool/cli/outputs.py), an earlier
 # version's gait figures (PNG then) included.
 REPORT_FILES = ("metrics.json", "timeseries.npz", "timeseries.csv", *PLOTS, "report.html", "report.mp4",
-                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES)
+                "report.gif", *GAIT_FILES, *EARLIER_GAIT_FILES, *LAB_FILES, *EXPORT_FILES.values())
 # recorded for the inverse dynamics (fsmtool/analysis/lab.py), not kept in timeseries.npz
 RAW_STATE = ("qpos", "qvel")
 
 
 def write_report(run, out: Path, *, video: bool = False, progress=None, video_size=None,
-                 reference: str | None = None) -> list[Path]:
+                 reference: str | None = None, camera: str = "side", export=()) -> list[Path]:
     """Write the time series, the PNG plots, report.html and with ``video`` report.mp4/.gif into ``out``.
 
     ``run`` is a recorded fsmtool.sim.trial.SimulationRun (and, for a video, one run with a
@@ -32,7 +33,9 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
     [px] of the MP4 (default fsmtool.report.video.WIDTH, HEIGHT). metrics.json is the caller's, to be
     written after this: the gait figures (gait cycles, against human walking) are added to run.metrics.
     ``reference``: the human reference to score the gait against (fsmtool.analysis.reference.choose: a
-    family or a key; None: the default).
+    family or a key; None: the default); ``camera``: the video's (fsmtool.report.scene.CAMERAS);
+    ``export``: the formats the motion is also written in (fsmtool.report.export.EXPORT_FILES), linked
+    from the page.
     """
     program, metrics, ts = run.program, run.metrics, run.timeseries
     labels = state_labels(program)
@@ -52,7 +55,7 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
                               analysis, metrics["gait"], out)
         lab = pool.submit(write_lab, ts, run.biped, analysis, metrics["gait"], metrics.get("mean_speed_mps"),
                           out)
-        written = _write_main(run, out, labels, recorded, video, progress, video_size)
+        written = _write_main(run, out, labels, recorded, video and camera, progress, video_size)
         extras = pending.result()
         lab_gait, lab_files = lab.result()
     mp4, gif = ("report.mp4", "report.gif") if video else (None, None)
@@ -63,13 +66,16 @@ def write_report(run, out: Path, *, video: bool = False, progress=None, video_si
         merge(metrics["gait"], lab_gait)
     sections = [gait_section(metrics["gait"], [p.name for p in gait_files]),
                 lab_section(metrics["gait"], [p.name for p in lab_files])]
+    motion = write_exports(run, out, export, metrics["machine"]) if export else []
     written.append(write_html(out / "report.html", metrics, [p.name for p in plots], mp4, gif,
-                              program=program, video_size=video_size, extra=sections))
+                              program=program, video_size=video_size, extra=sections,
+                              files=[p.name for p in motion]))
+    written[-1:-1] = motion
     return written
 
 
-def _write_main(run, out: Path, labels, recorded: dict, video: bool, progress, video_size) -> list[Path]:
-    """timeseries.npz, the time plots and with ``video`` report.mp4/.gif."""
+def _write_main(run, out: Path, labels, recorded: dict, video, progress, video_size) -> list[Path]:
+    """timeseries.npz, the time plots and with ``video`` (the camera's name) report.mp4/.gif."""
     program, metrics, ts = run.program, run.metrics, run.timeseries
     written = [write_timeseries(out / "timeseries.npz", recorded, labels, program.channels)]
     plots = write_plots(ts, labels, out, channels=program.channels, torque_low=run.biped.torque_low,
@@ -81,7 +87,7 @@ def _write_main(run, out: Path, labels, recorded: dict, video: bool, progress, v
         from fsmtool.report.video import write_run_video
 
         write_run_video(run, labels, out / "report.mp4", out / "report.gif", size=video_size,
-                        progress=progress)
+                        progress=progress, camera=video)
         written += [out / "report.mp4", out / "report.gif"]
     return written
 

@@ -29,16 +29,28 @@ SUMMARY_KEYS = (
     ("mean_speed_mps", "mean speed", "m/s"),
     ("lateral_distance_m", "sideways (left +)", "m"), ("lateral_speed_mps", "mean sideways speed", "m/s"),
     ("heading_drift_deg", "heading drift (left +)", "deg"),
-    ("steps", "foot strikes", ""), ("flight_fraction", "flight fraction", ""),
+    ("steps", "foot strikes", ""), ("flight_fraction", "time in flight", "%"),
     ("sum_abs_joint_velocity", "sum |joint velocity|", "rad"), ("timestep_s", "physics timestep", "s"),
     ("physics_steps", "physics steps", ""), ("wall_s", "wall time", "s"),
 )
 
 
-def _value(value) -> str:
+PERCENT = {"flight_fraction"}  # fractions [-] the page shows in percent
+
+
+def _value(value, key: str = "") -> str:
+    if key in PERCENT and isinstance(value, int | float):
+        return esc(percent(value))
     if isinstance(value, float):
         return f"{value:.4g}"
     return esc(value)
+
+
+def percent(fraction: float) -> str:
+    """A fraction [-] in percent to one decimal, a trace above zero as '< 0.1' (never 1.667e-03)."""
+    if 0 < fraction < 0.0005:
+        return "< 0.1"
+    return f"{100 * fraction:.1f}"
 
 
 def outcome(metrics: dict) -> str:
@@ -62,7 +74,7 @@ def summary(metrics: dict) -> str:
     rows = [f"<tr><th>outcome</th><td>{status}</td></tr>"]
     for key, label, unit in SUMMARY_KEYS:
         if metrics.get(key) is not None:
-            rows.append(f"<tr><th>{label}</th><td>{_value(metrics[key])} {unit}</td></tr>")
+            rows.append(f"<tr><th>{label}</th><td>{_value(metrics[key], key)} {unit}</td></tr>")
     return "<table>" + "".join(rows) + "</table>"
 
 
@@ -86,23 +98,24 @@ def plots_section(plots: list[str]) -> str:
     return "\n".join(parts)
 
 
-def files_section() -> str:
-    return ('<p>Files: <a href="metrics.json">metrics.json</a>, <a href="timeseries.npz">timeseries.npz</a>, '
-            '<a href="timeseries.csv">timeseries.csv</a></p>')
+def files_section(more=()) -> str:
+    """Links to the data files, and to ``more`` (names in the folder: the motion --export wrote)."""
+    names = ("metrics.json", "timeseries.npz", "timeseries.csv", *more)
+    return "<p>Files: " + ", ".join(f'<a href="{esc(n)}">{esc(n)}</a>' for n in names) + "</p>"
 
 
 def sections(metrics: dict, plots: list[str], video=None, gif=None, *, program=None, video_size=None,
-             extra=()) -> list[str]:
-    """The page's sections in order; ``extra`` (HTML) goes after the plots."""
+             extra=(), files=()) -> list[str]:
+    """The page's sections in order; ``extra`` (HTML) goes after the plots, ``files`` are linked last."""
     return [outcome(metrics), summary(metrics), tables.fall_section(metrics),
             tables.segments_section(metrics), tables.perturbations_section(metrics.get("perturbations")),
             tables.torque_section(metrics),
             video_section(video, gif, video_size), plots_section(plots), *extra,
-            tables.timeline_section(metrics, program), files_section()]
+            tables.timeline_section(metrics, program), files_section(files)]
 
 
 def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = None,
-               gif: str | None = None, *, program=None, video_size=None, extra=()) -> Path:
+               gif: str | None = None, *, program=None, video_size=None, extra=(), files=()) -> Path:
     """Write report.html beside its files; ``plots``, ``video`` and ``gif`` are names in the same folder.
 
     ``program`` (the run's) gives the timeline the plots' state colours; ``extra``: further sections.
@@ -111,7 +124,7 @@ def write_html(path: Path, metrics: dict, plots: list[str], video: str | None = 
     parts = [f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>{esc(title)}"
              f"</title><style>{STYLE}</style></head><body>", f"<h1>{esc(title)}</h1>",
              *(s for s in sections(metrics, plots, video, gif, program=program, video_size=video_size,
-                                   extra=extra) if s)]
+                                   extra=extra, files=files) if s)]
     parts.append("</body></html>\n")
     with atomic(path) as tmp:
         tmp.write_text("\n".join(parts), encoding="utf-8")
