@@ -21,7 +21,8 @@ def _mujoco_include() -> list[str]:
 
 setup(ext_modules=[Extension(
     "fsmtool.native._step",
-    sources=["fsmtool/native/step.c"],
+    sources=["fsmtool/native/step.c", "fsmtool/native/module.c"],
+    depends=["fsmtool/native/step.h"],
     include_dirs=_mujoco_include(),
     extra_compile_args=["-O2", "-std=c11", "-fno-fast-math", "-ffp-contract=off"],
     optional=True,  # a failed build leaves the numpy step, with a warning at run time
