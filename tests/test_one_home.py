@@ -106,3 +106,19 @@ def test_the_scenario_schema_states_the_spec_defaults():
         for key, value in stated.items():
             field = defaults[spelled.get(key, key)]
             assert getattr(field, "value", field) == value, (name, key)
+
+
+def test_the_schemas_name_the_roles_and_gain_keys_of_the_role_table():
+    """A key pose's roles, the gain keys and a 3D leg's binding parts come from spec/machine.py ROLE_TABLE
+    (one declaration per role); the schemas repeat them and must say the same."""
+    from fsmtool.load import load_schema
+    from fsmtool.spec.machine import ALL_GAIN_KEYS, ALL_ROLES, ROLE_TABLE
+    from fsmtool.spec.model import SPATIAL_LEG_PARTS
+
+    machine = load_schema("machine")["definitions"]
+    assert list(machine["state"]["properties"]["targets"]["properties"]) == list(ALL_ROLES)
+    assert list(machine["gainTable"]["properties"]) == list(ALL_GAIN_KEYS)
+    composite = load_schema("composite")["properties"]["schedule"]["items"]["properties"]["gains"]
+    assert list(composite["properties"]) == list(ALL_GAIN_KEYS)
+    legs = {r.kind for r in ROLE_TABLE if r.leg is not None and r.spatial}
+    assert set(SPATIAL_LEG_PARTS) == legs and set(SPATIAL_LEG_PARTS) <= set(machine["leg"]["properties"])

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from fsmtool.body.channels import PLANAR, SPATIAL, TRANSVERSE_PLANE, TRUNK_CHANNELS, ChannelSet, channel_name
 from fsmtool.spec.machine import Exit, Interpolation, Machine, Stance, State, played_roles, role_kind
-from fsmtool.spec.model import ModelRef, is_spatial
+from fsmtool.spec.model import SPATIAL_LEG_PARTS, ModelRef, is_spatial
 
 if TYPE_CHECKING:  # numpy is imported by played_targets alone: the semantic checks read the rest without it
     import numpy as np
@@ -114,7 +114,7 @@ def role_channels(role: str, stance: Stance, channels: ChannelSet = PLANAR) -> t
 # eversion, toe-out), while their channels turn about +x and +z for both legs: the left leg's outward is
 # +, the right leg's -. The lateral lean is written toward the stance leg (in double support toward the
 # left), and leaning toward +y is a negative roll about +x. The heading is a world yaw, never mirrored.
-_OUTWARD = ("hip_roll", "ankle_roll", "hip_yaw")
+_OUTWARD = SPATIAL_LEG_PARTS  # every 3D leg hinge is signed outward
 
 
 def role_sign(role: str, stance: Stance, side: int) -> float:

@@ -18,7 +18,7 @@ from fsmtool.spec.machine import (
     Machine,
     Stance,
 )
-from fsmtool.spec.model import is_spatial, model_label
+from fsmtool.spec.model import SPATIAL_LEG_PARTS, is_spatial, model_label
 
 # The torso's pitch and roll targets are world-frame angles with no joint of their own; beyond the fall
 # rule's tilt the biped is falling.
@@ -114,7 +114,7 @@ def _pose_finding(machine: Machine, i: int, stance: Stance, pose: dict, limits: 
     state = machine.states[i]
     for channel in sorted(pose):
         kind, _, side = channel.rpartition("_")
-        if kind not in ("hip_roll", "ankle_roll", "hip_yaw") or channel not in limits:
+        if kind not in SPATIAL_LEG_PARTS or channel not in limits:
             continue
         name, lo, hi = limits[channel]
         if lo <= pose[channel] <= hi:

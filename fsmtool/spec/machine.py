@@ -10,22 +10,45 @@ from types import MappingProxyType
 from fsmtool.spec.model import SIDE_NAMES, ModelRef, Physics, is_spatial
 from fsmtool.spec.source import SourceMap
 
-# What a state's key pose can target. The stance hip has no target of its own: SIMBICON gives it the
-# torque that keeps the torso on target (tau_stance_hip = -tau_torso - tau_swing_hip), in every plane.
-ROLES = ("torso", "swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
-# What a 3D body adds: the torso's lateral lean and heading, the coronal hinges and the swing hip's
-# rotation (docs/conventions.md gives their signs).
-SPATIAL_ONLY_ROLES = ("torso_roll", "heading", "swing_hip_roll", "swing_hip_yaw", "swing_ankle_roll",
-                      "stance_ankle_roll")
+
+@dataclass(frozen=True)
+class Role:
+    """What a state's key pose can target, declared once: the role's name is its leg (swing, stance, or
+    none for the trunk) and the joint kind it drives; ``spatial``: a 3D body's only. Every role is an angle
+    [rad] (the file may say degrees); its kind names the gains it takes and, with a leg's side, the
+    body's channel (fsmtool/body/channels.py)."""
+
+    kind: str
+    leg: str | None  # "swing", "stance", or None: a world-frame angle of the trunk
+    spatial: bool = False
+
+    @property
+    def name(self) -> str:
+        return self.kind if self.leg is None else f"{self.leg}_{self.kind}"
+
+
+# The stance hip has no target of its own: SIMBICON gives it the torque that keeps the torso on target
+# (tau_stance_hip = -tau_torso - tau_swing_hip), in every plane. A 3D body adds the torso's lateral lean
+# and heading, the coronal hinges and the swing hip's rotation (docs/conventions.md gives their signs).
+ROLE_TABLE = (
+    Role("torso", None), Role("hip", "swing"), Role("knee", "swing"), Role("ankle", "swing"),
+    Role("knee", "stance"), Role("ankle", "stance"),
+    Role("torso_roll", None, True), Role("heading", None, True), Role("hip_roll", "swing", True),
+    Role("hip_yaw", "swing", True), Role("ankle_roll", "swing", True), Role("ankle_roll", "stance", True),
+)
+ROLES = tuple(r.name for r in ROLE_TABLE if not r.spatial)
+SPATIAL_ONLY_ROLES = tuple(r.name for r in ROLE_TABLE if r.spatial)
 SPATIAL_ROLES = ROLES + SPATIAL_ONLY_ROLES
 ALL_ROLES = SPATIAL_ROLES
-TRUNK_ROLES = ("torso", "torso_roll", "heading")  # world-frame angles of the trunk: no leg, no stance
+TRUNK_ROLES = tuple(r.name for r in ROLE_TABLE if r.leg is None)  # world-frame angles: no leg, no stance
 
-# Gains are given per joint kind; a role name overrides its kind for that role only.
-JOINT_KINDS = ("torso", "hip", "knee", "ankle")
-SPATIAL_ONLY_KINDS = ("torso_roll", "heading", "hip_roll", "hip_yaw", "ankle_roll")
-ROLE_GAIN_KEYS = ("swing_hip", "swing_knee", "swing_ankle", "stance_knee", "stance_ankle")
-SPATIAL_ROLE_GAIN_KEYS = ("swing_hip_roll", "swing_hip_yaw", "swing_ankle_roll", "stance_ankle_roll")
+# Gains are given per joint kind; a role name overrides its kind for that role only (the trunk's roles
+# are their own kinds).
+JOINT_KINDS = tuple(dict.fromkeys(r.kind for r in ROLE_TABLE if not r.spatial))
+SPATIAL_ONLY_KINDS = tuple(k for k in dict.fromkeys(r.kind for r in ROLE_TABLE if r.spatial)
+                           if k not in JOINT_KINDS)
+ROLE_GAIN_KEYS = tuple(r.name for r in ROLE_TABLE if r.leg is not None and not r.spatial)
+SPATIAL_ROLE_GAIN_KEYS = tuple(r.name for r in ROLE_TABLE if r.leg is not None and r.spatial)
 GAIN_KEYS = JOINT_KINDS + ROLE_GAIN_KEYS
 ALL_GAIN_KEYS = GAIN_KEYS + SPATIAL_ONLY_KINDS + SPATIAL_ROLE_GAIN_KEYS
 
@@ -35,11 +58,13 @@ BALANCE_KEYS = ("cd", "cv", "cd_lateral", "cv_lateral")
 
 
 def role_kind(role: str) -> str:
-    """The joint kind a role drives: 'swing_hip_roll' -> 'hip_roll'; trunk roles are their own kind."""
-    for leg in ("swing_", "stance_"):
-        if role.startswith(leg):
-            return role[len(leg):]
-    return role
+    """The joint kind a role drives: 'swing_hip_roll' -> 'hip_roll'; trunk roles are their own kind (and
+    the stance hip, which no key pose targets, is a 'hip' as its name says)."""
+    found = next((r.kind for r in ROLE_TABLE if r.name == role), None)
+    if found is not None:
+        return found
+    leg, _, kind = role.partition("_")
+    return kind if leg in ("swing", "stance") else role
 
 
 def played_roles(roles: tuple[str, ...], stance: Stance) -> tuple[str, ...]:
