@@ -29,8 +29,13 @@ CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser")) 
 
 @pytest.fixture
 def walk(tmp_path) -> Path:
-    path = tmp_path / "walk.yaml"
-    path.write_text(WALK.read_text(encoding="utf-8").replace("model: ../", "model: "), encoding="utf-8")
+    return _copy(WALK, tmp_path)
+
+
+def _copy(machine: Path, folder: Path) -> Path:
+    """A shipped machine beside the test (it is edited): its bundled model named as such."""
+    path = folder / machine.name
+    path.write_text(machine.read_text(encoding="utf-8").replace("model: ../", "model: "), encoding="utf-8")
     return path
 
 
@@ -138,9 +143,12 @@ def _probed(studio) -> dict:
 
 @pytest.mark.slow
 @pytest.mark.skipif(CHROMIUM is None, reason="headless Chromium is not installed")
-def test_the_page_moves_the_body_edits_the_file_and_follows_a_save(walk):
+@pytest.mark.parametrize("machine", ["walk.yaml", "walk3d.yaml"])
+def test_the_page_moves_the_body_edits_the_file_and_follows_a_save(tmp_path, machine):
+    """In 2D and in 3D (the 3D view draws the same page's projections of the 3D body)."""
     from importlib.resources import files
 
+    walk = _copy(ROOT / "machines" / machine, tmp_path)
     page = files("fsmtool.studio").joinpath("page.html").read_text(encoding="utf-8")
     session = Session(walk, check_file, duration=2.0)
     studio = Studio(session, page=page.replace("</body>", PROBE + "</body>"))
@@ -171,5 +179,5 @@ def test_the_page_moves_the_body_edits_the_file_and_follows_a_save(walk):
     assert out["knobs"] >= 20 and "no findings" in out["findings"]
     assert out["saved"] > out["edited"] > out["first"]
     assert "saved from outside" in walk.read_text(encoding="utf-8")
-    first = knobs(parse_yaml(WALK.read_text(encoding="utf-8"))[0], degrees=False)[0]
+    first = knobs(parse_yaml((ROOT / "machines" / machine).read_text(encoding="utf-8"))[0], degrees=False)[0]
     assert out["knob"] == pytest.approx(first.high, rel=1e-5)  # the slider's value is in the file
