@@ -26,7 +26,8 @@ GOLDEN = Path(__file__).with_name("metrics.json")
 MACHINES = ROOT / "machines"
 # scenario -> the machine it is run with; a planar scenario not named here runs with the walk, one with
 # sideways pushes (3D models only: a planar machine refuses it) with walk3d
-SCENARIOS = {"stand-pushes": "stand", "stand3d-pushes": "stand3d", "humanoid-stand-pushes": "dm_humanoid/stand"}
+SCENARIOS = {"stand-pushes": "stand", "stand3d-pushes": "stand3d",
+             "humanoid-stand-pushes": "dm_humanoid/stand", "humanoid-side-pushes": "dm_humanoid/walk"}
 DROP = ("wall_s",)  # measured, not simulated
 
 
