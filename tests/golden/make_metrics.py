@@ -26,7 +26,7 @@ GOLDEN = Path(__file__).with_name("metrics.json")
 MACHINES = ROOT / "machines"
 # scenario -> the machine it is run with; a planar scenario not named here runs with the walk, one with
 # sideways pushes (3D models only: a planar machine refuses it) with walk3d
-SCENARIOS = {"stand-pushes": "stand", "stand3d-pushes": "stand3d"}
+SCENARIOS = {"stand-pushes": "stand", "stand3d-pushes": "stand3d", "stand3d-side-pushes-1s": "stand3d_firm"}
 DROP = ("wall_s",)  # measured, not simulated
 
 
