@@ -5,6 +5,12 @@
 # gain, trained on flat ground and on 8 random torso pushes drawn afresh each generation: 40-70 N s
 # (200-350 N for 0.2 s), from any of 8 directions, at a uniform time in 3-10 s (so at any phase of the
 # cycle). The fall term dominates; speed, lateral travel and heading drift keep it a straight walk.
+# Measured (145 evaluations of 14 s, seed 0, 2 shared cores, 9 minutes): the best stays up in all 9 of
+# its training runs but falls in 6 of the 8 held-out pushes of 50-70 N s, as walk3d.yaml does; its map
+# (`fsmtool stress --courses 0 --impulses 30,40,50,60,70`) holds 70 N s at every phase only pushed
+# backward (180 deg), 50 N s on the back diagonals, 30 N s sideways and on the front diagonals and not
+# 30 N s forward: better than walk3d.yaml backward, worse forward and sideways. Not shipped: issue 24's
+# 70 N s from every direction is not met (docs/stress.md).
 version: 1
 kind: search
 name: walk3d_pushes
