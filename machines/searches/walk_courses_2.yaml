@@ -3,6 +3,10 @@
 # Issue 24's course walk, stage 2: from stage 1's best (walk_courses/stage1.yaml: 41 of 50 held-out
 # courses of seed 1 crossed, 0.89 m/s), the same parameters with a smaller step, 20 s runs (the length
 # `fsmtool stress` judges a course by) and 12 courses drawn afresh each generation, seed 2.
+# Measured (121 evaluations, 2 shared cores, 15 minutes): its best stayed up in all 13 training runs
+# of its generation but fell on 3 of the 8 held-out courses (stage 1's best: 2) and crossed 39 of the
+# first 50 courses of `fsmtool stress --seed 1` (stage 1's best: 41), at 1.06 m/s: no better, not used
+# (walk_courses_3.yaml starts again from stage 1's best).
 version: 1
 kind: search
 name: walk_courses_2
