@@ -38,3 +38,23 @@ def test_stand3d_firm_keeps_stand3d_s_own_pushes_and_its_place():
     assert not pushed["fell"]
     still = simulate(spec, duration=20.0).metrics
     assert not still["fell"] and abs(still["distance_m"]) < 0.1 and abs(still["lateral_distance_m"]) < 0.1
+
+
+# walk_courses.yaml on the first 20 courses of `fsmtool stress --seed 1` (held out: no search trained on
+# seed 1's stream): at least the lower end of the 95 % interval measured on 200 courses, of 20
+COURSES_CROSSED_OF_20 = 17  # 200 courses of seed 1: 183 crossed, 86.8 % at the interval's lower end (18 of these 20)
+
+
+def test_walk_courses_crosses_held_out_random_courses():
+    from fsmtool.perturb.draws import CourseDistribution
+    from fsmtool.robust.courses import run_courses
+
+    result = run_courses(load_file(MACHINES / "walk_courses.yaml"), CourseDistribution(), 20, seed=1)
+    assert sum(result.crossed) >= COURSES_CROSSED_OF_20, result.fall_at_m
+
+
+def test_walk_courses_walks_on_flat_ground():
+    from fsmtool.sim.trial import simulate
+
+    metrics = simulate(load_file(MACHINES / "walk_courses.yaml"), duration=20.0).metrics
+    assert not metrics["fell"] and metrics["mean_speed_mps"] >= 0.7
