@@ -66,12 +66,26 @@ def test_corpus_gives_golden_findings(path, capsys, monkeypatch):
     assert rc == (1 if " error: " in out else 0)
 
 
+# shipped machines kept with warnings, each with its reason in the machine file's header: exactly these
+# (state, role, rule) and no other finding
+SHIPPED_WARNINGS = {
+    # issue 24's course walk as measured (92 % of 200 courses): the one-joint PD estimate of its swing leg
+    # in 'lift'; either change of that damping tried crossed fewer courses (machines/walk_courses.yaml)
+    "walk_courses": [("lift", "swing_hip", "feasibility.pd-settling"),
+                     ("lift", "swing_ankle", "feasibility.pd-settling")],
+}
+
+
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_shipped_machine_is_feasible(path, capsys, monkeypatch):
     monkeypatch.chdir(ROOT)
     rc = main(["validate", str(path.relative_to(ROOT))])
     out, _ = capsys.readouterr()
-    assert rc == 0 and "0 errors, 0 warnings" in out, out
+    expected = SHIPPED_WARNINGS.get(path.stem, [])
+    assert rc == 0 and f"0 errors, {len(expected)} warning" in out, out
+    finding = r"warning: state '(\w+)' \([^)]*\): (\w+) .*\[([a-z.-]+)\]$"
+    found = [(m[1], m[2], m[3]) for m in re.finditer(finding, out, flags=re.M)]
+    assert found == expected, out
 
 
 def test_published_simbicon_walk_is_feasible():

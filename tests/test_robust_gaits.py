@@ -42,7 +42,7 @@ def test_stand3d_firm_keeps_stand3d_s_own_pushes_and_its_place():
 
 # walk_courses.yaml on the first 20 courses of `fsmtool stress --seed 1` (held out: no search trained on
 # seed 1's stream): at least the lower end of the 95 % interval measured on 200 courses, of 20
-COURSES_CROSSED_OF_20 = 17  # 183 of 200 crossed: 86.8 % at the interval's lower end (18 of these 20)
+COURSES_CROSSED_OF_20 = 17  # 184 of 200 crossed: 87.4 % at the interval's lower end (19 of these 20)
 
 
 def test_walk_courses_crosses_held_out_random_courses():

@@ -2,6 +2,9 @@
 #
 # Issue 24's course walk, stage 4: from stage 3's best (walk_courses/stage3.yaml, 183 of 200 courses of
 # `fsmtool stress --seed 1` crossed), the same search with a smaller step, 5 generations, seed 4.
+# Measured (61 evaluations, 2 shared cores, 10 minutes): its best crosses 184 of 200 (92.0 %, 95 %
+# interval 87.4-95.0 %) and is machines/walk_courses.yaml. (stage3.yaml's header comment was corrected
+# after this run started: a resume would refuse it as another file.)
 version: 1
 kind: search
 name: walk_courses_4
