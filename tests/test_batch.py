@@ -126,6 +126,8 @@ def test_a_gain_ramp_starts_from_its_first_value_at_the_switch():
 class _BlowUp:
     """A world that gives simulation 1 an absurd velocity: MuJoCo warns and resets it."""
 
+    acts = True
+
     def __init__(self, biped):
         self.model, self.biped = biped.model, biped
 

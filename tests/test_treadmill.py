@@ -69,6 +69,22 @@ def test_each_foot_touches_its_own_belt_and_senses_it_as_ground():
     assert biped.ground_dof.tolist() == [model.joint(f"treadmill_belt_{i}").dofadr[0] for i in range(2)]
 
 
+def test_a_ramped_belt_starts_at_rest_with_the_biped_and_reaches_its_speed():
+    belt = Treadmill(1.0, 1.4, ramp=2.0)
+    assert belt.speeds_at(0.0).tolist() == [0.0, 0.0] and belt.speeds_at(1.0).tolist() == [0.5, 0.7]
+    assert belt.speeds_at(5.0).tolist() == [1.0, 1.4]
+    scenario = Scenario(more=(("treadmill", belt),))
+    trial = Trial(load_file(WALK), scenario, duration=3.0, record=True)
+    run = trial.simulate()
+    qvel = run.timeseries["qvel"]
+    dofs = trial.biped.ground_dof
+    assert abs(qvel[0, trial.biped.root_x_dof]) < 1e-9  # at rest with the belts, which start still
+    at_1s = int(round(1.0 / run.metrics["control_dt_s"]))
+    assert qvel[at_1s, dofs].tolist() == pytest.approx([-0.5, -0.7], abs=0.01)  # 10 ms steps of the ramp
+    # set again every second: within one, the steps slow a belt by about 0.5 % (BELT_MASS)
+    assert qvel[-1, dofs].tolist() == pytest.approx([-1.0, -1.4], rel=0.01)
+
+
 def test_a_still_belt_is_level_ground():
     """At speed 0 the belts are the floor: the walk goes as far as on the ground (the belts barely move)."""
     walk = load_file(WALK)

@@ -3,8 +3,8 @@
 Each leg has its own belt, a long box on a slide joint along x: the belts lie where the floor was (the
 floor is lowered under them for whatever falls off) and each foot touches only its own belt (contact
 bits), so a split belt needs no geometry across. The foot contact sensors are pointed at the belts. A
-belt is heavy (BELT_MASS) and its speed is set again whenever the world acts, so the biped's steps do
-not slow it measurably. The biped starts at rest on the belt under its feet, as a subject standing on a
+belt is heavy (BELT_MASS) and its speed is set again every second, so the biped's steps slow it by
+about 0.5 % at most. The biped starts at rest on the belt under its feet, as a subject standing on a
 belt that runs at its start speed; with a ramp, the belts start at rest and reach their speeds
 linearly. Metrics report the speed relative to the belts (the biped's own walking speed) and the
 biped's travel over the ground (how far it drifted from where it started).
@@ -27,7 +27,9 @@ KEY = "treadmill"
 EVENT = None  # a treadmill is a condition of the whole run: no events
 MAX_BELT_SPEED = 10.0  # [m/s] the schema's bound on a belt speed
 MAX_RAMP = 60.0  # [s] the schema's bound on the ramp's time
-BELT_MASS = 1e4  # [kg] of each belt: a walker's steps change its speed by far less than 1e-3 m/s
+# [kg] of each belt: between two settings of its speed (RESET_EVERY) the walk's steps change it by about
+# 0.5 % (measured: 1.0 m/s -> 0.995 within a second, tests/test_treadmill.py)
+BELT_MASS = 1e4
 BELT_DEPTH = 0.1  # [m] the belts' thickness; the floor is lowered by this much under them
 HALF_WIDTH = 2.0  # [m] of each belt across (y)
 MARGIN = 50.0  # [m] of belt behind and ahead of the biped at every time of the run

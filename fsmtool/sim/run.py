@@ -59,11 +59,13 @@ class _NumpyStep:
         copy_more = rest[0] if len(rest) == 1 else None
         n_flags, quiet = self.quiet.size, self.quiet
         copyto, matmul, less_equal, count_nonzero = np.copyto, np.matmul, np.less_equal, np.count_nonzero
+        # the world acts before the step reads the state, as on the native step (a belt's new speed is fed
+        # back at once); a world with nothing in it costs the step loop nothing
+        world_apply = run.world.apply if run.world.acts else None
         for step in range(run.n_control):
             now = step * run.dt
-            # the world acts before the step reads the state, as on the native step (a belt's new speed
-            # is fed back at once)
-            run.world.apply(run.sims, now, run.active)
+            if world_apply is not None:
+                world_apply(run.sims, now, run.active)
             if step:  # ufuncs take out positionally: keyword parsing is a measurable part of a step here
                 copyto(state_to, state_from)
                 if copy_more is not None:
@@ -73,7 +75,7 @@ class _NumpyStep:
                         copyto(dst, src)
                 if run.derive is not None:  # a free root's angles from the rows just copied
                     run.derive()
-            else:
+            elif world_apply is not None:  # what the world did at the start, in the rows Setup filled
                 run.refresh()
             if self.ramps:
                 self.progress = fsm.refresh_ramps(run.program, run.clocks, run.params.duration, now)

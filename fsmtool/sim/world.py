@@ -40,6 +40,11 @@ class World:
         self.observers = list(observers)
 
     @property
+    def acts(self) -> bool:
+        """Whether ``apply`` ever does anything: a perturbation or an observer."""
+        return bool(self.effects or self.observers)
+
+    @property
     def events(self) -> list[list[dict]]:
         return self.log.events
 
